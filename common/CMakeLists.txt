@@ -1,0 +1,13 @@
+# legged_common: pure shared libraries (no DDS): geometry, field model,
+# configuration loading, RNG streams.
+add_library(legged_common STATIC
+  config/config_reader.cpp
+  config/config_paths.cpp
+  config/robot_model.cpp
+  config/team_config.cpp
+  field/field_model.cpp)
+target_include_directories(legged_common PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_common PUBLIC yaml-cpp)
+legged_project_target(legged_common)
+
+add_subdirectory(dds)

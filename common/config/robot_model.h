@@ -1,0 +1,64 @@
+// The robot's body, head and camera (configs/robot.yaml, DESIGN section 8).
+// Shared by the world (to simulate the body and synthesise the camera) and
+// the robot (to interpret its camera). Units SI; angles in radians in the
+// struct, degrees in the file where the key says so.
+#pragma once
+
+#include <string>
+
+#include "common/core/status.h"
+
+namespace legged {
+
+struct CameraDef {
+  int width_px = 88;
+  int height_px = 60;
+  double hfov_rad = 1.00531;   // 57.6 degrees
+  double vfov_rad = 0.83427;   // 47.8 degrees
+};
+
+struct HeadDef {
+  double tilt_min_rad = -1.39626;  // -80 degrees
+  double tilt_max_rad = 0.05236;   // +3 degrees
+  double pan_min_rad = -1.62316;   // -93 degrees
+  double pan_max_rad = 1.62316;    // +93 degrees
+  double neck_height_m = 0.12;     // neck (tilt) joint above the ground, standing
+  double neck_forward_m = 0.10;    // neck joint ahead of the body centre
+  double snout_length_m = 0.06;    // neck joint to camera, along the head
+  double max_speed_radps = 6.0;    // head servo speed limit
+};
+
+struct BodyDef {
+  double length_m = 0.24;
+  double width_m = 0.12;
+  double mass_kg = 1.6;
+  double uniform_height_m = 0.06;  // height of the uniform patches' bottom edge
+  double uniform_size_m = 0.08;    // height of the uniform patches
+};
+
+struct WalkLimitsDef {
+  // The foundation's direct walk: body speeds are capped here until bodies
+  // are moved by their legs (locomotion issue).
+  double max_forward_mps = 0.20;
+  double max_left_mps = 0.12;
+  double max_turn_radps = 2.0;
+};
+
+struct IrDef {
+  double min_range_m = 0.10;
+  double max_range_m = 0.80;
+  double no_target_m = 1.501;      // the seed's "full range" reading
+  double pitch_cutoff_rad = -0.2618;  // pointing down more than 15 degrees reads full range
+};
+
+struct RobotModel {
+  CameraDef camera;
+  HeadDef head;
+  BodyDef body;
+  WalkLimitsDef walk;
+  IrDef ir;
+
+  static Expected<RobotModel> load(const std::string& path);
+};
+
+}  // namespace legged

@@ -1,0 +1,14 @@
+# CM Pack'00: a crawl gait, tall and narrow, noticeably slower than UNSW
+# (seed 10.1.4).
+display_name: CM Pack'00
+walk:
+  walk_type: 1
+  pg: 100
+  max_forward_m_per_step: 0.08    # about 600 cm/min at 0.8 s per step
+  max_left_m_per_step: 0.03
+  max_turn_deg_per_step: 25
+simple_behaviour:
+  behind_ball_m: 0.18
+  aligned_rad: 0.5
+  search_turn_fraction: 0.5
+  ball_memory_s: 1.0

@@ -1,0 +1,1 @@
+# referee: filled in by its module

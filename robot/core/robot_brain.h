@@ -1,0 +1,102 @@
+// One robot's whole onboard cycle, as a pure function of its inputs and its
+// seeded state (DESIGN section 3):
+//
+//   perception (blobs -> percepts) -> world model -> behaviour -> motion
+//
+// REQUIRES: RobotInputs for tick t: the robot's own sensors (camera blobs,
+//           joint readings, IR, switches) and the GameState(t). Never truth.
+// PROVIDES: RobotOutputs for tick t: 5 effector frames of joint targets,
+//           the walk request, PWalk's odometry for the tick, and the belief
+//           (pose, ball) for RobotStatus.
+//
+// No DDS, no wall clock, no global state: robot/app adapts samples to these
+// types. The same inputs in the same order give the same outputs.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "common/config/robot_model.h"
+#include "common/config/team_config.h"
+#include "common/core/blob.h"
+#include "common/core/game_state.h"
+#include "common/core/geometry.h"
+#include "common/core/robot_id.h"
+#include "common/field/field_model.h"
+
+namespace legged::robot {
+
+// Joint values (radians), leg order front-left, front-right, rear-left,
+// rear-right; per leg rotator, shoulder, knee.
+struct JointAngles {
+  std::array<double, 12> leg_rad{};
+  double head_tilt_rad = 0.0;
+  double head_pan_rad = 0.0;
+  double head_roll_rad = 0.0;
+  double mouth_rad = 0.0;
+};
+
+struct RobotInputs {
+  int64_t tick = 0;
+  GameState game;
+  BlobList blobs;               // the camera's blobs this tick (blob mode, or formed by vision)
+  JointAngles joints;           // servo readings
+  double ir_range_m = 1.501;
+  bool chin_switch = false;
+  double mouth_load = 0.0;
+};
+
+// The walk PWalk is asked for, SI per step (one half locus cycle).
+struct WalkCommand {
+  int walk_type = 1;            // 0 fast trot, 1 trot, 2 kick, 255 head only
+  double forward_m_per_step = 0.0;
+  double left_m_per_step = 0.0;
+  double turn_ccw_rad_per_step = 0.0;
+  double step_period_s = 0.64;
+  int head_type = 2;            // 0 none, 1 relative, 2 absolute
+  double head_tilt_rad = 0.0;
+  double head_pan_rad = 0.0;
+  double mouth_rad = 0.0;
+};
+
+struct Odometry {
+  double dx_m = 0.0;            // robot frame at the start of the tick
+  double dy_m = 0.0;
+  double dheading_rad = 0.0;
+};
+
+// The robot's belief, field frame (for RobotStatus).
+struct Belief {
+  Pose2D pose;
+  double pose_confidence = 0.0;   // 0..1000
+  bool ball_known = false;
+  Vec2 ball_m;
+  double ball_confidence = 0.0;   // 0..1000
+};
+
+struct RobotOutputs {
+  std::array<JointAngles, 5> frames;  // 5 x 8 ms effector frames
+  WalkCommand walk;
+  Odometry odometry;
+  Belief belief;
+  std::string skill;                  // what the behaviour is doing, for monitors
+};
+
+class RobotBrain {
+ public:
+  RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
+             uint64_t seed);
+  ~RobotBrain();
+  RobotBrain(const RobotBrain&) = delete;
+  RobotBrain& operator=(const RobotBrain&) = delete;
+
+  RobotOutputs step(const RobotInputs& in);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace legged::robot

@@ -1,0 +1,1 @@
+# teamcomm: filled in by its module

@@ -1,0 +1,1 @@
+# worldsim: filled in by its module

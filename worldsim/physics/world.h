@@ -1,0 +1,113 @@
+// The simulated field (Box2D): walls following the angled border, goals,
+// beacons, the ball and six robot bodies, stepped in lockstep ticks.
+//
+// REQUIRES: a WorldDef (field, robot model, physics parameters, seed) and,
+//           each tick, one RobotCommand per robot (wire id 0..5).
+// PROVIDES: the exact state after each 40 ms tick (5 substeps of 8 ms),
+//           goal detection, and a hash of the state for determinism checks.
+//
+// Deterministic: the same WorldDef and command sequence give bit-identical
+// states. No wall clock, no global state; all randomness from RngStream.
+// Until the locomotion issue lands, a body follows the commanded walk
+// velocity directly (capped by RobotModel::walk).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "common/config/robot_model.h"
+#include "common/core/geometry.h"
+#include "common/core/robot_id.h"
+#include "common/field/field_model.h"
+
+namespace legged::worldsim {
+
+constexpr double kTickSeconds = 0.040;
+constexpr int kSubstepsPerTick = 5;  // 8 ms effector frames
+
+struct PhysicsDef {
+  double ball_mass_kg = 0.05;
+  double ball_linear_damping = 0.6;     // rolling friction on carpet (1/s)
+  double ball_restitution = 0.6;        // against walls and robots
+  double robot_restitution = 0.1;
+  double wall_friction = 0.2;
+  double robot_speed_gain = 20.0;       // 1/s: how fast a body reaches its commanded velocity
+};
+
+struct WorldDef {
+  FieldModel field;
+  RobotModel robot;
+  PhysicsDef physics;
+  uint64_t seed = 1;
+};
+
+// What one robot asks of its body for the coming tick.
+struct RobotCommand {
+  bool present = false;          // false: the robot did not answer; it stands still
+  double forward_mps = 0.0;      // body frame, +x forward
+  double left_mps = 0.0;         // body frame, +y left
+  double turn_radps = 0.0;       // counter-clockwise
+  double head_tilt_rad = 0.0;    // targets, clamped to RobotModel::head
+  double head_pan_rad = 0.0;
+  double mouth_rad = 0.0;
+};
+
+struct RobotState {
+  RobotId id;
+  Pose2D pose;                   // field frame, body centre
+  Vec2 velocity_mps;
+  double omega_radps = 0.0;
+  double head_tilt_rad = 0.0;    // actual, after the servo speed limit
+  double head_pan_rad = 0.0;
+  double mouth_rad = 0.0;
+  bool active = true;            // on the field (false: removed, e.g. penalised)
+  bool answered = true;          // its command for the last tick arrived
+};
+
+struct BallState {
+  Vec2 position_m;
+  Vec2 velocity_mps;
+};
+
+class World {
+ public:
+  explicit World(const WorldDef& def);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Teleports (the referee places robots by hand, as in 2000). Velocities
+  // are zeroed. An inactive robot is parked off the field and ignores
+  // commands until made active again.
+  void place_robot(int wire_id, const Pose2D& pose);
+  void place_ball(const Vec2& position_m);
+  void set_active(int wire_id, bool active);
+  void set_paused(bool paused);  // paused: tick advances, physics frozen
+
+  // Advances one tick. commands is indexed by robot wire id.
+  void step(const std::array<RobotCommand, kMaxRobots>& commands);
+
+  int64_t tick() const;
+  double sim_time_s() const;
+  bool paused() const;
+  const BallState& ball() const;
+  const RobotState& robot(int wire_id) const;
+  // The goal the ball centre is inside now, if any.
+  std::optional<GoalColour> ball_in_goal() const;
+  // FNV-1a over the exact state (tick, ball, robots).
+  uint64_t state_hash() const;
+
+  const WorldDef& def() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Default kick-off-free starting placement used before the referee places
+// anything: red on the -x half, blue on the +x half.
+Pose2D default_start_pose(const FieldModel& field, RobotId id);
+
+}  // namespace legged::worldsim
