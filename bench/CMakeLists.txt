@@ -1,1 +1,12 @@
-# bench: filled in later
+# Benchmarks: Google Benchmark programs for the cores, and the
+# match-throughput benchmark that plays a real match over DDS.
+add_executable(core_benchmarks core_benchmarks.cpp)
+target_link_libraries(core_benchmarks PRIVATE legged_worldsim_core legged_robot_core benchmark::benchmark)
+target_include_directories(core_benchmarks PRIVATE ${CMAKE_SOURCE_DIR})
+legged_project_target(core_benchmarks)
+
+add_executable(match_throughput match_throughput.cpp)
+target_link_libraries(match_throughput PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(match_throughput PRIVATE LEGGED_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+legged_project_target(match_throughput)
+add_dependencies(match_throughput legged)

@@ -5,7 +5,8 @@ add_library(legged_common STATIC
   config/config_paths.cpp
   config/robot_model.cpp
   config/team_config.cpp
-  field/field_model.cpp)
+  field/field_model.cpp
+  field/kickoff.cpp)
 target_include_directories(legged_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(legged_common PUBLIC yaml-cpp)
 legged_project_target(legged_common)

@@ -1,1 +1,12 @@
-# referee: filled in by its module
+# referee: the pure game logic (rules/), the tournament (tournament/) and
+# the DDS adapter (app/).
+add_library(legged_referee_core STATIC
+  rules/referee_core.cpp
+  rules/result_summary.cpp
+  rules/rules_def.cpp)
+target_link_libraries(legged_referee_core PUBLIC legged_common)
+legged_project_target(legged_referee_core)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+  add_subdirectory(app)
+endif()

@@ -1,1 +1,16 @@
-# robot: filled in by its module
+# legged_robot_core: the robot's pure onboard stack (no DDS, no wall clock):
+# perception -> localisation (world model) -> behaviour -> motion, chained by
+# RobotBrain. robot/app adapts DDS samples to it.
+add_library(legged_robot_core STATIC
+  core/robot_brain.cpp
+  perception/camera_view.cpp
+  perception/perceive.cpp
+  localisation/world_model.cpp
+  behaviour/simple_behaviour.cpp
+  motion/motion.cpp)
+target_link_libraries(legged_robot_core PUBLIC legged_common)
+legged_project_target(legged_robot_core)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+  add_subdirectory(app)
+endif()

@@ -1,1 +1,6 @@
-# placeholder until the DDS glue lands
+# legged_dds: the DDS glue every process adapter uses (participants from the
+# XML profiles, typed readers/writers, shutdown on signals).
+add_library(legged_dds STATIC dds_context.cpp shutdown.cpp)
+target_include_directories(legged_dds PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_dds PUBLIC legged_idl legged_common fastrtps fastcdr)
+legged_project_target(legged_dds)

@@ -23,10 +23,11 @@ FieldModel::FieldModel(FieldDef def) : def_(def) {
               make("green", ColourClass::kGreen, 0.0, by),     make("green", ColourClass::kGreen, 0.0, -by),
               make("blue", ColourClass::kBlue, -bx, by),       make("blue", ColourClass::kBlue, -bx, -by)};
 
-  // Counter-clockwise from the yellow goal's right post, with bevelled corners.
+  // Counter-clockwise from the yellow goal's left post, with bevelled
+  // corners; the two goal mouths are the edges between the posts.
   const double c = def_.corner_bevel_m, gw = def_.goal_width_m / 2;
-  border_ = {{hx, -gw},     {hx, -hy + c}, {hx - c, -hy}, {-hx + c, -hy}, {-hx, -hy + c}, {-hx, -gw},
-             {-hx, gw},     {-hx, hy - c}, {-hx + c, hy}, {hx - c, hy},   {hx, hy - c},   {hx, gw}};
+  border_ = {{hx, gw},   {hx, hy - c},   {hx - c, hy},   {-hx + c, hy}, {-hx, hy - c}, {-hx, gw},
+             {-hx, -gw}, {-hx, -hy + c}, {-hx + c, -hy}, {hx - c, -hy}, {hx, -hy + c}, {hx, -gw}};
 }
 
 bool FieldModel::inside_field(const Vec2& p) const {

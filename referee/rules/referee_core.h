@@ -10,6 +10,36 @@
 //
 // Pure and deterministic: no DDS, no wall clock. The game clock runs only
 // in PLAYING and counts ticks of 40 ms.
+//
+// Timing (all durations are rounded to whole ticks: n = round(s / kTickS)):
+//   - The first step leaves INITIAL for READY at once (auto_start). Entering
+//     READY emits kPlaceRobot for all six robots (kickoff_pose) and kPlaceBall
+//     at the centre spot, and a "kickoff" event naming the kicking team.
+//   - READY is shown for ready ticks, SET for set ticks, then PLAYING. A zero
+//     duration skips the state within the same step.
+//   - The clock in GameState(t) is the time left at the start of tick t; each
+//     PLAYING tick consumes one tick, so a half of N ticks is exactly N
+//     PLAYING steps, and the step after the last one ends the half.
+//   - A goal (truth.ball_in_goal while the clock runs) scores for the team
+//     attacking that goal; the team that conceded kicks off next. The state
+//     stays PLAYING with the clock stopped for goal_celebration ticks (goals
+//     are ignored then), then READY. A goal on the last tick of a half counts,
+//     and the half then ends as usual.
+//   - End of half 1: "half_time" event, half = 2, ends switch if configured,
+//     the team that did not kick off half 1 kicks off. During a half_time
+//     break the state shows INITIAL (robots stand still); then "second_half"
+//     and READY. End of half 2: "finished" event, FINISHED, and one kEnd
+//     control (never repeated).
+//   - Robots: inactive_after_ticks consecutive unanswered ticks mark a robot
+//     inactive ("robot_inactive"); its next answer marks it active again
+//     ("robot_active").
+//   - GameState.revision rises by one on every step where anything but tick
+//     (and revision itself) changed. half_remaining_s changes every PLAYING
+//     tick, so the revision rises every PLAYING tick; it holds still in
+//     INITIAL, READY, SET, the goal celebration and FINISHED.
+//   - GameState.last_control_seq counts every control emitted so far; the
+//     k-th control (0-based) of a step of n controls has sequence number
+//     last_control_seq - n + 1 + k.
 #pragma once
 
 #include <array>
@@ -26,6 +56,12 @@
 
 namespace legged::referee {
 
+// One tick of simulated time (DESIGN section 4).
+constexpr double kTickS = 0.04;
+
+// Whole ticks nearest to a duration (negative durations give 0).
+int64_t ticks_for_s(double duration_s);
+
 struct RulesDef {
   double half_s = 600.0;            // playing time per half
   double ready_s = 2.0;             // READY: robots placed, walk to positions
@@ -34,9 +70,16 @@ struct RulesDef {
   double goal_celebration_s = 1.0;  // PLAYING clock stops this long after a goal, before READY
   int inactive_after_ticks = 25;    // missed answers in a row before a robot is inactive
   bool switch_ends_at_half = true;
+  // Leave INITIAL on the first step; false waits for start() (operator mode).
+  bool auto_start = true;
 
-  // configs/rules/<name>.yaml; errors name the file, line and key.
+  // configs/rules/<name>.yaml; errors name the file, line and key. Unknown
+  // keys, half_s that is not at least one tick, negative durations and
+  // inactive_after_ticks < 1 are errors. Keys absent keep the defaults above,
+  // except half_s, which is required.
   static Expected<RulesDef> load(const std::string& path);
+  // The same from YAML text; `name` stands in for the file name in errors.
+  static Expected<RulesDef> parse(const std::string& text, const std::string& name);
 };
 
 struct RobotTruthView {
@@ -64,39 +107,78 @@ struct ControlRequest {
 
 struct GameEvent {
   int64_t tick = 0;
-  std::string type;              // kickoff, goal, half_time, second_half, finished, robot_inactive, robot_active
-  std::string detail;            // human-readable
-  std::vector<int> robots;       // wire ids involved
+  std::string type;         // kickoff, goal, half_time, second_half, finished, robot_inactive, robot_active
+  std::string detail;       // human-readable
+  std::vector<int> robots;  // wire ids involved
   std::optional<TeamColour> team;
 };
 
 struct RefereeStep {
-  GameState state;                        // GameState(t)
-  std::vector<ControlRequest> controls;   // to send before GameState(t)
-  std::vector<GameEvent> events;          // decided at t
+  GameState state;                       // GameState(t)
+  std::vector<ControlRequest> controls;  // to send before GameState(t)
+  std::vector<GameEvent> events;         // decided at t
 };
 
 class RefereeCore {
  public:
+  // Copies the rules and the field. Team 0 (red) is home_team, team 1 (blue)
+  // away_team; red attacks yellow and kicks off in the first half.
   RefereeCore(const RulesDef& rules, const FieldModel& field, std::string home_team, std::string away_team);
 
+  // Call exactly once per tick, with increasing ticks. After FINISHED the
+  // state only follows the tick and no controls or events are produced.
   RefereeStep step(const TruthView& truth);
+
+  // Asks to leave INITIAL at the next step (when auto_start is false).
+  // No effect in any other state.
+  void start() { start_requested_ = true; }
 
   const GameState& state() const { return state_; }
   bool finished() const { return state_.state == PlayState::kFinished; }
   const std::vector<GameEvent>& events() const { return events_; }
-  // Ticks of PLAYING so far.
+  // Ticks of PLAYING so far with the clock running.
   int64_t playing_ticks() const { return playing_ticks_; }
+  // Number of step() calls so far.
+  int64_t ticks_stepped() const { return ticks_stepped_; }
+  // Whether the game clock runs in the current state (PLAYING, no goal
+  // celebration).
+  bool clock_running() const { return phase_ == Phase::kPlaying; }
+  const RulesDef& rules() const { return rules_; }
 
  private:
+  // Finer than PlayState: the goal celebration shows PLAYING, the half-time
+  // break shows INITIAL.
+  enum class Phase { kInitial, kReady, kSet, kPlaying, kGoalCelebration, kHalfTimeBreak, kFinished };
+
+  void enter(Phase phase, RefereeStep* out);
+  void enter_ready(RefereeStep* out);
+  void end_half(RefereeStep* out);
+  void track_answers(const TruthView& truth, RefereeStep* out);
+  void emit(RefereeStep* out, std::string type, std::string detail, std::vector<int> robots,
+            std::optional<TeamColour> team);
+  void control(RefereeStep* out, ControlRequest request);
+
   RulesDef rules_;
-  const FieldModel& field_;
+  FieldModel field_;
   GameState state_;
   std::vector<GameEvent> events_;
+  Phase phase_ = Phase::kInitial;
   int64_t playing_ticks_ = 0;
-  double state_elapsed_s_ = 0.0;
+  int64_t ticks_stepped_ = 0;
+  int64_t phase_ticks_ = 0;  // steps shown in the current phase so far
+  int64_t half_remaining_ticks_ = 0;
+  TeamColour first_half_kickoff_ = TeamColour::kRed;
+  bool start_requested_ = false;
+  bool end_sent_ = false;
+  int64_t tick_ = 0;  // tick of the step being decided
   std::array<int, kMaxRobots> missed_{};
-};
 
+  // Durations in ticks, from rules_.
+  int64_t ready_ticks_ = 0;
+  int64_t set_ticks_ = 0;
+  int64_t half_ticks_ = 0;
+  int64_t half_time_ticks_ = 0;
+  int64_t celebration_ticks_ = 0;
+};
 
 }  // namespace legged::referee

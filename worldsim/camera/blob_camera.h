@@ -24,6 +24,8 @@
 #include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
+#include "worldsim/camera/rasteriser.h"
+#include "worldsim/camera/scene_geometry.h"
 
 namespace legged::worldsim {
 
@@ -59,8 +61,17 @@ struct LabelImage {
   ColourClass at(int x, int y) const { return labels[static_cast<size_t>(y) * width + x]; }
 };
 
+// Draw order (painter's algorithm, far to near): the carpet; then the
+// beacons and goal walls by distance; then the border walls (convex, so seen
+// from inside they never hide each other); then the ball and the robots by
+// distance to their nearest surface. A goal wall whose plane separates the
+// camera from a ball lying in that goal is drawn just after the ball.
+// Blobs are listed by object (carpet, border, yellow goal, blue goal,
+// beacons 0..5, ball, robots by wire id), then by colour class; pixels left
+// unclassified (background, robot bodies) form no blob.
 class BlobCamera {
  public:
+  // field and model must outlive the camera.
   BlobCamera(const FieldModel& field, const RobotModel& model);
 
   // Draws the scene as robot `viewer` sees it (the viewer's own body is not drawn).
@@ -69,8 +80,12 @@ class BlobCamera {
   BlobList render_blobs(const Scene& scene, int viewer_wire_id) const;
 
  private:
+  Canvas draw(const Scene& scene, int viewer_wire_id) const;
+
   const FieldModel& field_;
   const RobotModel& model_;
+  PinholeModel pinhole_;
+  StaticScene static_scene_;
 };
 
 }  // namespace legged::worldsim

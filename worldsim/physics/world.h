@@ -34,6 +34,12 @@ struct PhysicsDef {
   double robot_restitution = 0.1;
   double wall_friction = 0.2;
   double robot_speed_gain = 20.0;       // 1/s: how fast a body reaches its commanded velocity
+  // Added by the physics core:
+  double ball_rolling_decel_mps2 = 0.08;         // constant rolling resistance: a slow ball comes to rest
+  double ball_restitution_threshold_mps = 0.05;  // slower impacts do not bounce
+  double goal_restitution = 0.05;       // the goal's net swallows the ball instead of bouncing it out
+  double ball_friction = 0.2;
+  double robot_friction = 0.3;
 };
 
 struct WorldDef {
@@ -83,6 +89,9 @@ class World {
   // commands until made active again.
   void place_robot(int wire_id, const Pose2D& pose);
   void place_ball(const Vec2& position_m);
+  // Gives the ball a velocity (a kick, a test shot). While paused it is kept
+  // and takes effect when physics resumes.
+  void set_ball_velocity(const Vec2& velocity_mps);
   void set_active(int wire_id, bool active);
   void set_paused(bool paused);  // paused: tick advances, physics frozen
 
@@ -93,6 +102,8 @@ class World {
   double sim_time_s() const;
   bool paused() const;
   const BallState& ball() const;
+  // velocity_mps is in the field frame. An inactive robot's pose is its
+  // parking place off the field.
   const RobotState& robot(int wire_id) const;
   // The goal the ball centre is inside now, if any.
   std::optional<GoalColour> ball_in_goal() const;
@@ -107,7 +118,12 @@ class World {
 };
 
 // Default kick-off-free starting placement used before the referee places
-// anything: red on the -x half, blue on the +x half.
+// anything: red on the -x half, blue on the +x half. It is the kick-off
+// placement with red attacking yellow and kicking off.
 Pose2D default_start_pose(const FieldModel& field, RobotId id);
+
+// Where an inactive robot's body waits: beyond the +y side wall, one spot per
+// wire id, clear of the beacons and of each other.
+Pose2D parking_pose(const FieldModel& field, int wire_id);
 
 }  // namespace legged::worldsim

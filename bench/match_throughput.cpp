@@ -1,0 +1,81 @@
+// The match-throughput benchmark: plays a full-length match in lockstep
+// with the real processes over DDS (blob camera, six robots) and reports
+// ticks per second, the speed-up over real time, and where a tick's wall
+// time goes (the world's own work, waiting for the referee, waiting for the
+// robots, and the robots' mean brain cycle).
+//
+//   build/bin/match_throughput [--half 600] [--seed 1] [--json]
+//
+// Target (issue 2): at least 1000 ticks/s (40x real time) on a 2-core machine.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+int main(int argc, char** argv) {
+  std::string half = "600", seed = "1";
+  bool json_out = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--half" && i + 1 < argc) {
+      half = argv[++i];
+    } else if (a == "--seed" && i + 1 < argc) {
+      seed = argv[++i];
+    } else if (a == "--json") {
+      json_out = true;
+    } else if (a == "--help" || a == "-h") {
+      std::puts("match_throughput [--half S] [--seed N] [--json]: plays a full match over DDS and reports ticks/s");
+      return 0;
+    } else {
+      std::fprintf(stderr, "error: match_throughput: unknown argument '%s' (see --help)\n", a.c_str());
+      return 2;
+    }
+  }
+  const std::string result = "/tmp/legged-match-throughput-" + std::to_string(getpid()) + ".json";
+  const std::string legged = std::string(LEGGED_BIN_DIR) + "/legged";
+  std::vector<std::string> args = {legged, "match", "--half", half, "--seed", seed, "--camera", "blobs",
+                                   "--quiet", "--result", result};
+  std::vector<char*> cargs;
+  for (auto& s : args) cargs.push_back(s.data());
+  cargs.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execv(cargs[0], cargs.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::fprintf(stderr, "error: match_throughput: the match failed (exit %d)\n", WEXITSTATUS(status));
+    return 1;
+  }
+  std::ifstream in(result);
+  const nlohmann::json r = nlohmann::json::parse(in, nullptr, false);
+  if (r.is_discarded()) return 1;
+  const double ticks = r["ticks"].get<double>();
+  const double wall = r["wall_s"].get<double>();
+  const auto& t = r["timing"];
+  nlohmann::json report{{"ticks", ticks},
+                        {"wall_s", wall},
+                        {"ticks_per_s", ticks / wall},
+                        {"speedup_vs_realtime", ticks * 0.04 / wall},
+                        {"world_us_per_tick", t.value("world_us_per_tick", 0.0)},
+                        {"referee_wait_us_per_tick", t.value("referee_wait_us_per_tick", 0.0)},
+                        {"robot_wait_us_per_tick", t.value("robot_wait_us_per_tick", 0.0)},
+                        {"robot_brain_us_per_cycle", t["robot_brain_us_per_cycle"]},
+                        {"score", r["score"]}};
+  std::printf("match throughput: %.0f ticks in %.1f s wall = %.0f ticks/s (%.1fx real time)\n", ticks, wall,
+              ticks / wall, ticks * 0.04 / wall);
+  std::printf("per tick: world %.1f us, waiting for referee %.1f us, waiting for robots %.1f us\n",
+              report["world_us_per_tick"].get<double>(), report["referee_wait_us_per_tick"].get<double>(),
+              report["robot_wait_us_per_tick"].get<double>());
+  std::printf("robot brain cycle (us): %s\n", t["robot_brain_us_per_cycle"].dump().c_str());
+  if (json_out) std::printf("%s\n", report.dump().c_str());
+  std::remove(result.c_str());
+  return 0;
+}

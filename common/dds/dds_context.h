@@ -1,0 +1,157 @@
+// DDS glue: one participant per process, created from the XML profiles in
+// configs/dds/ (DESIGN section 7), and typed topic writers and readers whose
+// QoS comes from the named XML profiles.
+//
+// - DdsContext::create loads the profile file with
+//   DomainParticipantFactory::load_XML_profiles_file *before* any QoS is
+//   read (otherwise the profile is silently ignored), checks the domain id
+//   (0..232), and creates the participant from profile "legged_participant".
+//   The default profile keeps all traffic on shared memory and 127.0.0.1.
+// - Every DDS return code is checked; failures come back as Status.
+// - Peers: the participant's name is announced in discovery, and
+//   participant_names_seen() lists the names of the peers discovered so far
+//   (used to refuse a second robot with the same team and player).
+//
+// Destruction deletes all entities in reverse order of creation.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "common/core/status.h"
+
+namespace legged::dds {
+
+constexpr int kMaxDomainId = 232;
+
+// The default profile file: $LEGGED_DDS_PROFILE, else configs/dds/loopback.xml.
+std::string default_profile_path(const std::string& config_dir);
+
+// "error"-free check of a domain id: Status naming the flag on failure.
+Status check_domain_id(int domain_id);
+
+class DdsContext {
+ public:
+  static Expected<std::unique_ptr<DdsContext>> create(int domain_id, const std::string& profile_path,
+                                                      const std::string& participant_name);
+  ~DdsContext();
+  DdsContext(const DdsContext&) = delete;
+  DdsContext& operator=(const DdsContext&) = delete;
+
+  // The topic of the given name and type, created on first use.
+  template <typename PubSubType>
+  Expected<eprosima::fastdds::dds::Topic*> topic(const std::string& name) {
+    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    return topic_for(name, type);
+  }
+
+  Expected<eprosima::fastdds::dds::DataWriter*> create_writer(eprosima::fastdds::dds::Topic* topic,
+                                                              const std::string& profile);
+  Expected<eprosima::fastdds::dds::DataReader*> create_reader(eprosima::fastdds::dds::Topic* topic,
+                                                              const std::string& profile);
+
+  std::vector<std::string> participant_names_seen() const;
+  const std::string& name() const { return name_; }
+  int domain_id() const { return domain_id_; }
+
+ private:
+  class Listener;
+  DdsContext() = default;
+  Expected<eprosima::fastdds::dds::Topic*> topic_for(const std::string& name,
+                                                     eprosima::fastdds::dds::TypeSupport& type);
+
+  std::string name_;
+  int domain_id_ = 0;
+  std::unique_ptr<Listener> listener_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::vector<eprosima::fastdds::dds::Topic*> topics_;
+  std::vector<eprosima::fastdds::dds::DataWriter*> writers_;
+  std::vector<eprosima::fastdds::dds::DataReader*> readers_;
+};
+
+// A typed writer. T is the generated type, PubSubType its TopicDataType.
+template <typename T, typename PubSubType>
+class TopicWriter {
+ public:
+  Status init(DdsContext& ctx, const std::string& topic_name, const std::string& profile) {
+    auto topic = ctx.topic<PubSubType>(topic_name);
+    if (!topic) return topic.status();
+    auto writer = ctx.create_writer(*topic, profile);
+    if (!writer) return writer.status();
+    writer_ = *writer;
+    return Status::Ok();
+  }
+  // False when DDS refused the sample (the caller reports it).
+  bool write(const T& sample) { return writer_->write(const_cast<T*>(&sample)); }
+  int matched() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus st;
+    writer_->get_publication_matched_status(st);
+    return st.current_count;
+  }
+  bool ready() const { return writer_ != nullptr; }
+
+ private:
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+// A typed reader with bounded waits.
+template <typename T, typename PubSubType>
+class TopicReader {
+ public:
+  Status init(DdsContext& ctx, const std::string& topic_name, const std::string& profile) {
+    auto topic = ctx.topic<PubSubType>(topic_name);
+    if (!topic) return topic.status();
+    auto reader = ctx.create_reader(*topic, profile);
+    if (!reader) return reader.status();
+    reader_ = *reader;
+    return Status::Ok();
+  }
+  // Takes every available sample and calls on_sample(const T&) for each one
+  // that carries data. Returns how many were delivered.
+  template <typename F>
+  int take_all(F&& on_sample) {
+    int n = 0;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&scratch_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) {
+        on_sample(static_cast<const T&>(scratch_));
+        ++n;
+      }
+    }
+    return n;
+  }
+  // Blocks until a sample is unread or the timeout passes.
+  bool wait(std::chrono::nanoseconds timeout) {
+    const auto secs = std::chrono::duration_cast<std::chrono::seconds>(timeout);
+    const auto nanos = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout - secs);
+    eprosima::fastrtps::Duration_t d(static_cast<int32_t>(secs.count()), static_cast<uint32_t>(nanos.count()));
+    return reader_->wait_for_unread_message(d);
+  }
+  int matched() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus st;
+    reader_->get_subscription_matched_status(st);
+    return st.current_count;
+  }
+
+ private:
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  T scratch_;
+};
+
+}  // namespace legged::dds

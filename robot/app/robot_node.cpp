@@ -1,0 +1,223 @@
+#include "robot/app/robot_node.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include "actuatorPubSubTypes.h"
+#include "common/cli/cli_support.h"
+#include "common/config/config_paths.h"
+#include "common/config/robot_model.h"
+#include "common/config/team_config.h"
+#include "common/dds/dds_context.h"
+#include "common/dds/game_msg.h"
+#include "common/dds/shutdown.h"
+#include "common/dds/topics.h"
+#include "common/field/field_model.h"
+#include "gamePubSubTypes.h"
+#include "robot/app/robot_msg.h"
+#include "robot/core/robot_brain.h"
+#include "sensorPubSubTypes.h"
+#include "statusPubSubTypes.h"
+
+namespace legged::robot {
+
+namespace msg = legged::msg;
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+namespace {
+
+constexpr auto kPollSlice = milliseconds(50);
+constexpr const char* kNamePrefix = "legged robot ";
+
+// "legged robot red-2 @<start ns>": the start stamp decides which of two
+// robots with the same identity was there first. Wall time is used only
+// for this, never in a decision of the game.
+std::string participant_name(RobotId id, int64_t start_ns) {
+  return kNamePrefix + id.name() + " @" + std::to_string(start_ns);
+}
+
+// True when another participant claims the same robot and started first.
+bool duplicate_running(const dds::DdsContext& ctx, RobotId id, int64_t start_ns) {
+  const std::string prefix = kNamePrefix + id.name() + " @";
+  for (const std::string& name : ctx.participant_names_seen()) {
+    if (name.rfind(prefix, 0) != 0) continue;
+    const int64_t other = std::stoll(name.substr(prefix.size()));
+    if (other <= start_ns && name != ctx.name()) return true;
+  }
+  return false;
+}
+
+struct Endpoints {
+  dds::TopicReader<msg::SensorFrame, msg::SensorFramePubSubType> sensor;
+  dds::TopicReader<msg::GameState, msg::GameStatePubSubType> game;
+  dds::TopicWriter<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command;
+  dds::TopicWriter<msg::RobotStatus, msg::RobotStatusPubSubType> status;
+
+  Status init(dds::DdsContext& ctx) {
+    for (Status s : {sensor.init(ctx, dds::kSensorFrame.name, dds::kSensorFrame.reader_profile),
+                     game.init(ctx, dds::kGameState.name, dds::kGameState.reader_profile),
+                     command.init(ctx, dds::kActuatorCommand.name, dds::kActuatorCommand.writer_profile),
+                     status.init(ctx, dds::kRobotStatus.name, dds::kRobotStatus.writer_profile)}) {
+      if (!s.ok()) return s;
+    }
+    return Status::Ok();
+  }
+};
+
+class RobotLoop {
+ public:
+  RobotLoop(const RobotNodeOptions& o, RobotBrain& brain) : o_(o), brain_(brain) {}
+
+  int run(Endpoints& ep) {
+    ep_ = &ep;
+    auto last_frame = Clock::now();
+    auto last_hello = Clock::time_point{};
+    bool started = false;
+    while (!dds::shutdown_requested()) {
+      take_game_states();
+      if (game_.state == PlayState::kFinished) {
+        std::fprintf(stderr, "robot %s: game finished after %lld cycles\n", o_.id.name().c_str(),
+                     static_cast<long long>(cycles_));
+        return write_timing() ? cli::kExitOk : cli::fail("--timing-out: cannot write " + o_.timing_out, 1);
+      }
+      // Until the first frame, keep saying hello (tick -1) so the world
+      // knows this robot is ready even if it matched us late.
+      if (!started && Clock::now() - last_hello > milliseconds(200) && ep.command.matched() > 0) {
+        msg::ActuatorCommand hello;
+        to_actuator_command(o_.id, -1, RobotOutputs{}, &hello);
+        ep.command.write(hello);
+        last_hello = Clock::now();
+      }
+      bool got = false;
+      ep.sensor.take_all([&](const msg::SensorFrame& f) {
+        if (f.robot_id() != o_.id.wire() || f.tick() <= last_tick_) return;
+        frame_ = f;
+        got = true;
+      });
+      if (got) {
+        started = true;
+        last_frame = Clock::now();
+        if (int code = handle_frame(); code >= 0) return code;
+        continue;
+      }
+      const auto idle = Clock::now() - last_frame;
+      const auto limit = started ? std::chrono::seconds(o_.idle_timeout_s) : std::chrono::seconds(o_.start_timeout_s);
+      if (idle > limit) {
+        return cli::fail("robot " + o_.id.name() + ": no SensorFrame for " +
+                             std::to_string(std::chrono::duration_cast<std::chrono::seconds>(idle).count()) +
+                             " s (is worldsim running on domain " + std::to_string(o_.domain_id) + "?)",
+                         cli::kExitFailed);
+      }
+      ep.sensor.wait(kPollSlice);
+    }
+    return cli::kExitOk;
+  }
+
+ private:
+  void take_game_states() {
+    ep_->game.take_all([&](const msg::GameState& m) {
+      GameState g;
+      if (!from_msg(m, &g)) {
+        std::fprintf(stderr, "error: GameState at tick %d: malformed sample ignored\n", m.tick());
+        return;
+      }
+      if (g.tick >= game_.tick) game_ = g;
+    });
+  }
+
+  // Runs one cycle for frame_. Returns an exit code to stop, or -1.
+  int handle_frame() {
+    const int64_t t = frame_.tick();
+    const auto deadline = Clock::now() + milliseconds(o_.game_timeout_ms);
+    while (game_.tick < t) {
+      if (dds::shutdown_requested()) return cli::kExitOk;
+      if (Clock::now() >= deadline) {
+        return cli::fail("robot " + o_.id.name() + ": tick " + std::to_string(t) + ": no GameState for it within " +
+                             std::to_string(o_.game_timeout_ms) + " ms",
+                         cli::kExitFailed);
+      }
+      ep_->game.wait(milliseconds(10));
+      take_game_states();
+    }
+    RobotInputs in;
+    std::string why;
+    if (!from_sensor_frame(frame_, &in, &why)) {
+      std::fprintf(stderr, "error: SensorFrame for %s at tick %lld: %s; frame ignored\n", o_.id.name().c_str(),
+                   static_cast<long long>(t), why.c_str());
+      in = RobotInputs{};
+      in.tick = t;
+    }
+    in.game = game_;
+    const auto t0 = Clock::now();
+    const RobotOutputs out = brain_.step(in);
+    const auto cycle_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
+    ++cycles_;
+    brain_ns_ += cycle_ns;
+    to_actuator_command(o_.id, t, out, &command_);
+    if (!ep_->command.write(command_)) {
+      std::fprintf(stderr, "robot %s: tick %lld: cannot publish ActuatorCommand\n", o_.id.name().c_str(),
+                   static_cast<long long>(t));
+    }
+    to_robot_status(o_.id, t, out, static_cast<uint32_t>(cycle_ns), &status_);
+    ep_->status.write(status_);
+    last_tick_ = t;
+    return -1;
+  }
+
+  bool write_timing() const {
+    if (o_.timing_out.empty()) return true;
+    std::ofstream out(o_.timing_out);
+    out << "{\"cycles\": " << cycles_ << ", \"brain_us_per_cycle\": "
+        << (cycles_ > 0 ? brain_ns_ / 1e3 / static_cast<double>(cycles_) : 0.0) << "}\n";
+    return static_cast<bool>(out);
+  }
+
+  const RobotNodeOptions& o_;
+  RobotBrain& brain_;
+  int64_t cycles_ = 0;
+  int64_t brain_ns_ = 0;
+  Endpoints* ep_ = nullptr;
+  GameState game_;
+  int64_t last_tick_ = -1;
+  msg::SensorFrame frame_;
+  msg::ActuatorCommand command_;
+  msg::RobotStatus status_;
+};
+
+}  // namespace
+
+int run_robot_node(const RobotNodeOptions& o) {
+  dds::install_shutdown_handlers();
+  auto team_path = team_config_path(o.config_dir, o.team_config);
+  if (!team_path) return cli::fail("--team-config: " + team_path.status().message());
+  auto team = TeamConfig::load(*team_path);
+  if (!team) return cli::fail(team.status());
+  auto field = FieldModel::load(o.config_dir + "/field.yaml");
+  if (!field) return cli::fail(field.status());
+  auto model = RobotModel::load(o.config_dir + "/robot.yaml");
+  if (!model) return cli::fail(model.status());
+
+  const int64_t start_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                               std::chrono::system_clock::now().time_since_epoch())
+                               .count();
+  auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, participant_name(o.id, start_ns));
+  if (!ctx) return cli::fail(ctx.status(), cli::kExitFailed);
+  // Give discovery a moment to show an older robot with our identity.
+  for (int i = 0; i < 10 && !dds::shutdown_requested(); ++i) {
+    std::this_thread::sleep_for(milliseconds(60));
+    if (duplicate_running(**ctx, o.id, start_ns)) {
+      return cli::fail("robot " + o.id.name() + ": a robot " + o.id.name() + " is already running on domain " +
+                       std::to_string(o.domain_id) + "; refusing to start a second one");
+    }
+  }
+  Endpoints ep;
+  if (Status s = ep.init(**ctx); !s.ok()) return cli::fail(s, cli::kExitFailed);
+  RobotBrain brain(o.id, *team, *model, *field, o.seed);
+  RobotLoop loop(o, brain);
+  return loop.run(ep);
+}
+
+}  // namespace legged::robot

@@ -1,0 +1,101 @@
+// The robot's world model for the foundation: a pose belief kept by dead
+// reckoning from the kick-off placement, the ball as a field position, and
+// the two goals relative to the robot. The seed's beacon localisation
+// (section 5) replaces the implementation behind the WorldModel interface;
+// WorldState is the seam behaviour reads.
+//
+// REQUIRES (each tick): the Percepts of the tick's image, the odometry the
+//           motion stage reported for the previous tick (robot frame at the
+//           start of that tick), the GameState of this tick and the tick.
+//           Construction: the robot's id, the field and the tick length.
+// PROVIDES: WorldState (below) and the Belief for RobotOutputs/RobotStatus:
+//   - pose (field frame): reset to kickoff_pose(field, id, attacks_yellow,
+//     kicking_off) in every READY or SET tick (the referee places robots
+//     there) and on the first update; otherwise moved by odometry.
+//     pose_confidence 1000 after a reset, decaying with the distance and
+//     angle dead-reckoned since: 1000*exp(-(metres + 0.2*radians)/2).
+//   - ball: when seen, its field position is the sighting through the pose
+//     belief; while unseen the field position is kept, so its robot-relative
+//     position moves with odometry. The last sighting (as measured, body
+//     frame) and its age are kept too. Forgotten on entering READY (the
+//     referee re-places the ball). ball confidence: the sighting's BallCF,
+//     decaying as exp(-age_s/2) while unseen.
+//   - goals: target and own goal relative to the robot (body frame), from
+//     this tick's goal sighting when there is one, else from the pose belief
+//     and the goal-mouth centres.
+// Pure and deterministic.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "common/core/game_state.h"
+#include "common/core/geometry.h"
+#include "common/core/robot_id.h"
+#include "common/field/field_model.h"
+#include "robot/core/robot_brain.h"
+#include "robot/perception/percepts.h"
+
+namespace legged::robot {
+
+constexpr double kTickS = 0.04;
+
+struct BallBelief {
+  bool known = false;           // seen at least once since the last forget
+  bool seen_now = false;        // seen in this tick's percepts
+  Vec2 field_m;                 // field frame
+  Vec2 relative_m;              // body frame, from field_m and the pose (or the sighting)
+  ObjectPercept last_sighting;  // as measured, body frame of that tick
+  int64_t last_seen_tick = -1;
+  double age_s = 1e9;           // since the last sighting
+  double confidence = 0.0;      // 0..1000
+};
+
+struct GoalBelief {
+  bool seen_now = false;  // from a sighting this tick (else from the pose)
+  Vec2 relative_m;        // body frame: the goal-mouth reference point
+  double bearing_rad() const { return relative_m.angle_rad(); }
+  double distance_m() const { return relative_m.norm(); }
+};
+
+struct WorldState {
+  int64_t tick = -1;
+  Pose2D pose;                  // field frame
+  double pose_confidence = 0.0; // 0..1000
+  bool attacks_yellow = true;
+  BallBelief ball;
+  GoalBelief target_goal;
+  GoalBelief own_goal;
+};
+
+class WorldModel {
+ public:
+  virtual ~WorldModel() = default;
+  virtual void update(const Percepts& percepts, const Odometry& last_tick_odometry,
+                      const GameState& game, int64_t tick) = 0;
+  virtual const WorldState& state() const = 0;
+  // The belief for RobotOutputs (field frame).
+  Belief belief() const;
+};
+
+// The foundation's model: dead reckoning from the kick-off placement.
+class DeadReckoningWorldModel : public WorldModel {
+ public:
+  DeadReckoningWorldModel(RobotId id, const FieldModel& field, double tick_s = kTickS);
+
+  void update(const Percepts& percepts, const Odometry& last_tick_odometry, const GameState& game,
+              int64_t tick) override;
+  const WorldState& state() const override { return state_; }
+
+ private:
+  RobotId id_;
+  FieldModel field_;
+  double tick_s_;
+  WorldState state_;
+  bool initialised_ = false;
+  PlayState last_play_state_ = PlayState::kInitial;
+  double travelled_m_ = 0.0;
+  double turned_rad_ = 0.0;
+};
+
+}  // namespace legged::robot

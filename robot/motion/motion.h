@@ -1,0 +1,46 @@
+// The thin motion stage of the foundation, in the place PWalk (seed section
+// 6.2) takes later: same inputs, same output.
+//
+// REQUIRES: the WalkCommand of this tick, the current joint readings, the
+//           robot model (head limits and speed, the direct walk's body speed
+//           caps) and the team config (its step period when the command
+//           carries none).
+// PROVIDES: MotionOutput:
+//   - frames: the 5 effector frames (8 ms each) of the tick. Legs hold
+//     kStandingLegRad (a plausible crouched stand: rotators 0, shoulders
+//     swung slightly forward, knees bent). The head moves from its reading
+//     toward the commanded target (absolute for head_type 2, relative to the
+//     reading for 1, held for 0) in 5 equal increments, the whole move
+//     limited to head.max_speed_radps x 40 ms and each target clamped to the
+//     head limits. Roll 0; mouth as commanded.
+//   - odometry: the commanded body velocity (per step / step period, each
+//     axis capped by RobotModel::walk) times the 40 ms tick, in the robot
+//     frame at the start of the tick. Zero for walk_type 255 (head only).
+// Pure.
+#pragma once
+
+#include <array>
+
+#include "common/config/robot_model.h"
+#include "common/config/team_config.h"
+#include "robot/core/robot_brain.h"
+
+namespace legged::robot {
+
+constexpr int kFramesPerTick = 5;
+constexpr double kMotionTickS = 0.04;
+constexpr int kHeadOnlyWalkType = 255;
+
+// Per leg (FL, FR, RL, RR): rotator, shoulder, knee, in radians.
+constexpr std::array<double, 12> kStandingLegRad = {0.0, 0.20, 0.50, 0.0, 0.20, 0.50,
+                                                    0.0, -0.20, 0.70, 0.0, -0.20, 0.70};
+
+struct MotionOutput {
+  std::array<JointAngles, kFramesPerTick> frames;
+  Odometry odometry;
+};
+
+MotionOutput run_motion(const WalkCommand& cmd, const JointAngles& current, const RobotModel& model,
+                        const TeamConfig& team);
+
+}  // namespace legged::robot

@@ -1,0 +1,49 @@
+// Object recognition from colour blobs (seed section 4.2): beacons first,
+// then goals, then the ball, whose sanity checks use the landmarks.
+//
+// REQUIRES: the blobs of one camera image (common/core/blob.h; centroids in
+//           pixel-index units, so a centroid of 3.0 is the centre of pixel
+//           column 3, continuous u = 3.5), the head tilt/pan readings at which
+//           the image was taken, the robot model (camera, head geometry) and
+//           the field model (object sizes, beacon colours).
+// PROVIDES: Percepts (robot/perception/percepts.h), neck-relative, in the
+//           body frame:
+//   - beacons: each pink blob paired with the closest unused yellow, blue or
+//     green blob directly above or below it (similar widths, centroids
+//     close); which colour is on top names the FieldModel beacon. Distance
+//     from the apparent height of the two bands (one band when the other is
+//     cut by the image edge); confidence BeaconCF = 1000*mass/(2*d^2), mass
+//     the pixels of both blobs and d the apparent band side in pixels (the
+//     larger of the pair's mean width and mean band height), capped at 1000.
+//   - goals: the largest remaining yellow and blue blob; when both are seen
+//     only the bigger is kept. Distance from the ground intersection of the
+//     ray through the blob's bottom edge, or, when the bottom is cut by the
+//     image edge, from the top edge against goal_height_m. GoalCF =
+//     1000*mass/(w*h) with the seed's guess for an obstructed goal (extend
+//     the height to w/2 or the width to 2h), capped at 1000.
+//   - ball: the orange blobs in decreasing bounding-box size; the first whose
+//     centre lies below 20 degrees of elevation from the neck and lower in the
+//     image geometry (ray elevation) than every beacon and goal seen. Distance
+//     fuses two estimates weighted by their pixel-quantisation variance: the
+//     angular size of the larger uncut extent against ball_diameter_m, and
+//     the ray through the blob centre meeting the plane of the ball centre
+//     (with a cut blob: the tangent ray through its uncut top or bottom
+//     edge). BallCF = 1000*mass/(pi*w/2*h/2), capped at 1000.
+// Pure; never fails: objects that cannot be measured are left unseen.
+#pragma once
+
+#include "common/config/robot_model.h"
+#include "common/core/blob.h"
+#include "common/field/field_model.h"
+#include "robot/core/robot_brain.h"
+#include "robot/perception/percepts.h"
+
+namespace legged::robot {
+
+// The ball's elevation limit from the neck (seed 4.2.3).
+constexpr double kMaxBallElevationRad = 20.0 * kPi / 180.0;
+
+Percepts perceive(const BlobList& blobs, const JointAngles& head, const RobotModel& model,
+                  const FieldModel& field);
+
+}  // namespace legged::robot

@@ -1,0 +1,30 @@
+# Integration tests: the real processes (legged, worldsim, referee, robot)
+# over real DDS. Each suite runs as its own ctest test wrapped in
+# shared/tools/check-loopback-only, so a packet that leaves loopback fails it.
+add_executable(integration_tests
+  process_runner.cpp
+  match_test.cpp
+  determinism_test.cpp
+  lifecycle_test.cpp
+  bad_input_test.cpp)
+target_link_libraries(integration_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(integration_tests PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(integration_tests PRIVATE LEGGED_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+legged_project_target(integration_tests)
+add_dependencies(integration_tests legged worldsim referee robot)
+
+get_filename_component(_shared_tools ${CMAKE_SOURCE_DIR}/../shared/tools ABSOLUTE)
+set(LEGGED_LOOPBACK_CHECK ${_shared_tools}/check-loopback-only)
+if(EXISTS ${LEGGED_LOOPBACK_CHECK})
+  set(_wrap ${LEGGED_LOOPBACK_CHECK})
+else()
+  message(WARNING "check-loopback-only not found at ${LEGGED_LOOPBACK_CHECK}: integration tests run unwrapped")
+  set(_wrap)
+endif()
+
+foreach(suite ShortMatch Determinism Lifecycle BadInput)
+  add_test(NAME integration.${suite}
+           COMMAND ${_wrap} $<TARGET_FILE:integration_tests> --gtest_filter=${suite}.*
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(integration.${suite} PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
+endforeach()

@@ -1,0 +1,3 @@
+legged_add_unit_test(common_tests
+  SOURCES config_reader_test.cpp field_model_test.cpp rng_test.cpp geometry_test.cpp configs_test.cpp
+  LIBS legged_common)

@@ -1,0 +1,1 @@
+legged_add_unit_test(launch_tests SOURCES progress_line_test.cpp LIBS legged_launch)

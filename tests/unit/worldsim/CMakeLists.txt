@@ -1,0 +1,3 @@
+legged_add_unit_test(worldsim_world_test SOURCES world_test.cpp LIBS legged_worldsim_core)
+legged_add_unit_test(worldsim_blob_camera_test SOURCES blob_camera_test.cpp LIBS legged_worldsim_core)
+legged_add_unit_test(worldsim_robot_sensors_test SOURCES robot_sensors_test.cpp LIBS legged_worldsim_core)

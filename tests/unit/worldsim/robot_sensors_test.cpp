@@ -1,0 +1,121 @@
+// Behaviour of the non-camera sensors: IR range to robots and walls, its
+// range limits and pitch cut-off, the chin switch and mouth load.
+#include "worldsim/sensors/robot_sensors.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace legged::worldsim {
+namespace {
+
+class RobotSensorsTest : public ::testing::Test {
+ protected:
+  RobotSensorsTest() : world_(std::make_unique<World>(WorldDef())) {
+    for (int i = 1; i < kMaxRobots; ++i) world_->set_active(i, false);
+    world_->place_ball({-1.2, -0.8});
+  }
+
+  void tilt_head(double tilt_rad, double pan_rad = 0.0) {
+    std::array<RobotCommand, kMaxRobots> c;
+    c[0].present = true;
+    c[0].head_tilt_rad = tilt_rad;
+    c[0].head_pan_rad = pan_rad;
+    for (int t = 0; t < 25; ++t) world_->step(c);
+  }
+
+  double camera_forward_m() const {
+    return world_->def().robot.head.neck_forward_m + world_->def().robot.head.snout_length_m;
+  }
+
+  std::unique_ptr<World> world_;
+};
+
+TEST_F(RobotSensorsTest, IrMeasuresDistanceToRobotAhead) {
+  world_->place_robot(0, {0.0, 0.0, 0.0});
+  world_->set_active(3, true);
+  world_->place_robot(3, {0.6, 0.0, kPi / 2});  // broadside: near face at x = 0.6 - width/2
+  const double face = 0.6 - world_->def().robot.body.width_m / 2;
+  EXPECT_NEAR(read_sensors(*world_, 0).ir_range_m, face - camera_forward_m(), 1e-4);
+}
+
+TEST_F(RobotSensorsTest, IrMeasuresDistanceToWall) {
+  world_->place_robot(0, {1.0, 0.5, 0.0});
+  const double wall_x = world_->def().field.half_length_m();
+  EXPECT_NEAR(read_sensors(*world_, 0).ir_range_m, wall_x - 1.0 - camera_forward_m(), 1e-4);
+}
+
+TEST_F(RobotSensorsTest, IrFollowsHeadPan) {
+  world_->place_robot(0, {0.0, 0.6, 0.0});
+  tilt_head(0.0, kPi / 2);  // looking left at the +y wall
+  const double pan = world_->robot(0).head_pan_rad;
+  ASSERT_NEAR(pan, kPi / 2, 1e-9);
+  const double expected = world_->def().field.half_width_m() - 0.6 - world_->def().robot.head.snout_length_m;
+  EXPECT_NEAR(read_sensors(*world_, 0).ir_range_m, expected, 1e-4);
+}
+
+TEST_F(RobotSensorsTest, IrBeyondMaxRangeReadsNoTarget) {
+  world_->place_robot(0, {-0.5, 0.0, 0.0});
+  EXPECT_EQ(read_sensors(*world_, 0).ir_range_m, world_->def().robot.ir.no_target_m);
+}
+
+TEST_F(RobotSensorsTest, IrPointingDownReadsNoTarget) {
+  world_->place_robot(0, {1.0, 0.5, 0.0});
+  tilt_head(-0.5);
+  EXPECT_EQ(read_sensors(*world_, 0).ir_range_m, world_->def().robot.ir.no_target_m);
+  tilt_head(-0.1);  // above the cut-off the wall is seen again
+  EXPECT_LT(read_sensors(*world_, 0).ir_range_m, world_->def().robot.ir.max_range_m);
+}
+
+TEST_F(RobotSensorsTest, ChinSwitchOnlyWhenBallTouchesFront) {
+  world_->place_robot(0, {0.0, 0.0, 0.0});
+  const double front = world_->def().robot.body.length_m / 2;
+  const double r = world_->def().field.def().ball_diameter_m / 2;
+  world_->place_ball({front + r + 0.01, 0.0});
+  SensorReadings s = read_sensors(*world_, 0);
+  EXPECT_TRUE(s.chin_switch);
+  EXPECT_NEAR(s.mouth_load, 1.0, 1e-6);
+  world_->place_ball({front + r + 0.05, 0.0});
+  s = read_sensors(*world_, 0);
+  EXPECT_FALSE(s.chin_switch);
+  EXPECT_GT(s.mouth_load, 0.0);
+  EXPECT_LT(s.mouth_load, 0.6);
+  world_->place_ball({front + r + 0.01, 0.1});  // beside the chin
+  EXPECT_FALSE(read_sensors(*world_, 0).chin_switch);
+  world_->place_ball({-front - r - 0.01, 0.0});  // touching the rear
+  s = read_sensors(*world_, 0);
+  EXPECT_FALSE(s.chin_switch);
+  EXPECT_EQ(s.mouth_load, 0.0);
+}
+
+TEST_F(RobotSensorsTest, BallPushedByRobotPressesChin) {
+  world_->place_robot(0, {0.0, 0.0, 0.0});
+  world_->place_ball({0.3, 0.0});
+  std::array<RobotCommand, kMaxRobots> c;
+  c[0].present = true;
+  c[0].forward_mps = 0.05;
+  // 0.3 m ahead: about 65 ticks until contact, then the ball is pushed along.
+  for (int t = 0; t < 60; ++t) {
+    world_->step(c);
+    ASSERT_FALSE(read_sensors(*world_, 0).chin_switch) << "tick " << t;
+  }
+  for (int t = 0; t < 10; ++t) world_->step(c);
+  for (int t = 0; t < 30; ++t) {
+    world_->step(c);
+    const SensorReadings s = read_sensors(*world_, 0);
+    EXPECT_TRUE(s.chin_switch) << "tick " << t;
+    EXPECT_GT(s.mouth_load, 0.9);
+  }
+  EXPECT_GT(world_->ball().position_m.x, 0.32);  // it moved with the robot
+}
+
+TEST_F(RobotSensorsTest, JointReadingsAreActualHeadAngles) {
+  tilt_head(-0.3, 0.4);
+  const SensorReadings s = read_sensors(*world_, 0);
+  EXPECT_EQ(s.head_tilt_rad, world_->robot(0).head_tilt_rad);
+  EXPECT_NEAR(s.head_tilt_rad, -0.3, 1e-9);
+  EXPECT_NEAR(s.head_pan_rad, 0.4, 1e-9);
+}
+
+}  // namespace
+}  // namespace legged::worldsim

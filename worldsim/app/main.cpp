@@ -1,0 +1,39 @@
+// worldsim: the simulated field, bodies and cameras of a match, over DDS.
+#include <CLI/CLI.hpp>
+
+#include "common/cli/cli_support.h"
+#include "common/config/config_paths.h"
+#include "common/dds/dds_context.h"
+#include "worldsim/app/world_node.h"
+
+int main(int argc, char** argv) {
+  legged::worldsim::WorldNodeOptions o;
+  CLI::App app{
+      "worldsim: the Box2D field of a legged-league match and the clock master of its lockstep.\n"
+      "It publishes WorldTruth and each robot's SensorFrame, steps the world when every robot\n"
+      "has answered, and obeys the referee's WorldControl. Usually started by `legged match`.",
+      "worldsim"};
+  app.add_option("--domain", o.domain_id, "DDS domain id (0..232)")->capture_default_str();
+  app.add_option("--seed", o.seed, "match seed: every random draw derives from it")->capture_default_str();
+  app.add_option("--camera", o.camera_mode, "camera mode: blobs (synthesised blobs)")
+      ->check(CLI::IsMember({"blobs"}))
+      ->capture_default_str();
+  app.add_flag("--realtime", o.realtime, "pace ticks at 40 ms of wall time");
+  app.add_option("--robots", o.robots, "robots taking part (wire ids 0..N-1)")
+      ->check(CLI::Range(1, 6))
+      ->capture_default_str();
+  app.add_option("--tick-timeout-ms", o.tick_timeout_ms, "longest wait for a robot's command")
+      ->check(CLI::Range(1, 600000))
+      ->capture_default_str();
+  app.add_option("--start-timeout-s", o.start_timeout_s, "longest wait for every process to appear")
+      ->check(CLI::Range(1, 3600))
+      ->capture_default_str();
+  app.add_option("--timing-out", o.timing_out, "write per-tick timing (world, waiting) as JSON here");
+  app.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
+  app.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
+  if (auto code = legged::cli::parse(app, argc, argv)) return *code;
+  if (auto s = legged::dds::check_domain_id(o.domain_id); !s.ok()) return legged::cli::fail(s);
+  o.config_dir = legged::config_dir(o.config_dir);
+  if (o.dds_profile.empty()) o.dds_profile = legged::dds::default_profile_path(o.config_dir);
+  return legged::worldsim::run_world_node(o);
+}

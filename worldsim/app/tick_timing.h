@@ -1,0 +1,50 @@
+// Where a lockstep tick's wall time goes, for the match-throughput
+// benchmark: waiting for the referee's GameState, the world's own work
+// (cameras, sensors, publishing, physics), and waiting for the robots'
+// commands (their compute plus DDS). Measurement only: wall time never
+// enters a decision.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <fstream>
+#include <string>
+
+namespace legged::worldsim {
+
+class TickTiming {
+ public:
+  using TimePoint = std::chrono::steady_clock::time_point;
+
+  // t0 truth published, t1 referee answered, t2 frames published,
+  // t3 commands collected, t4 physics stepped.
+  void add(TimePoint t0, TimePoint t1, TimePoint t2, TimePoint t3, TimePoint t4) {
+    referee_wait_ns_ += ns(t0, t1);
+    world_ns_ += ns(t1, t2) + ns(t3, t4);
+    robot_wait_ns_ += ns(t2, t3);
+    ++ticks_;
+  }
+
+  // Writes {"ticks","world_us_per_tick","referee_wait_us_per_tick",
+  // "robot_wait_us_per_tick"}; an empty path writes nothing.
+  bool write(const std::string& path) const {
+    if (path.empty()) return true;
+    std::ofstream out(path);
+    const double n = ticks_ > 0 ? static_cast<double>(ticks_) : 1.0;
+    out << "{\"ticks\": " << ticks_ << ", \"world_us_per_tick\": " << world_ns_ / n / 1e3
+        << ", \"referee_wait_us_per_tick\": " << referee_wait_ns_ / n / 1e3
+        << ", \"robot_wait_us_per_tick\": " << robot_wait_ns_ / n / 1e3 << "}\n";
+    return static_cast<bool>(out);
+  }
+
+ private:
+  static int64_t ns(TimePoint a, TimePoint b) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(b - a).count();
+  }
+  int64_t ticks_ = 0;
+  int64_t world_ns_ = 0;
+  int64_t referee_wait_ns_ = 0;
+  int64_t robot_wait_ns_ = 0;
+};
+
+}  // namespace legged::worldsim

@@ -1,0 +1,278 @@
+#include "worldsim/app/world_node.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <thread>
+
+#include "actuatorPubSubTypes.h"
+#include "common/cli/cli_support.h"
+#include "common/config/robot_model.h"
+#include "common/dds/dds_context.h"
+#include "common/dds/shutdown.h"
+#include "common/dds/topics.h"
+#include "common/field/field_model.h"
+#include "gamePubSubTypes.h"
+#include "sensorPubSubTypes.h"
+#include "worldPubSubTypes.h"
+#include "worldsim/app/msg_convert.h"
+#include "worldsim/app/tick_timing.h"
+#include "worldsim/camera/blob_camera.h"
+#include "worldsim/physics/world.h"
+#include "worldsim/sensors/robot_sensors.h"
+
+namespace legged::worldsim {
+
+namespace msg = legged::msg;
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+namespace {
+
+constexpr auto kPollSlice = milliseconds(50);
+
+struct Endpoints {
+  dds::TopicWriter<msg::SensorFrame, msg::SensorFramePubSubType> sensor;
+  dds::TopicWriter<msg::WorldTruth, msg::WorldTruthPubSubType> truth;
+  dds::TopicReader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command;
+  dds::TopicReader<msg::GameState, msg::GameStatePubSubType> game;
+  dds::TopicReader<msg::WorldControl, msg::WorldControlPubSubType> control;
+
+  Status init(dds::DdsContext& ctx) {
+    for (Status s : {sensor.init(ctx, dds::kSensorFrame.name, dds::kSensorFrame.writer_profile),
+                     truth.init(ctx, dds::kWorldTruth.name, dds::kWorldTruth.writer_profile),
+                     command.init(ctx, dds::kActuatorCommand.name, dds::kActuatorCommand.reader_profile),
+                     game.init(ctx, dds::kGameState.name, dds::kGameState.reader_profile),
+                     control.init(ctx, dds::kWorldControl.name, dds::kWorldControl.reader_profile)}) {
+      if (!s.ok()) return s;
+    }
+    return Status::Ok();
+  }
+};
+
+Scene scene_of(const World& world) {
+  Scene scene;
+  scene.ball_m = world.ball().position_m;
+  for (int id = 0; id < kMaxRobots; ++id) {
+    const RobotState& r = world.robot(id);
+    scene.robots[id] = SceneRobot{r.id, r.pose, r.head_tilt_rad, r.head_pan_rad, r.active};
+  }
+  return scene;
+}
+
+class WorldLoop {
+ public:
+  WorldLoop(const WorldNodeOptions& o, const WorldDef& def) : o_(o), world_(def), camera_(world_.def().field, world_.def().robot) {}
+
+  int run(dds::DdsContext& ctx) {
+    if (Status s = ep_.init(ctx); !s.ok()) return cli::fail(s, cli::kExitFailed);
+    if (!wait_for_peers()) return cli::kExitFailed;
+    const auto start = Clock::now();
+    while (!dds::shutdown_requested()) {
+      const int64_t t = world_.tick();
+      msg::WorldTruth truth;
+      fill_world_truth(world_, answered_, controls_applied_, &truth);
+      if (!ep_.truth.write(truth)) return cli::fail("worldsim: tick " + std::to_string(t) + ": cannot publish WorldTruth", 1);
+
+      const auto t0 = Clock::now();
+      msg::GameState game;
+      if (!wait_for_game_state(t, &game)) {
+        if (dds::shutdown_requested()) break;
+        return cli::fail("worldsim: tick " + std::to_string(t) + ": the referee did not answer within " +
+                             std::to_string(o_.referee_timeout_ms) + " ms",
+                         cli::kExitFailed);
+      }
+      if (!apply_controls(game.last_control_seq())) {
+        if (dds::shutdown_requested()) break;
+        return cli::fail("worldsim: tick " + std::to_string(t) + ": WorldControl up to seq " +
+                             std::to_string(game.last_control_seq()) + " did not arrive",
+                         cli::kExitFailed);
+      }
+      if (ended_) {
+        std::fprintf(stderr, "worldsim: match ended by the referee at tick %lld\n", static_cast<long long>(t));
+        return timing_.write(o_.timing_out) ? cli::kExitOk : cli::fail("--timing-out: cannot write " + o_.timing_out, 1);
+      }
+      const auto t1 = Clock::now();
+      publish_sensor_frames();
+      const auto t2 = Clock::now();
+      collect_commands(t);
+      const auto t3 = Clock::now();
+      world_.step(commands_);
+      timing_.add(t0, t1, t2, t3, Clock::now());
+      if (o_.realtime) {
+        std::this_thread::sleep_until(start + milliseconds(40 * (world_.tick())));
+      }
+    }
+    std::fprintf(stderr, "worldsim: stopped by signal at tick %lld\n", static_cast<long long>(world_.tick()));
+    return cli::kExitOk;
+  }
+
+ private:
+  // Waits until every robot has said hello (ActuatorCommand tick -1) and
+  // the referee has published its first GameState, and every writer has
+  // matched its readers, so no sample of tick 0 is lost.
+  bool wait_for_peers() {
+    const auto deadline = Clock::now() + std::chrono::seconds(o_.start_timeout_s);
+    std::array<bool, kMaxRobots> hello{};
+    bool referee = false;
+    while (Clock::now() < deadline && !dds::shutdown_requested()) {
+      ep_.command.take_all([&](const msg::ActuatorCommand& c) {
+        if (c.robot_id() < o_.robots && c.tick() == -1) hello[c.robot_id()] = true;
+      });
+      ep_.game.take_all([&](const msg::GameState&) { referee = true; });
+      const int hellos = static_cast<int>(std::count(hello.begin(), hello.begin() + o_.robots, true));
+      if (referee && hellos == o_.robots && ep_.sensor.matched() >= o_.robots && ep_.truth.matched() >= 1) {
+        std::fprintf(stderr, "worldsim: referee and %d robots ready on domain %d, kick-off\n", hellos, o_.domain_id);
+        return true;
+      }
+      ep_.command.wait(kPollSlice);
+    }
+    if (!dds::shutdown_requested()) {
+      std::string missing;
+      for (int id = 0; id < o_.robots; ++id) {
+        if (!hello[id]) missing += " " + RobotId::from_wire(id)->name();
+      }
+      cli::fail("worldsim: not every process appeared within " + std::to_string(o_.start_timeout_s) + " s" +
+                    (referee ? "" : " (no referee)") + (missing.empty() ? "" : "; missing robots:" + missing),
+                cli::kExitFailed);
+    }
+    return false;
+  }
+
+  bool wait_for_game_state(int64_t t, msg::GameState* out) {
+    const auto deadline = Clock::now() + milliseconds(o_.referee_timeout_ms);
+    bool have = false;
+    while (!dds::shutdown_requested()) {
+      ep_.game.take_all([&](const msg::GameState& g) {
+        if (g.tick() == t) {
+          *out = g;
+          have = true;
+        }
+      });
+      if (have) return true;
+      if (Clock::now() >= deadline) return false;
+      ep_.game.wait(std::min<Clock::duration>(kPollSlice, deadline - Clock::now()));
+    }
+    return false;
+  }
+
+  // Applies, in seq order, every WorldControl up to `last_seq`.
+  bool apply_controls(uint32_t last_seq) {
+    const auto deadline = Clock::now() + milliseconds(o_.referee_timeout_ms);
+    while (controls_applied_ < last_seq) {
+      ep_.control.take_all([&](const msg::WorldControl& c) {
+        if (c.seq() > controls_applied_) pending_[c.seq()] = c;
+      });
+      while (!pending_.empty() && pending_.begin()->first == controls_applied_ + 1) {
+        apply(pending_.begin()->second);
+        controls_applied_ = pending_.begin()->first;
+        pending_.erase(pending_.begin());
+      }
+      if (controls_applied_ >= last_seq) break;
+      if (Clock::now() >= deadline || dds::shutdown_requested()) return false;
+      ep_.control.wait(kPollSlice);
+    }
+    return true;
+  }
+
+  void apply(const msg::WorldControl& c) {
+    const bool valid_robot = c.robot_id() < kMaxRobots;
+    const Pose2D pose{c.pose().x_m(), c.pose().y_m(), c.pose().heading_rad()};
+    switch (c.type()) {
+      case msg::CONTROL_PLACE_ROBOT:
+        if (valid_robot) world_.place_robot(c.robot_id(), pose);
+        break;
+      case msg::CONTROL_PLACE_BALL:
+        world_.place_ball(pose.position());
+        break;
+      case msg::CONTROL_PAUSE:
+        world_.set_paused(true);
+        break;
+      case msg::CONTROL_RESUME:
+        world_.set_paused(false);
+        break;
+      case msg::CONTROL_SET_ACTIVE:
+        if (valid_robot) world_.set_active(c.robot_id(), c.active());
+        break;
+      case msg::CONTROL_END:
+        ended_ = true;
+        break;
+    }
+  }
+
+  void publish_sensor_frames() {
+    const Scene scene = scene_of(world_);
+    for (int id = 0; id < o_.robots; ++id) {
+      const BlobList blobs = camera_.render_blobs(scene, id);
+      fill_sensor_frame(world_, id, blobs, read_sensors(world_, id), &frame_);
+      if (!ep_.sensor.write(frame_)) {
+        std::fprintf(stderr, "worldsim: tick %lld: cannot publish SensorFrame for %s\n",
+                     static_cast<long long>(world_.tick()), RobotId::from_wire(id)->name().c_str());
+      }
+    }
+  }
+
+  // Gathers ActuatorCommand(t) from every robot, waiting at most
+  // tick_timeout_ms for the slowest; a missing one stands still.
+  void collect_commands(int64_t t) {
+    std::array<bool, kMaxRobots> got{};
+    for (auto& c : commands_) c = RobotCommand{};
+    int have = 0;
+    const auto deadline = Clock::now() + milliseconds(o_.tick_timeout_ms);
+    while (have < o_.robots) {
+      ep_.command.take_all([&](const msg::ActuatorCommand& c) {
+        const int id = c.robot_id();
+        if (id >= o_.robots || c.tick() != t || got[id]) return;
+        got[id] = true;
+        ++have;
+        std::string why;
+        if (auto rc = to_robot_command(c, &why)) {
+          commands_[id] = *rc;
+        } else {
+          std::fprintf(stderr, "error: ActuatorCommand from %s at tick %lld: %s; standing still\n",
+                       RobotId::from_wire(id)->name().c_str(), static_cast<long long>(t), why.c_str());
+        }
+      });
+      if (have >= o_.robots || Clock::now() >= deadline || dds::shutdown_requested()) break;
+      ep_.command.wait(std::min<Clock::duration>(kPollSlice, deadline - Clock::now()));
+    }
+    for (int id = 0; id < kMaxRobots; ++id) {
+      answered_[id] = id < o_.robots ? got[id] : false;
+      if (id < o_.robots && !got[id]) {
+        std::fprintf(stderr, "worldsim: tick %lld: no command from %s within %d ms; it stands still\n",
+                     static_cast<long long>(t), RobotId::from_wire(id)->name().c_str(), o_.tick_timeout_ms);
+      }
+    }
+  }
+
+  const WorldNodeOptions& o_;
+  World world_;
+  BlobCamera camera_;
+  Endpoints ep_;
+  std::array<RobotCommand, kMaxRobots> commands_{};
+  std::array<bool, kMaxRobots> answered_{{true, true, true, true, true, true}};
+  std::map<uint32_t, msg::WorldControl> pending_;
+  uint32_t controls_applied_ = 0;
+  bool ended_ = false;
+  msg::SensorFrame frame_;
+  TickTiming timing_;
+};
+
+}  // namespace
+
+int run_world_node(const WorldNodeOptions& o) {
+  dds::install_shutdown_handlers();
+  auto field = FieldModel::load(o.config_dir + "/field.yaml");
+  if (!field) return cli::fail(field.status());
+  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
+  if (!robot) return cli::fail(robot.status());
+  WorldDef def{*field, *robot, PhysicsDef(), o.seed};
+
+  auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, "legged worldsim");
+  if (!ctx) return cli::fail(ctx.status(), cli::kExitFailed);
+  WorldLoop loop(o, def);
+  return loop.run(**ctx);
+}
+
+}  // namespace legged::worldsim
