@@ -16,6 +16,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -27,8 +28,11 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+#include <fastdds/dds/topic/IContentFilterFactory.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -61,8 +65,13 @@ class DdsContext {
 
   Expected<eprosima::fastdds::dds::DataWriter*> create_writer(eprosima::fastdds::dds::Topic* topic,
                                                               const std::string& profile);
-  Expected<eprosima::fastdds::dds::DataReader*> create_reader(eprosima::fastdds::dds::Topic* topic,
+  Expected<eprosima::fastdds::dds::DataReader*> create_reader(eprosima::fastdds::dds::TopicDescription* topic,
                                                               const std::string& profile);
+  // The view of a robot-keyed topic that carries only one robot's samples
+  // (common/dds/robot_id_filter.h): the writer sends each reader only its
+  // robot's samples, so a robot is not woken by the others' frames.
+  Expected<eprosima::fastdds::dds::TopicDescription*> robot_filtered_topic(eprosima::fastdds::dds::Topic* topic,
+                                                                           int robot_wire_id);
 
   std::vector<std::string> participant_names_seen() const;
   const std::string& name() const { return name_; }
@@ -77,10 +86,12 @@ class DdsContext {
   std::string name_;
   int domain_id_ = 0;
   std::unique_ptr<Listener> listener_;
+  std::unique_ptr<eprosima::fastdds::dds::IContentFilterFactory> robot_filter_factory_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::vector<eprosima::fastdds::dds::Topic*> topics_;
+  std::vector<eprosima::fastdds::dds::ContentFilteredTopic*> filtered_topics_;
   std::vector<eprosima::fastdds::dds::DataWriter*> writers_;
   std::vector<eprosima::fastdds::dds::DataReader*> readers_;
 };
@@ -110,14 +121,51 @@ class TopicWriter {
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 
-// A typed reader with bounded waits.
+// Calls a function from DDS's own receive thread when samples arrive.
+class DataCallbackListener : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit DataCallbackListener(std::function<void()> on_data) : on_data_(std::move(on_data)) {}
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override { on_data_(); }
+
+ private:
+  std::function<void()> on_data_;
+};
+
+// A typed reader with bounded waits, or with a callback on arrival.
 template <typename T, typename PubSubType>
 class TopicReader {
  public:
+  TopicReader() = default;
+  TopicReader(const TopicReader&) = delete;
+  TopicReader& operator=(const TopicReader&) = delete;
+  ~TopicReader() {
+    if (reader_ && listener_) reader_->set_listener(nullptr);
+  }
+  // Calls on_data from DDS's receive thread whenever samples arrive, so a
+  // process can answer without a thread handoff (each handoff is a
+  // context switch, the dominant cost of a lockstep tick). The callback
+  // takes the samples itself and must guard what it shares with other
+  // threads.
+  void set_on_data(std::function<void()> on_data) {
+    listener_ = std::make_unique<DataCallbackListener>(std::move(on_data));
+    reader_->set_listener(listener_.get(), eprosima::fastdds::dds::StatusMask::data_available());
+  }
   Status init(DdsContext& ctx, const std::string& topic_name, const std::string& profile) {
     auto topic = ctx.topic<PubSubType>(topic_name);
     if (!topic) return topic.status();
     auto reader = ctx.create_reader(*topic, profile);
+    if (!reader) return reader.status();
+    reader_ = *reader;
+    return Status::Ok();
+  }
+  // Reads only one robot's samples of a robot-keyed topic.
+  Status init_for_robot(DdsContext& ctx, const std::string& topic_name, const std::string& profile,
+                        int robot_wire_id) {
+    auto topic = ctx.topic<PubSubType>(topic_name);
+    if (!topic) return topic.status();
+    auto filtered = ctx.robot_filtered_topic(*topic, robot_wire_id);
+    if (!filtered) return filtered.status();
+    auto reader = ctx.create_reader(*filtered, profile);
     if (!reader) return reader.status();
     reader_ = *reader;
     return Status::Ok();
@@ -151,6 +199,7 @@ class TopicReader {
 
  private:
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::unique_ptr<DataCallbackListener> listener_;
   T scratch_;
 };
 

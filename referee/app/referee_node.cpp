@@ -52,6 +52,7 @@ TruthView to_truth_view(const msg::WorldTruth& m, bool* valid) {
 }
 
 void to_control_msg(const ControlRequest& c, uint32_t seq, int64_t tick, msg::WorldControl* m) {
+  m->game_revision(0);
   m->seq(seq);
   m->tick(static_cast<int32_t>(tick));
   switch (c.kind) {
@@ -80,6 +81,67 @@ void to_event_msg(const GameEvent& e, msg::RefereeEvent* m) {
     if (m->robot_ids().size() < 6) m->robot_ids().push_back(static_cast<uint16_t>(r));
   }
 }
+
+// Publishes WorldControls with consecutive sequence numbers and the
+// GameState when it changes (ignoring the clock) or a simulated second
+// after the last one, each with the next revision.
+class GameStatePublisher {
+ public:
+  using GameWriter = dds::TopicWriter<msg::GameState, msg::GameStatePubSubType>;
+  using ControlWriter = dds::TopicWriter<msg::WorldControl, msg::WorldControlPubSubType>;
+  static constexpr int64_t kClockRefreshTicks = 25;
+
+  GameStatePublisher(GameWriter& game, ControlWriter& control) : game_(game), control_(control) {}
+
+  bool control(const ControlRequest& c, int64_t tick) {
+    msg::WorldControl m;
+    to_control_msg(c, ++seq_, tick, &m);
+    return control_.write(m);
+  }
+  bool tick_done(int64_t tick) {
+    msg::WorldControl m;
+    m.seq(++seq_);
+    m.tick(static_cast<int32_t>(tick));
+    m.type(msg::CONTROL_TICK_DONE);
+    m.game_revision(revision_);
+    return control_.write(m);
+  }
+  void maybe_publish_state(const GameState& g, int64_t tick) {
+    if (tick - last_published_tick_ >= kClockRefreshTicks || !same_except_clock(g, last_)) publish_state(g, tick);
+  }
+  bool publish_state(GameState g, int64_t tick) {
+    g.revision = ++revision_;
+    g.tick = tick;
+    g.last_control_seq = seq_;
+    last_ = g;
+    last_published_tick_ = tick;
+    to_msg(g, &msg_);
+    return game_.write(msg_);
+  }
+
+ private:
+  static bool same_except_clock(const GameState& a, const GameState& b) {
+    if (a.state != b.state || a.half != b.half || a.kickoff_team != b.kickoff_team || a.paused != b.paused) {
+      return false;
+    }
+    for (int i = 0; i < 2; ++i) {
+      const TeamGameState &x = a.teams[i], &y = b.teams[i];
+      if (x.score != y.score || x.attacks_yellow != y.attacks_yellow || x.penalized != y.penalized ||
+          x.active != y.active || x.name != y.name) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  GameWriter& game_;
+  ControlWriter& control_;
+  uint32_t seq_ = 0;
+  uint32_t revision_ = 0;
+  int64_t last_published_tick_ = -1;
+  GameState last_;
+  msg::GameState msg_;
+};
 
 }  // namespace
 
@@ -112,14 +174,13 @@ int run_referee_node(const RefereeNodeOptions& o) {
   }
 
   RefereeCore core(*rules, *field, o.home, o.away);
-  msg::GameState game_msg;
-  // The referee's hello: GameState before tick 0 (transient local).
-  to_msg(core.state(), &game_msg);
-  if (!game_writer.write(game_msg)) {
+  GameStatePublisher publisher(game_writer, control_writer);
+  // The referee's hello: the first GameState (transient local) and a
+  // TICK_DONE for tick -1, which the world waits for before tick 0.
+  if (!publisher.publish_state(core.state(), -1) || !publisher.tick_done(-1)) {
     return cli::fail("referee: cannot publish GameState", cli::kExitFailed);
   }
 
-  uint32_t control_seq = 0;
   int64_t expected_tick = 0;
   auto last_truth = Clock::now();
   bool started = false;
@@ -140,14 +201,9 @@ int run_referee_node(const RefereeNodeOptions& o) {
         return;
       }
       RefereeStep step = core.step(truth);
-      for (const ControlRequest& c : step.controls) {
-        msg::WorldControl cm;
-        to_control_msg(c, ++control_seq, truth.tick, &cm);
-        control_writer.write(cm);
-      }
-      step.state.last_control_seq = control_seq;
-      to_msg(step.state, &game_msg);
-      game_writer.write(game_msg);
+      for (const ControlRequest& c : step.controls) publisher.control(c, truth.tick);
+      publisher.maybe_publish_state(step.state, truth.tick);
+      publisher.tick_done(truth.tick);
       for (const GameEvent& e : step.events) {
         msg::RefereeEvent em;
         to_event_msg(e, &em);

@@ -1,6 +1,10 @@
 #include "robot/app/robot_node.h"
 
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <map>
+#include <mutex>
 #include <cstdio>
 #include <fstream>
 #include <thread>
@@ -29,7 +33,6 @@ using std::chrono::milliseconds;
 
 namespace {
 
-constexpr auto kPollSlice = milliseconds(50);
 constexpr const char* kNamePrefix = "legged robot ";
 
 // "legged robot red-2 @<start ns>": the start stamp decides which of two
@@ -56,8 +59,8 @@ struct Endpoints {
   dds::TopicWriter<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command;
   dds::TopicWriter<msg::RobotStatus, msg::RobotStatusPubSubType> status;
 
-  Status init(dds::DdsContext& ctx) {
-    for (Status s : {sensor.init(ctx, dds::kSensorFrame.name, dds::kSensorFrame.reader_profile),
+  Status init(dds::DdsContext& ctx, RobotId id) {
+    for (Status s : {sensor.init_for_robot(ctx, dds::kSensorFrame.name, dds::kSensorFrame.reader_profile, id.wire()),
                      game.init(ctx, dds::kGameState.name, dds::kGameState.reader_profile),
                      command.init(ctx, dds::kActuatorCommand.name, dds::kActuatorCommand.writer_profile),
                      status.init(ctx, dds::kRobotStatus.name, dds::kRobotStatus.writer_profile)}) {
@@ -67,80 +70,94 @@ struct Endpoints {
   }
 };
 
+// The robot's cycle runs in DDS's receive thread, straight from the
+// arrival of its SensorFrame (no thread handoff); the main thread only
+// says hello until the first frame, watches for the end of the game, and
+// enforces the idle timeout.
 class RobotLoop {
  public:
-  RobotLoop(const RobotNodeOptions& o, RobotBrain& brain) : o_(o), brain_(brain) {}
+  RobotLoop(const RobotNodeOptions& o, RobotBrain& brain, Endpoints& ep) : o_(o), brain_(brain), ep_(ep) {}
 
-  int run(Endpoints& ep) {
-    ep_ = &ep;
-    auto last_frame = Clock::now();
+  int run() {
+    ep_.game.set_on_data([this] { take_game_states(); });
+    ep_.sensor.set_on_data([this] { on_frames(); });
+    take_game_states();
+    on_frames();
+    const auto start = Clock::now();
     auto last_hello = Clock::time_point{};
-    bool started = false;
-    while (!dds::shutdown_requested()) {
-      take_game_states();
+    std::unique_lock<std::mutex> lock(mu_);
+    while (!dds::shutdown_requested() && exit_code_ < 0) {
       if (game_.state == PlayState::kFinished) {
         std::fprintf(stderr, "robot %s: game finished after %lld cycles\n", o_.id.name().c_str(),
                      static_cast<long long>(cycles_));
-        return write_timing() ? cli::kExitOk : cli::fail("--timing-out: cannot write " + o_.timing_out, 1);
+        exit_code_ = write_timing() ? cli::kExitOk : cli::fail("--timing-out: cannot write " + o_.timing_out, 1);
+        break;
       }
       // Until the first frame, keep saying hello (tick -1) so the world
       // knows this robot is ready even if it matched us late.
-      if (!started && Clock::now() - last_hello > milliseconds(200) && ep.command.matched() > 0) {
+      if (last_tick_ < 0 && Clock::now() - last_hello > milliseconds(200) && ep_.command.matched() > 0) {
         msg::ActuatorCommand hello;
         to_actuator_command(o_.id, -1, RobotOutputs{}, &hello);
-        ep.command.write(hello);
+        ep_.command.write(hello);
         last_hello = Clock::now();
       }
-      bool got = false;
-      ep.sensor.take_all([&](const msg::SensorFrame& f) {
-        if (f.robot_id() != o_.id.wire() || f.tick() <= last_tick_) return;
-        frame_ = f;
-        got = true;
-      });
-      if (got) {
-        started = true;
-        last_frame = Clock::now();
-        if (int code = handle_frame(); code >= 0) return code;
-        continue;
+      const auto since = last_tick_ < 0 ? start : last_frame_;
+      const auto limit = last_tick_ < 0 ? std::chrono::seconds(o_.start_timeout_s) : std::chrono::seconds(o_.idle_timeout_s);
+      if (Clock::now() - since > limit) {
+        exit_code_ = cli::fail("robot " + o_.id.name() + ": no SensorFrame for " +
+                                   std::to_string(std::chrono::duration_cast<std::chrono::seconds>(limit).count()) +
+                                   " s (is worldsim running on domain " + std::to_string(o_.domain_id) + "?)",
+                               cli::kExitFailed);
+        break;
       }
-      const auto idle = Clock::now() - last_frame;
-      const auto limit = started ? std::chrono::seconds(o_.idle_timeout_s) : std::chrono::seconds(o_.start_timeout_s);
-      if (idle > limit) {
-        return cli::fail("robot " + o_.id.name() + ": no SensorFrame for " +
-                             std::to_string(std::chrono::duration_cast<std::chrono::seconds>(idle).count()) +
-                             " s (is worldsim running on domain " + std::to_string(o_.domain_id) + "?)",
-                         cli::kExitFailed);
-      }
-      ep.sensor.wait(kPollSlice);
+      cv_.wait_for(lock, milliseconds(50));
     }
-    return cli::kExitOk;
+    stopping_ = true;
+    return exit_code_ < 0 ? cli::kExitOk : exit_code_;
   }
 
  private:
+  // DDS thread: newest GameState revision wins.
   void take_game_states() {
-    ep_->game.take_all([&](const msg::GameState& m) {
+    std::lock_guard<std::mutex> lock(mu_);
+    ep_.game.take_all([&](const msg::GameState& m) {
       GameState g;
       if (!from_msg(m, &g)) {
         std::fprintf(stderr, "error: GameState at tick %d: malformed sample ignored\n", m.tick());
         return;
       }
-      if (g.tick >= game_.tick) game_ = g;
+      if (g.revision >= game_.revision) game_ = g;
+      // The referee works on tick t while robots act on tick t with the
+      // revision decided at t-1, so a newer revision may already be here:
+      // keep the recent ones and act on exactly the frame's.
+      recent_games_[g.revision] = g;
+      while (recent_games_.size() > 8) recent_games_.erase(recent_games_.begin());
     });
+    cv_.notify_all();
   }
 
-  // Runs one cycle for frame_. Returns an exit code to stop, or -1.
-  int handle_frame() {
+  // DDS thread: runs one cycle for the newest new frame of this robot.
+  void on_frames() {
+    bool got = false;
+    ep_.sensor.take_all([&](const msg::SensorFrame& f) {
+      if (f.robot_id() != o_.id.wire() || f.tick() <= last_tick_) return;
+      frame_ = f;
+      got = true;
+    });
+    if (!got || stopping_) return;
+    std::unique_lock<std::mutex> lock(mu_);
+    last_frame_ = Clock::now();
     const int64_t t = frame_.tick();
-    const auto deadline = Clock::now() + milliseconds(o_.game_timeout_ms);
-    while (game_.tick < t) {
-      if (dds::shutdown_requested()) return cli::kExitOk;
-      if (Clock::now() >= deadline) {
-        return cli::fail("robot " + o_.id.name() + ": tick " + std::to_string(t) + ": no GameState for it within " +
-                             std::to_string(o_.game_timeout_ms) + " ms",
-                         cli::kExitFailed);
-      }
-      ep_->game.wait(milliseconds(10));
-      take_game_states();
+    const uint32_t revision = frame_.game_revision();
+    // GameState travels on another topic; it was published before the
+    // world sent this frame, so the wait is normally zero.
+    if (!cv_.wait_for(lock, milliseconds(o_.game_timeout_ms),
+                      [&] { return recent_games_.count(revision) > 0 || stopping_.load(); })) {
+      exit_code_ = cli::fail("robot " + o_.id.name() + ": tick " + std::to_string(t) + ": no GameState revision " +
+                                 std::to_string(revision) + " within " + std::to_string(o_.game_timeout_ms) + " ms",
+                             cli::kExitFailed);
+      cv_.notify_all();
+      return;
     }
     RobotInputs in;
     std::string why;
@@ -150,21 +167,20 @@ class RobotLoop {
       in = RobotInputs{};
       in.tick = t;
     }
-    in.game = game_;
+    in.game = recent_games_.count(revision) ? recent_games_[revision] : game_;
     const auto t0 = Clock::now();
     const RobotOutputs out = brain_.step(in);
     const auto cycle_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
     ++cycles_;
     brain_ns_ += cycle_ns;
     to_actuator_command(o_.id, t, out, &command_);
-    if (!ep_->command.write(command_)) {
+    if (!ep_.command.write(command_)) {
       std::fprintf(stderr, "robot %s: tick %lld: cannot publish ActuatorCommand\n", o_.id.name().c_str(),
                    static_cast<long long>(t));
     }
     to_robot_status(o_.id, t, out, static_cast<uint32_t>(cycle_ns), &status_);
-    ep_->status.write(status_);
+    ep_.status.write(status_);
     last_tick_ = t;
-    return -1;
   }
 
   bool write_timing() const {
@@ -177,11 +193,17 @@ class RobotLoop {
 
   const RobotNodeOptions& o_;
   RobotBrain& brain_;
+  Endpoints& ep_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::atomic<bool> stopping_{false};
+  int exit_code_ = -1;
+  GameState game_;                          // the newest, for the end of the game
+  std::map<uint32_t, GameState> recent_games_;  // by revision
+  std::atomic<int64_t> last_tick_{-1};
+  Clock::time_point last_frame_{};
   int64_t cycles_ = 0;
   int64_t brain_ns_ = 0;
-  Endpoints* ep_ = nullptr;
-  GameState game_;
-  int64_t last_tick_ = -1;
   msg::SensorFrame frame_;
   msg::ActuatorCommand command_;
   msg::RobotStatus status_;
@@ -214,10 +236,10 @@ int run_robot_node(const RobotNodeOptions& o) {
     }
   }
   Endpoints ep;
-  if (Status s = ep.init(**ctx); !s.ok()) return cli::fail(s, cli::kExitFailed);
+  if (Status s = ep.init(**ctx, o.id); !s.ok()) return cli::fail(s, cli::kExitFailed);
   RobotBrain brain(o.id, *team, *model, *field, o.seed);
-  RobotLoop loop(o, brain);
-  return loop.run(ep);
+  RobotLoop loop(o, brain, ep);
+  return loop.run();
 }
 
 }  // namespace legged::robot

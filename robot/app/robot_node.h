@@ -1,6 +1,7 @@
 // The robot process: one DDS participant running one robot's whole onboard
 // stack (robot/core/RobotBrain) at the camera's 25 Hz, in lockstep with the
-// world: for each SensorFrame(t) it waits (bounded) for GameState(t), runs
+// world: for each SensorFrame(t) it waits (bounded) until it holds the
+// GameState revision the frame names, runs
 // the brain, and answers with ActuatorCommand(t) and RobotStatus(t). It
 // never reads WorldTruth.
 //

@@ -41,11 +41,12 @@ std::optional<RobotCommand> to_robot_command(const legged::msg::ActuatorCommand&
   return c;
 }
 
-void fill_sensor_frame(const World& world, int wire_id, const BlobList& blobs, const SensorReadings& s,
+void fill_sensor_frame(const World& world, int wire_id, uint32_t game_revision, const BlobList& blobs, const SensorReadings& s,
                        legged::msg::SensorFrame* out) {
   const RobotModel& model = world.def().robot;
   out->robot_id(static_cast<uint16_t>(wire_id));
   out->tick(static_cast<int32_t>(world.tick()));
+  out->game_revision(game_revision);
   auto& cam = out->camera();
   cam.mode(legged::msg::CAMERA_MODE_BLOBS);
   cam.width_px(static_cast<uint16_t>(model.camera.width_px));

@@ -20,7 +20,7 @@ namespace legged::worldsim {
 // follows the walk request directly), or the reason it is refused.
 std::optional<RobotCommand> to_robot_command(const legged::msg::ActuatorCommand& cmd, std::string* why_refused);
 
-void fill_sensor_frame(const World& world, int wire_id, const BlobList& blobs, const SensorReadings& sensors,
+void fill_sensor_frame(const World& world, int wire_id, uint32_t game_revision, const BlobList& blobs, const SensorReadings& sensors,
                        legged::msg::SensorFrame* out);
 
 void fill_world_truth(const World& world, const std::array<bool, kMaxRobots>& answered,

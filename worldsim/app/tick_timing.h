@@ -1,7 +1,8 @@
 // Where a lockstep tick's wall time goes, for the match-throughput
-// benchmark: waiting for the referee's GameState, the world's own work
-// (cameras, sensors, publishing, physics), and waiting for the robots'
-// commands (their compute plus DDS). Measurement only: wall time never
+// benchmark: the world's own work (cameras, sensors, publishing, physics),
+// waiting for the robots' commands (their compute plus DDS), and the extra
+// wait for the referee's answer after the last robot's (the referee works
+// in parallel with the robots). Measurement only: wall time never
 // enters a decision.
 #pragma once
 
@@ -16,12 +17,13 @@ class TickTiming {
  public:
   using TimePoint = std::chrono::steady_clock::time_point;
 
-  // t0 truth published, t1 referee answered, t2 frames published,
-  // t3 commands collected, t4 physics stepped.
+  // t0 truth published, t1 frames published, t2 commands collected,
+  // t3 referee's answer applied (it worked while the robots did), t4
+  // physics stepped.
   void add(TimePoint t0, TimePoint t1, TimePoint t2, TimePoint t3, TimePoint t4) {
-    referee_wait_ns_ += ns(t0, t1);
-    world_ns_ += ns(t1, t2) + ns(t3, t4);
-    robot_wait_ns_ += ns(t2, t3);
+    world_ns_ += ns(t0, t1) + ns(t3, t4);
+    robot_wait_ns_ += ns(t1, t2);
+    referee_wait_ns_ += ns(t2, t3);
     ++ticks_;
   }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <cstdio>
 #include <map>
 #include <thread>
@@ -13,7 +15,6 @@
 #include "common/dds/shutdown.h"
 #include "common/dds/topics.h"
 #include "common/field/field_model.h"
-#include "gamePubSubTypes.h"
 #include "sensorPubSubTypes.h"
 #include "worldPubSubTypes.h"
 #include "worldsim/app/msg_convert.h"
@@ -36,14 +37,12 @@ struct Endpoints {
   dds::TopicWriter<msg::SensorFrame, msg::SensorFramePubSubType> sensor;
   dds::TopicWriter<msg::WorldTruth, msg::WorldTruthPubSubType> truth;
   dds::TopicReader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command;
-  dds::TopicReader<msg::GameState, msg::GameStatePubSubType> game;
   dds::TopicReader<msg::WorldControl, msg::WorldControlPubSubType> control;
 
   Status init(dds::DdsContext& ctx) {
     for (Status s : {sensor.init(ctx, dds::kSensorFrame.name, dds::kSensorFrame.writer_profile),
                      truth.init(ctx, dds::kWorldTruth.name, dds::kWorldTruth.writer_profile),
                      command.init(ctx, dds::kActuatorCommand.name, dds::kActuatorCommand.reader_profile),
-                     game.init(ctx, dds::kGameState.name, dds::kGameState.reader_profile),
                      control.init(ctx, dds::kWorldControl.name, dds::kWorldControl.reader_profile)}) {
       if (!s.ok()) return s;
     }
@@ -75,29 +74,27 @@ class WorldLoop {
       fill_world_truth(world_, answered_, controls_applied_, &truth);
       if (!ep_.truth.write(truth)) return cli::fail("worldsim: tick " + std::to_string(t) + ": cannot publish WorldTruth", 1);
 
+      // The referee (rules on truth(t)) and the robots (cycle on frame(t))
+      // work at the same time; the world waits for both, then applies the
+      // referee's controls and steps. Robots see a GameState decision one
+      // tick after it was made, like a real game controller's latency.
       const auto t0 = Clock::now();
-      msg::GameState game;
-      if (!wait_for_game_state(t, &game)) {
+      expect_commands(t);
+      publish_sensor_frames();
+      const auto t1 = Clock::now();
+      collect_commands(t);
+      const auto t2 = Clock::now();
+      if (!apply_controls_until_tick_done(t)) {
         if (dds::shutdown_requested()) break;
         return cli::fail("worldsim: tick " + std::to_string(t) + ": the referee did not answer within " +
                              std::to_string(o_.referee_timeout_ms) + " ms",
                          cli::kExitFailed);
       }
-      if (!apply_controls(game.last_control_seq())) {
-        if (dds::shutdown_requested()) break;
-        return cli::fail("worldsim: tick " + std::to_string(t) + ": WorldControl up to seq " +
-                             std::to_string(game.last_control_seq()) + " did not arrive",
-                         cli::kExitFailed);
-      }
+      const auto t3 = Clock::now();
       if (ended_) {
         std::fprintf(stderr, "worldsim: match ended by the referee at tick %lld\n", static_cast<long long>(t));
         return timing_.write(o_.timing_out) ? cli::kExitOk : cli::fail("--timing-out: cannot write " + o_.timing_out, 1);
       }
-      const auto t1 = Clock::now();
-      publish_sensor_frames();
-      const auto t2 = Clock::now();
-      collect_commands(t);
-      const auto t3 = Clock::now();
       world_.step(commands_);
       timing_.add(t0, t1, t2, t3, Clock::now());
       if (o_.realtime) {
@@ -114,19 +111,22 @@ class WorldLoop {
   // matched its readers, so no sample of tick 0 is lost.
   bool wait_for_peers() {
     const auto deadline = Clock::now() + std::chrono::seconds(o_.start_timeout_s);
+    ep_.command.set_on_data([this] { on_commands(); });
+    on_commands();
     std::array<bool, kMaxRobots> hello{};
     bool referee = false;
     while (Clock::now() < deadline && !dds::shutdown_requested()) {
-      ep_.command.take_all([&](const msg::ActuatorCommand& c) {
-        if (c.robot_id() < o_.robots && c.tick() == -1) hello[c.robot_id()] = true;
-      });
-      ep_.game.take_all([&](const msg::GameState&) { referee = true; });
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        hello = hello_;
+      }
+      referee = referee || take_controls_until_tick_done(-1);
       const int hellos = static_cast<int>(std::count(hello.begin(), hello.begin() + o_.robots, true));
       if (referee && hellos == o_.robots && ep_.sensor.matched() >= o_.robots && ep_.truth.matched() >= 1) {
         std::fprintf(stderr, "worldsim: referee and %d robots ready on domain %d, kick-off\n", hellos, o_.domain_id);
         return true;
       }
-      ep_.command.wait(kPollSlice);
+      ep_.control.wait(kPollSlice);
     }
     if (!dds::shutdown_requested()) {
       std::string missing;
@@ -140,38 +140,31 @@ class WorldLoop {
     return false;
   }
 
-  bool wait_for_game_state(int64_t t, msg::GameState* out) {
-    const auto deadline = Clock::now() + milliseconds(o_.referee_timeout_ms);
-    bool have = false;
-    while (!dds::shutdown_requested()) {
-      ep_.game.take_all([&](const msg::GameState& g) {
-        if (g.tick() == t) {
-          *out = g;
-          have = true;
-        }
-      });
-      if (have) return true;
-      if (Clock::now() >= deadline) return false;
-      ep_.game.wait(std::min<Clock::duration>(kPollSlice, deadline - Clock::now()));
+  // Applies, in seq order, the controls that have arrived, up to and
+  // including the referee's TICK_DONE for `tick`. True once it is applied.
+  bool take_controls_until_tick_done(int64_t tick) {
+    ep_.control.take_all([&](const msg::WorldControl& c) {
+      if (c.seq() > controls_applied_) pending_[c.seq()] = c;
+    });
+    while (!pending_.empty() && pending_.begin()->first == controls_applied_ + 1) {
+      const msg::WorldControl c = pending_.begin()->second;
+      pending_.erase(pending_.begin());
+      controls_applied_ = c.seq();
+      if (c.type() == msg::CONTROL_TICK_DONE) {
+        game_revision_ = c.game_revision();
+        if (c.tick() == tick) return true;
+        continue;
+      }
+      apply(c);
     }
     return false;
   }
 
-  // Applies, in seq order, every WorldControl up to `last_seq`.
-  bool apply_controls(uint32_t last_seq) {
+  bool apply_controls_until_tick_done(int64_t tick) {
     const auto deadline = Clock::now() + milliseconds(o_.referee_timeout_ms);
-    while (controls_applied_ < last_seq) {
-      ep_.control.take_all([&](const msg::WorldControl& c) {
-        if (c.seq() > controls_applied_) pending_[c.seq()] = c;
-      });
-      while (!pending_.empty() && pending_.begin()->first == controls_applied_ + 1) {
-        apply(pending_.begin()->second);
-        controls_applied_ = pending_.begin()->first;
-        pending_.erase(pending_.begin());
-      }
-      if (controls_applied_ >= last_seq) break;
+    while (!take_controls_until_tick_done(tick)) {
       if (Clock::now() >= deadline || dds::shutdown_requested()) return false;
-      ep_.control.wait(kPollSlice);
+      ep_.control.wait(std::min<Clock::duration>(kPollSlice, deadline - Clock::now()));
     }
     return true;
   }
@@ -198,6 +191,8 @@ class WorldLoop {
       case msg::CONTROL_END:
         ended_ = true;
         break;
+      case msg::CONTROL_TICK_DONE:
+        break;
     }
   }
 
@@ -205,7 +200,7 @@ class WorldLoop {
     const Scene scene = scene_of(world_);
     for (int id = 0; id < o_.robots; ++id) {
       const BlobList blobs = camera_.render_blobs(scene, id);
-      fill_sensor_frame(world_, id, blobs, read_sensors(world_, id), &frame_);
+      fill_sensor_frame(world_, id, game_revision_, blobs, read_sensors(world_, id), &frame_);
       if (!ep_.sensor.write(frame_)) {
         std::fprintf(stderr, "worldsim: tick %lld: cannot publish SensorFrame for %s\n",
                      static_cast<long long>(world_.tick()), RobotId::from_wire(id)->name().c_str());
@@ -213,37 +208,51 @@ class WorldLoop {
     }
   }
 
+  // DDS thread: files each robot's command for the tick being collected;
+  // wakes the main thread once, when the last one arrives.
+  void on_commands() {
+    std::lock_guard<std::mutex> lock(mu_);
+    ep_.command.take_all([&](const msg::ActuatorCommand& c) {
+      const int id = c.robot_id();
+      if (id >= o_.robots) return;
+      if (c.tick() == -1) hello_[id] = true;
+      if (c.tick() != collecting_tick_ || got_[id]) return;
+      got_[id] = true;
+      ++have_;
+      std::string why;
+      if (auto rc = to_robot_command(c, &why)) {
+        commands_[id] = *rc;
+      } else {
+        std::fprintf(stderr, "error: ActuatorCommand from %s at tick %d: %s; standing still\n",
+                     RobotId::from_wire(id)->name().c_str(), c.tick(), why.c_str());
+      }
+    });
+    if (have_ >= o_.robots) cv_.notify_all();
+  }
+
   // Gathers ActuatorCommand(t) from every robot, waiting at most
   // tick_timeout_ms for the slowest; a missing one stands still.
   void collect_commands(int64_t t) {
-    std::array<bool, kMaxRobots> got{};
-    for (auto& c : commands_) c = RobotCommand{};
-    int have = 0;
-    const auto deadline = Clock::now() + milliseconds(o_.tick_timeout_ms);
-    while (have < o_.robots) {
-      ep_.command.take_all([&](const msg::ActuatorCommand& c) {
-        const int id = c.robot_id();
-        if (id >= o_.robots || c.tick() != t || got[id]) return;
-        got[id] = true;
-        ++have;
-        std::string why;
-        if (auto rc = to_robot_command(c, &why)) {
-          commands_[id] = *rc;
-        } else {
-          std::fprintf(stderr, "error: ActuatorCommand from %s at tick %lld: %s; standing still\n",
-                       RobotId::from_wire(id)->name().c_str(), static_cast<long long>(t), why.c_str());
-        }
-      });
-      if (have >= o_.robots || Clock::now() >= deadline || dds::shutdown_requested()) break;
-      ep_.command.wait(std::min<Clock::duration>(kPollSlice, deadline - Clock::now()));
-    }
+    std::unique_lock<std::mutex> lock(mu_);
+    cv_.wait_until(lock, Clock::now() + milliseconds(o_.tick_timeout_ms),
+                   [&] { return have_ >= o_.robots || dds::shutdown_requested(); });
     for (int id = 0; id < kMaxRobots; ++id) {
-      answered_[id] = id < o_.robots ? got[id] : false;
-      if (id < o_.robots && !got[id]) {
+      answered_[id] = id < o_.robots ? got_[id] : false;
+      if (id < o_.robots && !got_[id]) {
         std::fprintf(stderr, "worldsim: tick %lld: no command from %s within %d ms; it stands still\n",
                      static_cast<long long>(t), RobotId::from_wire(id)->name().c_str(), o_.tick_timeout_ms);
       }
     }
+  }
+
+  // Opens collection for tick t (before its frames go out, so no answer
+  // can arrive unexpected).
+  void expect_commands(int64_t t) {
+    std::lock_guard<std::mutex> lock(mu_);
+    collecting_tick_ = t;
+    got_ = {};
+    have_ = 0;
+    for (auto& c : commands_) c = RobotCommand{};
   }
 
   const WorldNodeOptions& o_;
@@ -253,7 +262,15 @@ class WorldLoop {
   std::array<RobotCommand, kMaxRobots> commands_{};
   std::array<bool, kMaxRobots> answered_{{true, true, true, true, true, true}};
   std::map<uint32_t, msg::WorldControl> pending_;
+  // Shared with the DDS thread that files commands (on_commands).
+  std::mutex mu_;
+  std::condition_variable cv_;
+  int64_t collecting_tick_ = -2;
+  std::array<bool, kMaxRobots> got_{};
+  std::array<bool, kMaxRobots> hello_{};
+  int have_ = 0;
   uint32_t controls_applied_ = 0;
+  uint32_t game_revision_ = 0;
   bool ended_ = false;
   msg::SensorFrame frame_;
   TickTiming timing_;

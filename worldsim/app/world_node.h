@@ -1,7 +1,8 @@
 // The worldsim process: the clock master of a match (DESIGN section 4).
 //
-// Each tick t it publishes WorldTruth(t), waits for the referee's
-// GameState(t) and the WorldControls it announces, applies them, publishes
+// Each tick t it publishes WorldTruth(t), waits for the referee's answer
+// (the WorldControls it decided at t, ending with TICK_DONE(t)), applies
+// them, publishes
 // SensorFrame(t) to every robot, waits (bounded) for each robot's
 // ActuatorCommand(t) — a late or dead robot stands still and is reported —
 // and steps the physics to t+1. With --realtime the ticks are paced at 40 ms

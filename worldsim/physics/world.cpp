@@ -1,5 +1,7 @@
 #include "worldsim/physics/world.h"
 
+#include "common/core/rng.h"
+
 #include <box2d/box2d.h>
 
 #include <algorithm>
@@ -64,7 +66,8 @@ Pose2D parking_pose(const FieldModel& field, int wire_id) {
 }
 
 struct World::Impl {
-  explicit Impl(const WorldDef& d) : def(d), rules(def.physics), b2(b2Vec2(0.0f, 0.0f)) {}
+  explicit Impl(const WorldDef& d)
+      : def(d), rules(def.physics), b2(b2Vec2(0.0f, 0.0f)), rng(d.seed, RngEntity::kWorld) {}
 
   WorldDef def;
   ContactRules rules;
@@ -75,13 +78,27 @@ struct World::Impl {
   std::array<RobotState, kMaxRobots> robots;
   int64_t tick = 0;
   bool paused = false;
+  RngStream rng;  // walk slip: the only randomness of the world
 
   void build();
+  RobotCommand with_slip(const RobotCommand& cmd);
   void drive_robot(int i, const RobotCommand& cmd);
   void move_head(int i, const RobotCommand& cmd);
   void roll_ball();
   void refresh();
 };
+
+// Legs slip on the carpet: the body achieves the commanded walk only up to
+// a random factor, so odometry drifts as the seed says it does (5.1).
+RobotCommand World::Impl::with_slip(const RobotCommand& cmd) {
+  RobotCommand c = cmd;
+  const double speed = 1.0 + rng.normal(0.0, def.physics.walk_speed_noise_fraction);
+  const double turn = 1.0 + rng.normal(0.0, def.physics.walk_turn_noise_fraction);
+  c.forward_mps *= std::max(0.0, speed);
+  c.left_mps *= std::max(0.0, speed);
+  c.turn_radps *= std::max(0.0, turn);
+  return c;
+}
 
 void World::Impl::build() {
   b2.SetAllowSleeping(false);
@@ -235,10 +252,14 @@ void World::step(const std::array<RobotCommand, kMaxRobots>& commands) {
   ++w.tick;
   for (int i = 0; i < kMaxRobots; ++i) w.robots[i].answered = commands[i].present;
   if (w.paused) return;
+  // One slip draw per robot per tick, in wire-id order, so the sequence of
+  // draws never depends on anything but the commands.
+  std::array<RobotCommand, kMaxRobots> slipped;
+  for (int i = 0; i < kMaxRobots; ++i) slipped[i] = w.with_slip(commands[i]);
   for (int s = 0; s < kSubstepsPerTick; ++s) {
     for (int i = 0; i < kMaxRobots; ++i) {
       if (!w.robots[i].active) continue;
-      w.drive_robot(i, commands[i]);
+      w.drive_robot(i, slipped[i]);
       w.move_head(i, commands[i]);
     }
     w.roll_ball();

@@ -6,8 +6,9 @@
 // PROVIDES: the exact state after each 40 ms tick (5 substeps of 8 ms),
 //           goal detection, and a hash of the state for determinism checks.
 //
-// Deterministic: the same WorldDef and command sequence give bit-identical
-// states. No wall clock, no global state; all randomness from RngStream.
+// Deterministic: the same WorldDef (seed included) and command sequence
+// give bit-identical states. No wall clock, no global state; the only
+// randomness, walk slip, comes from RngStream(seed, kWorld).
 // Until the locomotion issue lands, a body follows the commanded walk
 // velocity directly (capped by RobotModel::walk).
 #pragma once
@@ -28,6 +29,10 @@ constexpr double kTickSeconds = 0.040;
 constexpr int kSubstepsPerTick = 5;  // 8 ms effector frames
 
 struct PhysicsDef {
+  // Walk slip: per robot and tick the achieved body speed is the commanded
+  // one times (1 + N(0, fraction)), drawn from the world's seeded stream.
+  double walk_speed_noise_fraction = 0.08;
+  double walk_turn_noise_fraction = 0.10;
   double ball_mass_kg = 0.05;
   double ball_linear_damping = 0.6;     // rolling friction on carpet (1/s)
   double ball_restitution = 0.6;        // against walls and robots

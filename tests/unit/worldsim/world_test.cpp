@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -15,15 +17,20 @@ namespace {
 
 using Commands = std::array<RobotCommand, kMaxRobots>;
 
-std::unique_ptr<World> make_world(uint64_t seed = 1) {
+// Kinematics tests run without walk slip, so commanded motion is exact.
+std::unique_ptr<World> make_world(uint64_t seed = 1, bool slip = false) {
   WorldDef def;
   def.seed = seed;
+  if (!slip) {
+    def.physics.walk_speed_noise_fraction = 0.0;
+    def.physics.walk_turn_noise_fraction = 0.0;
+  }
   return std::make_unique<World>(def);
 }
 
 // A world with only robot `keep` on the field and the ball out of its way.
-std::unique_ptr<World> world_with_one_robot(int keep, const Pose2D& pose) {
-  auto w = make_world();
+std::unique_ptr<World> world_with_one_robot(int keep, const Pose2D& pose, uint64_t seed = 1, bool slip = false) {
+  auto w = make_world(seed, slip);
   for (int i = 0; i < kMaxRobots; ++i) {
     if (i != keep) w->set_active(i, false);
   }
@@ -158,6 +165,22 @@ TEST(WorldTest, RobotCommandedForwardMovesAlongItsHeading) {
   EXPECT_NEAR(rel.y, 0.0, 0.002);
   EXPECT_NEAR(p.heading_rad, heading, 0.002);
   EXPECT_NEAR(w->robot(1).velocity_mps.norm(), 0.1, 0.002);
+}
+
+TEST(WorldTest, WalkSlipVariesWithTheSeedButAveragesToTheCommand) {
+  double sum = 0.0;
+  std::vector<double> distances;
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    auto w = world_with_one_robot(1, {-1.0, 0.0, 0.0}, seed, /*slip=*/true);
+    Commands c;
+    c[1] = walk(0.1, 0.0, 0.0);
+    run(w.get(), c, 250);  // 10 s at 0.1 m/s
+    distances.push_back(w->robot(1).pose.x_m + 1.0);
+    sum += distances.back();
+  }
+  for (size_t i = 1; i < distances.size(); ++i) EXPECT_NE(distances[i], distances[0]);
+  // 250 draws of 8 % slip each: the mean achieved distance stays within 2 %.
+  EXPECT_NEAR(sum / distances.size(), 1.0, 0.02);
 }
 
 TEST(WorldTest, RobotSidestepsLeftInBodyFrame) {
