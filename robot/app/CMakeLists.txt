@@ -1,5 +1,10 @@
-# robot process: the thin DDS adapter around legged_robot_core.
-add_executable(robot main.cpp robot_node.cpp robot_msg.cpp)
-target_link_libraries(robot PRIVATE legged_robot_core legged_dds)
-target_include_directories(robot PRIVATE ${CMAKE_SOURCE_DIR})
+# robot process: the thin DDS adapter around legged_robot_core. The sample
+# conversions are a library of their own so unit tests reach them.
+add_library(legged_robot_adapter STATIC robot_msg.cpp)
+target_include_directories(legged_robot_adapter PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_robot_adapter PUBLIC legged_robot_core legged_idl)
+legged_project_target(legged_robot_adapter)
+
+add_executable(robot main.cpp robot_node.cpp)
+target_link_libraries(robot PRIVATE legged_robot_adapter legged_dds)
 legged_project_target(robot)

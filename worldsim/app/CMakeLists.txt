@@ -1,5 +1,10 @@
-# worldsim process: the thin DDS adapter around legged_worldsim_core.
-add_executable(worldsim main.cpp world_node.cpp msg_convert.cpp)
-target_link_libraries(worldsim PRIVATE legged_worldsim_core legged_dds)
-target_include_directories(worldsim PRIVATE ${CMAKE_SOURCE_DIR})
+# worldsim process: the thin DDS adapter around legged_worldsim_core. The
+# sample conversions are a library of their own so unit tests reach them.
+add_library(legged_worldsim_adapter STATIC msg_convert.cpp)
+target_include_directories(legged_worldsim_adapter PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_worldsim_adapter PUBLIC legged_worldsim_core legged_idl)
+legged_project_target(legged_worldsim_adapter)
+
+add_executable(worldsim main.cpp world_node.cpp)
+target_link_libraries(worldsim PRIVATE legged_worldsim_adapter legged_dds)
 legged_project_target(worldsim)

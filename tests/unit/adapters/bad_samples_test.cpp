@@ -1,0 +1,130 @@
+// Bad samples arriving over DDS are refused with a reason, never passed on:
+// a robot's command with NaN or an absurd step period, a sensor frame with
+// an unknown colour or blob bounds outside the image, a malformed
+// GameState.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "common/dds/game_msg.h"
+#include "sensorPubSubTypes.h"
+#include "common/dds/robot_id_filter.h"
+#include "robot/app/robot_msg.h"
+#include "worldsim/app/msg_convert.h"
+
+namespace legged {
+namespace {
+
+msg::ActuatorCommand walking_command() {
+  msg::ActuatorCommand c;
+  c.robot_id(2);
+  c.tick(7);
+  c.walk().walk_type(1);
+  c.walk().forward_m_per_step(0.08f);
+  c.walk().step_period_s(0.64f);
+  return c;
+}
+
+TEST(BadSamples, ValidCommandBecomesBodyVelocity) {
+  std::string why;
+  const auto rc = worldsim::to_robot_command(walking_command(), &why);
+  ASSERT_TRUE(rc.has_value()) << why;
+  EXPECT_NEAR(rc->forward_mps, 0.125, 1e-6);
+  EXPECT_TRUE(rc->present);
+}
+
+TEST(BadSamples, CommandWithNanOrAbsurdPeriodIsRefused) {
+  std::string why;
+  auto c = walking_command();
+  c.walk().forward_m_per_step(std::numeric_limits<float>::quiet_NaN());
+  EXPECT_FALSE(worldsim::to_robot_command(c, &why).has_value());
+  EXPECT_NE(why.find("not a finite number"), std::string::npos);
+  c = walking_command();
+  c.frames()[4].head_pan_rad(std::numeric_limits<float>::infinity());
+  EXPECT_FALSE(worldsim::to_robot_command(c, &why).has_value());
+  c = walking_command();
+  c.walk().step_period_s(-1.0f);
+  EXPECT_FALSE(worldsim::to_robot_command(c, &why).has_value());
+  EXPECT_NE(why.find("step_period_s"), std::string::npos);
+}
+
+TEST(BadSamples, KickAndHeadOnlyDoNotMoveTheBody) {
+  std::string why;
+  auto c = walking_command();
+  c.walk().walk_type(2);
+  const auto rc = worldsim::to_robot_command(c, &why);
+  ASSERT_TRUE(rc.has_value());
+  EXPECT_EQ(rc->forward_mps, 0.0);
+}
+
+msg::SensorFrame frame_with_blob(uint8_t colour, uint16_t x_max) {
+  msg::SensorFrame f;
+  f.robot_id(0);
+  f.tick(3);
+  f.camera().width_px(88);
+  f.camera().height_px(60);
+  msg::Blob b;
+  b.colour(colour);
+  b.x_min_px(10);
+  b.x_max_px(x_max);
+  b.y_min_px(5);
+  b.y_max_px(9);
+  b.pixel_count(20);
+  b.centroid_x_px(12.0f);
+  b.centroid_y_px(7.0f);
+  f.camera().blobs().push_back(b);
+  return f;
+}
+
+TEST(BadSamples, SensorFrameWithUnknownColourOrOutOfImageBlobIsRefused) {
+  robot::RobotInputs in;
+  std::string why;
+  EXPECT_TRUE(robot::from_sensor_frame(frame_with_blob(1, 20), &in, &why)) << why;
+  ASSERT_EQ(in.blobs.size(), 1u);
+  EXPECT_EQ(in.blobs[0].colour, ColourClass::kOrange);
+  EXPECT_FALSE(robot::from_sensor_frame(frame_with_blob(200, 20), &in, &why));
+  EXPECT_NE(why.find("not a colour class"), std::string::npos);
+  EXPECT_FALSE(robot::from_sensor_frame(frame_with_blob(1, 88), &in, &why));
+  EXPECT_NE(why.find("outside"), std::string::npos);
+  auto f = frame_with_blob(1, 20);
+  f.joints().head_tilt_rad(std::numeric_limits<float>::quiet_NaN());
+  EXPECT_FALSE(robot::from_sensor_frame(f, &in, &why));
+}
+
+TEST(BadSamples, MalformedGameStateIsRefused) {
+  GameState g;
+  g.half = 1;
+  msg::GameState m;
+  to_msg(g, &m);
+  GameState back;
+  EXPECT_TRUE(from_msg(m, &back));
+  m.half(3);
+  EXPECT_FALSE(from_msg(m, &back));
+  to_msg(g, &m);
+  m.kickoff_team(7);
+  EXPECT_FALSE(from_msg(m, &back));
+}
+
+TEST(RobotIdFilter, ReadsTheIdFromEitherByteOrderAndRefusesJunk) {
+  const unsigned char le[] = {0x00, 0x01, 0x00, 0x00, 0x04, 0x00};
+  const unsigned char be[] = {0x00, 0x00, 0x00, 0x00, 0x00, 0x05};
+  const unsigned char junk[] = {0x07, 0x01, 0x00, 0x00, 0x04, 0x00};
+  EXPECT_EQ(dds::robot_id_of_payload(le, sizeof le), 4);
+  EXPECT_EQ(dds::robot_id_of_payload(be, sizeof be), 5);
+  EXPECT_EQ(dds::robot_id_of_payload(junk, sizeof junk), -1);
+  EXPECT_EQ(dds::robot_id_of_payload(le, 4), -1);
+}
+
+TEST(RobotIdFilter, MatchesTheSerialisedSensorFrame) {
+  // The filter relies on robot_id being the first member of SensorFrame.
+  msg::SensorFramePubSubType type;
+  msg::SensorFrame f;
+  f.robot_id(3);
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&f)());
+  ASSERT_TRUE(type.serialize(&f, &payload));
+  EXPECT_EQ(dds::robot_id_of_payload(payload.data, payload.length), 3);
+}
+
+}  // namespace
+}  // namespace legged
