@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/cli/cli_support.h"
+#include "launch/eval/loc_eval_command.h"
 #include "launch/match_command.h"
 
 int main(int argc, char** argv) {
@@ -9,13 +10,18 @@ int main(int argc, char** argv) {
       "legged: play, test and study UNSW United 2000 robot soccer as a distributed system.\n"
       "Every robot is its own process; a Box2D world server and a referee run the match;\n"
       "they talk over Fast DDS on this machine only (configs/dds/loopback.xml).\n\n"
-      "  legged match [--home unsw --away cmu] [--half 600] [--seed N] [--realtime]\n",
+      "  legged match [--home unsw --away cmu] [--half 600] [--seed N] [--realtime]\n"
+      "  legged loc-eval [--localiser seed|mcl|all] [--seed N] [--camera blobs] [--json]\n",
       "legged"};
   app.require_subcommand(1);
   legged::launch::MatchOptions match;
   CLI::App* match_cmd = app.add_subcommand("match", "play one match: worldsim, referee and six robot processes");
   legged::launch::add_match_options(*match_cmd, match);
+  legged::launch::LocEvalOptions loc_eval;
+  CLI::App* loc_eval_cmd = app.add_subcommand("loc-eval", "evaluate the localisers against worldsim ground truth");
+  legged::launch::add_loc_eval_options(*loc_eval_cmd, loc_eval);
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   if (match_cmd->parsed()) return legged::launch::run_match(match);
+  if (loc_eval_cmd->parsed()) return legged::launch::run_loc_eval(loc_eval);
   return legged::cli::kExitBadInput;
 }

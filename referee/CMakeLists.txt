@@ -7,6 +7,8 @@ add_library(legged_referee_core STATIC
 target_link_libraries(legged_referee_core PUBLIC legged_common)
 legged_project_target(legged_referee_core)
 
+add_subdirectory(tournament)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
 endif()

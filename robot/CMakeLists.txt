@@ -11,6 +11,13 @@ add_library(legged_robot_core STATIC
 target_link_libraries(legged_robot_core PUBLIC legged_common)
 legged_project_target(legged_robot_core)
 
+# Stage libraries that grow beside the foundation's thin stages.
+foreach(stage localisation/seed motion/pwalk vision)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
 endif()

@@ -7,6 +7,25 @@
 
 namespace legged {
 
+const char* localisation_method_name(LocalisationMethod m) {
+  switch (m) {
+    case LocalisationMethod::kDeadReckoning: return "dead_reckoning";
+    case LocalisationMethod::kSeed: return "seed";
+    case LocalisationMethod::kMcl: return "mcl";
+  }
+  return "dead_reckoning";
+}
+
+bool parse_localisation_method(const std::string& text, LocalisationMethod* out) {
+  for (LocalisationMethod m : {LocalisationMethod::kDeadReckoning, LocalisationMethod::kSeed, LocalisationMethod::kMcl}) {
+    if (text == localisation_method_name(m)) {
+      *out = m;
+      return true;
+    }
+  }
+  return false;
+}
+
 Expected<TeamConfig> TeamConfig::load(const std::string& path) {
   auto file = ConfigFile::load(path);
   if (!file) return file.status();
@@ -31,6 +50,16 @@ Expected<TeamConfig> TeamConfig::load(const std::string& path) {
       .optional("search_turn_fraction", &t.simple.search_turn_fraction, Range{0.0, 1.0})
       .optional("reaction_ticks", &t.simple.reaction_ticks, Range{0, 250})
       .optional("ball_memory_s", &t.simple.ball_memory_s, Range{0.0, 60.0});
+
+  ConfigMap loc = root.child("localisation");
+  if (loc.has("method")) {
+    std::string method;
+    loc.required("method", &method);
+    if (!parse_localisation_method(method, &t.localisation.method)) {
+      loc.fail("method", "unknown method '" + method + "' (dead_reckoning, seed or mcl)");
+    }
+  }
+  loc.optional("mcl_particles", &t.localisation.mcl_particles, Range{10, 20000});
 
   Status s = root.finish();
   if (!s.ok()) return s;

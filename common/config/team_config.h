@@ -30,11 +30,26 @@ struct SimpleBehaviourDef {
   double ball_memory_s = 1.5;           // keep walking at a ball unseen this long
 };
 
+// How the robot localises (robot/localisation/localised_world_model.h).
+// Absent section: dead reckoning from the kick-off placement (the
+// foundation's model). Unknown methods are a load error naming the key.
+enum class LocalisationMethod { kDeadReckoning, kSeed, kMcl };
+
+// "dead_reckoning", "seed", "mcl"; parse returns false for anything else.
+const char* localisation_method_name(LocalisationMethod m);
+bool parse_localisation_method(const std::string& text, LocalisationMethod* out);
+
+struct LocalisationDef {
+  LocalisationMethod method = LocalisationMethod::kDeadReckoning;
+  int mcl_particles = 300;              // MCL only
+};
+
 struct TeamConfig {
   std::string name;           // file stem, e.g. "unsw"
   std::string display_name;   // e.g. "UNSW United"
   TeamWalkDef walk;
   SimpleBehaviourDef simple;
+  LocalisationDef localisation;
 
   static Expected<TeamConfig> load(const std::string& path);
 };

@@ -1,7 +1,11 @@
 // A colour blob in image pixels: the unit the world's fast camera mode
 // synthesises and the robot's vision forms from a classified image.
 // Image axes: x to the right, y down, (0,0) the top-left pixel; bounds are
-// inclusive.
+// inclusive pixel indices. The centroid is in continuous image coordinates:
+// the mean of the pixel centres (i + 0.5, j + 0.5), the convention of
+// common/core/camera_geometry.h, so a one-pixel blob at column 3 has
+// centroid_x_px 3.5. The world's blob camera and the robot's blob former
+// both produce it that way.
 #pragma once
 
 #include <cstdint>

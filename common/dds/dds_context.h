@@ -48,6 +48,28 @@ std::string default_profile_path(const std::string& config_dir);
 // "error"-free check of a domain id: Status naming the flag on failure.
 Status check_domain_id(int domain_id);
 
+// Calls a function from DDS's own receive thread when samples arrive, until
+// close(): close() waits for a call in flight and lets none start after it,
+// so the function's owner may then be destroyed. The listener object itself
+// is owned by the DdsContext and outlives the DDS reader that calls it.
+class DataCallbackListener : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit DataCallbackListener(std::function<void()> on_data) : on_data_(std::move(on_data)) {}
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+    std::lock_guard<std::mutex> lock(gate_);
+    if (open_) on_data_();
+  }
+  void close() {
+    std::lock_guard<std::mutex> lock(gate_);
+    open_ = false;
+  }
+
+ private:
+  std::mutex gate_;
+  bool open_ = true;
+  std::function<void()> on_data_;
+};
+
 class DdsContext {
  public:
   static Expected<std::unique_ptr<DdsContext>> create(int domain_id, const std::string& profile_path,
@@ -73,6 +95,12 @@ class DdsContext {
   Expected<eprosima::fastdds::dds::TopicDescription*> robot_filtered_topic(eprosima::fastdds::dds::Topic* topic,
                                                                            int robot_wire_id);
 
+  // A callback listener owned by this context (see DataCallbackListener).
+  DataCallbackListener* make_listener(std::function<void()> on_data) {
+    listeners_.push_back(std::make_unique<DataCallbackListener>(std::move(on_data)));
+    return listeners_.back().get();
+  }
+
   std::vector<std::string> participant_names_seen() const;
   const std::string& name() const { return name_; }
   int domain_id() const { return domain_id_; }
@@ -94,6 +122,9 @@ class DdsContext {
   std::vector<eprosima::fastdds::dds::ContentFilteredTopic*> filtered_topics_;
   std::vector<eprosima::fastdds::dds::DataWriter*> writers_;
   std::vector<eprosima::fastdds::dds::DataReader*> readers_;
+  // Declared last, destroyed after the readers that may call them are gone
+  // (the destructor deletes every DDS entity first).
+  std::vector<std::unique_ptr<DataCallbackListener>> listeners_;
 };
 
 // A typed writer. T is the generated type, PubSubType its TopicDataType.
@@ -121,16 +152,6 @@ class TopicWriter {
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 
-// Calls a function from DDS's own receive thread when samples arrive.
-class DataCallbackListener : public eprosima::fastdds::dds::DataReaderListener {
- public:
-  explicit DataCallbackListener(std::function<void()> on_data) : on_data_(std::move(on_data)) {}
-  void on_data_available(eprosima::fastdds::dds::DataReader*) override { on_data_(); }
-
- private:
-  std::function<void()> on_data_;
-};
-
 // A typed reader with bounded waits, or with a callback on arrival.
 template <typename T, typename PubSubType>
 class TopicReader {
@@ -138,17 +159,19 @@ class TopicReader {
   TopicReader() = default;
   TopicReader(const TopicReader&) = delete;
   TopicReader& operator=(const TopicReader&) = delete;
-  ~TopicReader() {
-    if (reader_ && listener_) reader_->set_listener(nullptr);
-  }
+  ~TopicReader() { close_callbacks(); }
   // Calls on_data from DDS's receive thread whenever samples arrive, so a
   // process can answer without a thread handoff (each handoff is a
   // context switch, the dominant cost of a lockstep tick). The callback
   // takes the samples itself and must guard what it shares with other
-  // threads.
-  void set_on_data(std::function<void()> on_data) {
-    listener_ = std::make_unique<DataCallbackListener>(std::move(on_data));
-    reader_->set_listener(listener_.get(), eprosima::fastdds::dds::StatusMask::data_available());
+  // threads; calls are serialised per reader.
+  void set_on_data(DdsContext& ctx, std::function<void()> on_data) {
+    listener_ = ctx.make_listener(std::move(on_data));
+    reader_->set_listener(listener_, eprosima::fastdds::dds::StatusMask::data_available());
+  }
+  // No callback runs after this returns (one in flight is waited for).
+  void close_callbacks() {
+    if (listener_) listener_->close();
   }
   Status init(DdsContext& ctx, const std::string& topic_name, const std::string& profile) {
     auto topic = ctx.topic<PubSubType>(topic_name);
@@ -174,6 +197,7 @@ class TopicReader {
   // that carries data. Returns how many were delivered.
   template <typename F>
   int take_all(F&& on_sample) {
+    std::lock_guard<std::mutex> lock(take_mu_);
     int n = 0;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&scratch_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
@@ -199,7 +223,8 @@ class TopicReader {
 
  private:
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
-  std::unique_ptr<DataCallbackListener> listener_;
+  DataCallbackListener* listener_ = nullptr;  // owned by the DdsContext
+  std::mutex take_mu_;                        // scratch_ is shared by take_all callers
   T scratch_;
 };
 

@@ -12,3 +12,8 @@ simple_behaviour:
   aligned_rad: 0.5
   search_turn_fraction: 0.5
   ball_memory_s: 1.0
+localisation:
+  # CMU-99's Monte Carlo localisation with sensor resetting (Lenser & Veloso
+  # 2000), as the seed report describes the competition (section 2.2).
+  method: mcl
+  mcl_particles: 300

@@ -12,3 +12,7 @@ simple_behaviour:
   aligned_rad: 0.45
   search_turn_fraction: 0.7
   ball_memory_s: 1.5
+localisation:
+  # The seed's own method (report chapter 5): dead reckoning, triangulation
+  # from two beacons seen while standing, single-beacon nudges, goal heading.
+  method: seed

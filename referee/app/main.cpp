@@ -13,8 +13,7 @@ int main(int argc, char** argv) {
       "states, goals and kick-offs, places robots through WorldControl, publishes GameState\n"
       "and RefereeEvents, and writes the result. Usually started by `legged match`.",
       "referee"};
-  app.add_option("--domain", o.domain_id, "DDS domain id (0..232)")->capture_default_str();
-  app.add_option("--seed", o.seed, "match seed (recorded in the result)")->capture_default_str();
+  legged::dds::add_process_options(app, o);
   app.add_option("--home", o.home, "home team (plays red)")->capture_default_str();
   app.add_option("--away", o.away, "away team (plays blue)")->capture_default_str();
   app.add_option("--half", o.half_s, "half length in simulated seconds (default: the rules file's)");
@@ -22,12 +21,8 @@ int main(int argc, char** argv) {
   app.add_option("--result", o.result_path, "write the result JSON here");
   app.add_option("--log", o.log_path, "write WorldTruth and GameState changes as JSON lines here");
   app.add_option("--camera", o.camera_mode, "camera mode of the match (recorded in the result)");
-  app.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  app.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
-  if (auto s = legged::dds::check_domain_id(o.domain_id); !s.ok()) return legged::cli::fail(s);
-  o.config_dir = legged::config_dir(o.config_dir);
-  if (o.dds_profile.empty()) o.dds_profile = legged::dds::default_profile_path(o.config_dir);
+  if (auto s = legged::dds::resolve_process_options(o); !s.ok()) return legged::cli::fail(s);
   if (o.rules_path.empty()) o.rules_path = o.config_dir + "/rules/robocup2000.yaml";
   return legged::referee::run_referee_node(o);
 }

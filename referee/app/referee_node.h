@@ -9,19 +9,17 @@
 #include <cstdint>
 #include <string>
 
+#include "common/dds/process_options.h"
+
 namespace legged::referee {
 
-struct RefereeNodeOptions {
-  int domain_id = 0;
-  uint64_t seed = 1;
+struct RefereeNodeOptions : dds::ProcessOptions {
   std::string home = "unsw";
   std::string away = "cmu";
   double half_s = -1.0;          // > 0 overrides the rules file
   std::string rules_path;        // default <config_dir>/rules/robocup2000.yaml
   std::string result_path;       // empty: no result file
   std::string log_path;          // empty: no log
-  std::string config_dir;
-  std::string dds_profile;
   std::string camera_mode = "blobs";  // recorded in the result
   int truth_timeout_ms = 15000;
   int start_timeout_s = 60;

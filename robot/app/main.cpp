@@ -19,18 +19,13 @@ int main(int argc, char** argv) {
   app.add_option("--team", team, "uniform colour: red or blue")->check(CLI::IsMember({"red", "blue"}))->required();
   app.add_option("--player", player, "player number 1..3 (1 is the goalie)")->check(CLI::Range(1, 3))->required();
   app.add_option("--team-config", o.team_config, "team config name under configs/teams/")->capture_default_str();
-  app.add_option("--domain", o.domain_id, "DDS domain id (0..232)")->capture_default_str();
-  app.add_option("--seed", o.seed, "match seed")->capture_default_str();
+  legged::dds::add_process_options(app, o);
   app.add_option("--timing-out", o.timing_out, "write the mean brain cycle time as JSON here at the end");
-  app.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  app.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
   app.add_option("--idle-timeout-s", o.idle_timeout_s, "stop after this long without a SensorFrame")
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
-  if (auto s = legged::dds::check_domain_id(o.domain_id); !s.ok()) return legged::cli::fail(s);
+  if (auto s = legged::dds::resolve_process_options(o); !s.ok()) return legged::cli::fail(s);
   o.id = legged::RobotId{*legged::parse_team_colour(team), player};
-  o.config_dir = legged::config_dir(o.config_dir);
-  if (o.dds_profile.empty()) o.dds_profile = legged::dds::default_profile_path(o.config_dir);
   return legged::robot::run_robot_node(o);
 }

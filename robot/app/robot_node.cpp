@@ -78,9 +78,20 @@ class RobotLoop {
  public:
   RobotLoop(const RobotNodeOptions& o, RobotBrain& brain, Endpoints& ep) : o_(o), brain_(brain), ep_(ep) {}
 
-  int run() {
-    ep_.game.set_on_data([this] { take_game_states(); });
-    ep_.sensor.set_on_data([this] { on_frames(); });
+  int run(dds::DdsContext& ctx) {
+    ep_.game.set_on_data(ctx, [this] { take_game_states(); });
+    ep_.sensor.set_on_data(ctx, [this] { on_frames(); });
+    const int code = loop();
+    // No callback may run into this object once run() returns.
+    stopping_ = true;
+    cv_.notify_all();
+    ep_.sensor.close_callbacks();
+    ep_.game.close_callbacks();
+    return code;
+  }
+
+ private:
+  int loop() {
     take_game_states();
     on_frames();
     const auto start = Clock::now();
@@ -101,6 +112,13 @@ class RobotLoop {
         ep_.command.write(hello);
         last_hello = Clock::now();
       }
+      if (frame_pending_ && Clock::now() - last_frame_ > milliseconds(o_.game_timeout_ms)) {
+        exit_code_ = cli::fail("robot " + o_.id.name() + ": tick " + std::to_string(frame_.tick()) +
+                                   ": no GameState revision " + std::to_string(frame_.game_revision()) + " within " +
+                                   std::to_string(o_.game_timeout_ms) + " ms",
+                               cli::kExitFailed);
+        break;
+      }
       const auto since = last_tick_ < 0 ? start : last_frame_;
       const auto limit = last_tick_ < 0 ? std::chrono::seconds(o_.start_timeout_s) : std::chrono::seconds(o_.idle_timeout_s);
       if (Clock::now() - since > limit) {
@@ -112,11 +130,9 @@ class RobotLoop {
       }
       cv_.wait_for(lock, milliseconds(50));
     }
-    stopping_ = true;
     return exit_code_ < 0 ? cli::kExitOk : exit_code_;
   }
 
- private:
   // DDS thread: newest GameState revision wins.
   void take_game_states() {
     std::lock_guard<std::mutex> lock(mu_);
@@ -133,32 +149,40 @@ class RobotLoop {
       recent_games_[g.revision] = g;
       while (recent_games_.size() > 8) recent_games_.erase(recent_games_.begin());
     });
+    try_cycle();
     cv_.notify_all();
   }
 
   // DDS thread: runs one cycle for the newest new frame of this robot.
+  // DDS thread: files the newest new frame of this robot and runs its cycle
+  // as soon as the GameState revision it names is here. Never blocks: the
+  // GameState may be delivered by this same DDS thread, so the cycle then
+  // runs from take_game_states() instead.
   void on_frames() {
     bool got = false;
+    msg::SensorFrame newest;
     ep_.sensor.take_all([&](const msg::SensorFrame& f) {
       if (f.robot_id() != o_.id.wire() || f.tick() <= last_tick_) return;
-      frame_ = f;
+      newest = f;
       got = true;
     });
     if (!got || stopping_) return;
-    std::unique_lock<std::mutex> lock(mu_);
+    std::lock_guard<std::mutex> lock(mu_);
+    frame_ = std::move(newest);
+    frame_pending_ = true;
     last_frame_ = Clock::now();
-    const int64_t t = frame_.tick();
+    try_cycle();
+  }
+
+  // Under mu_: runs the cycle of the pending frame once its GameState
+  // revision has arrived.
+  void try_cycle() {
+    if (!frame_pending_ || stopping_) return;
     const uint32_t revision = frame_.game_revision();
-    // GameState travels on another topic; it was published before the
-    // world sent this frame, so the wait is normally zero.
-    if (!cv_.wait_for(lock, milliseconds(o_.game_timeout_ms),
-                      [&] { return recent_games_.count(revision) > 0 || stopping_.load(); })) {
-      exit_code_ = cli::fail("robot " + o_.id.name() + ": tick " + std::to_string(t) + ": no GameState revision " +
-                                 std::to_string(revision) + " within " + std::to_string(o_.game_timeout_ms) + " ms",
-                             cli::kExitFailed);
-      cv_.notify_all();
-      return;
-    }
+    const auto game = recent_games_.find(revision);
+    if (game == recent_games_.end()) return;
+    frame_pending_ = false;
+    const int64_t t = frame_.tick();
     RobotInputs in;
     std::string why;
     if (!from_sensor_frame(frame_, &in, &why)) {
@@ -167,7 +191,7 @@ class RobotLoop {
       in = RobotInputs{};
       in.tick = t;
     }
-    in.game = recent_games_.count(revision) ? recent_games_[revision] : game_;
+    in.game = game->second;
     const auto t0 = Clock::now();
     const RobotOutputs out = brain_.step(in);
     const auto cycle_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
@@ -204,7 +228,8 @@ class RobotLoop {
   Clock::time_point last_frame_{};
   int64_t cycles_ = 0;
   int64_t brain_ns_ = 0;
-  msg::SensorFrame frame_;
+  msg::SensorFrame frame_;      // the newest frame; guarded by mu_
+  bool frame_pending_ = false;  // frame_ waits for its GameState revision
   msg::ActuatorCommand command_;
   msg::RobotStatus status_;
 };
@@ -239,7 +264,7 @@ int run_robot_node(const RobotNodeOptions& o) {
   if (Status s = ep.init(**ctx, o.id); !s.ok()) return cli::fail(s, cli::kExitFailed);
   RobotBrain brain(o.id, *team, *model, *field, o.seed);
   RobotLoop loop(o, brain, ep);
-  return loop.run();
+  return loop.run(**ctx);
 }
 
 }  // namespace legged::robot

@@ -15,16 +15,13 @@
 #include <string>
 
 #include "common/core/robot_id.h"
+#include "common/dds/process_options.h"
 
 namespace legged::robot {
 
-struct RobotNodeOptions {
+struct RobotNodeOptions : dds::ProcessOptions {
   RobotId id;
   std::string team_config = "unsw";   // configs/teams/<name>.yaml
-  int domain_id = 0;
-  uint64_t seed = 1;
-  std::string config_dir;
-  std::string dds_profile;
   int start_timeout_s = 60;
   int idle_timeout_s = 30;
   int game_timeout_ms = 5000;         // wait for GameState(t) after SensorFrame(t)

@@ -1,7 +1,8 @@
 // RobotBrain: perceive -> world model -> behaviour -> motion, one tick at a
 // time (contract in robot_brain.h). The percepts the world model sees can lag
 // by TeamConfig::simple.reaction_ticks ticks (a team that reacts late); the
-// odometry and the game state are never delayed.
+// odometry and the game state are never delayed. The world model is the one
+// TeamConfig::localisation names (dead reckoning, the seed's method or MCL).
 #include "robot/core/robot_brain.h"
 
 #include <algorithm>
@@ -10,7 +11,7 @@
 
 #include "common/core/rng.h"
 #include "robot/behaviour/simple_behaviour.h"
-#include "robot/localisation/world_model.h"
+#include "robot/localisation/localised_world_model.h"
 #include "robot/motion/motion.h"
 #include "robot/perception/perceive.h"
 
@@ -23,7 +24,7 @@ struct RobotBrain::Impl {
         team(team_in),
         model(model_in),
         field(field_in),
-        world(id_in, field_in, kTickS),
+        world(make_world_model(id_in, field_in, team_in.localisation, seed, kTickS)),
         behaviour(id_in, team_in, model_in, field_in.def().ball_diameter_m / 2.0),
         rng(seed, RngEntity::kRobotBase, id_in.wire()),
         reaction_ticks(static_cast<size_t>(std::max(0.0, std::round(team_in.simple.reaction_ticks)))) {}
@@ -32,7 +33,7 @@ struct RobotBrain::Impl {
   TeamConfig team;
   RobotModel model;
   FieldModel field;
-  DeadReckoningWorldModel world;
+  std::unique_ptr<WorldModel> world;  // chosen by TeamConfig::localisation
   SimpleBehaviour behaviour;
   RngStream rng;  // reserved for stochastic behaviour; not drawn from yet
   size_t reaction_ticks;
@@ -55,8 +56,8 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
     percepts = std::move(s.pending.front());
     s.pending.pop_front();
   }
-  s.world.update(percepts, s.last_odometry, in.game, in.tick);
-  const BehaviourOutput decision = s.behaviour.decide(s.world.state(), in.game, in.tick);
+  s.world->update(percepts, s.last_odometry, in.game, in.tick);
+  const BehaviourOutput decision = s.behaviour.decide(s.world->state(), in.game, in.tick);
   const MotionOutput motion = run_motion(decision.walk, in.joints, s.model, s.team);
   s.last_odometry = motion.odometry;
 
@@ -64,7 +65,7 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
   out.frames = motion.frames;
   out.walk = decision.walk;
   out.odometry = motion.odometry;
-  out.belief = s.world.belief();
+  out.belief = s.world->belief();
   out.skill = decision.skill;
   return out;
 }

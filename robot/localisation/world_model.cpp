@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/field/kickoff.h"
+#include "robot/localisation/seed/localiser.h"
 
 namespace legged::robot {
 
@@ -15,6 +16,36 @@ Belief WorldModel::belief() const {
   b.ball_m = s.ball.field_m;
   b.ball_confidence = s.ball.confidence;
   return b;
+}
+
+void derive_from_pose(const FieldModel& field, const Percepts& percepts, WorldState* state) {
+  WorldState& s = *state;
+  const bool attacks_yellow = s.attacks_yellow;
+  s.pose_team = localisation::convert_field_team(s.pose, attacks_yellow);
+  s.ball_team_m = localisation::convert_field_team(s.ball.field_m, attacks_yellow);
+  for (size_t i = 0; i < s.beacons.size(); ++i) {
+    BeaconBelief& b = s.beacons[i];
+    b.relative_m = s.pose.to_relative(field.beacons()[i].position_m);
+    b.seen_now = false;
+  }
+  for (const BeaconPercept& p : percepts.beacons) {
+    if (p.object.seen && p.beacon_index >= 0 && p.beacon_index < static_cast<int>(s.beacons.size())) {
+      s.beacons[p.beacon_index].seen_now = true;
+    }
+  }
+  for (ObstacleBelief& o : s.obstacles) {
+    if (o.known) o.relative_m = s.pose.to_relative(o.field_m);
+  }
+  auto goal_belief = [&](bool yellow) {
+    const ObjectPercept& seen = yellow ? percepts.yellow_goal : percepts.blue_goal;
+    GoalBelief g;
+    g.seen_now = seen.seen;
+    g.relative_m = seen.seen ? seen.position_m
+                             : s.pose.to_relative(field.goal_centre_m(yellow ? GoalColour::kYellow : GoalColour::kBlue));
+    return g;
+  };
+  s.target_goal = goal_belief(attacks_yellow);
+  s.own_goal = goal_belief(!attacks_yellow);
 }
 
 DeadReckoningWorldModel::DeadReckoningWorldModel(RobotId id, const FieldModel& field, double tick_s)
@@ -62,19 +93,7 @@ void DeadReckoningWorldModel::update(const Percepts& percepts, const Odometry& l
     ball.confidence = 0.0;
   }
 
-  // Goals: sighting first, then the pose belief.
-  const bool target_yellow = team.attacks_yellow;
-  auto goal_belief = [&](bool yellow) {
-    const ObjectPercept& seen = yellow ? percepts.yellow_goal : percepts.blue_goal;
-    GoalBelief g;
-    g.seen_now = seen.seen;
-    g.relative_m = seen.seen ? seen.position_m
-                             : state_.pose.to_relative(field_.goal_centre_m(
-                                   yellow ? GoalColour::kYellow : GoalColour::kBlue));
-    return g;
-  };
-  state_.target_goal = goal_belief(target_yellow);
-  state_.own_goal = goal_belief(!target_yellow);
+  derive_from_pose(field_, percepts, &state_);
 }
 
 }  // namespace legged::robot

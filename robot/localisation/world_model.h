@@ -26,6 +26,7 @@
 // Pure and deterministic.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 
@@ -58,6 +59,24 @@ struct GoalBelief {
   double distance_m() const { return relative_m.norm(); }
 };
 
+// A beacon relative to the robot, derived geometrically from the pose
+// belief and the beacon's known position (seen_now: it is in this tick's
+// percepts; relative_m is still the geometric one).
+struct BeaconBelief {
+  bool seen_now = false;
+  Vec2 relative_m;  // body frame
+  double bearing_rad() const { return relative_m.angle_rad(); }
+  double distance_m() const { return relative_m.norm(); }
+};
+
+// An obstacle (a red- or blue-marked robot, seed 9.2.4) as a field point.
+struct ObstacleBelief {
+  bool known = false;
+  Vec2 field_m;
+  Vec2 relative_m;  // body frame, from field_m and the pose
+  int observations = 0;
+};
+
 struct WorldState {
   int64_t tick = -1;
   Pose2D pose;                  // field frame
@@ -66,7 +85,18 @@ struct WorldState {
   BallBelief ball;
   GoalBelief target_goal;
   GoalBelief own_goal;
+  // Added by the localisation issue; every model fills them.
+  Pose2D pose_team;             // the pose in the team frame (+x toward the target goal)
+  Vec2 ball_team_m;             // ball.field_m in the team frame (valid when ball.known)
+  std::array<BeaconBelief, 6> beacons;    // FieldModel::beacons() order
+  std::array<ObstacleBelief, 2> obstacles;  // [0] red-marked, [1] blue-marked
 };
+
+// Fills the derived, pose-dependent parts of a WorldState from its pose,
+// ball.field_m and obstacles[i].field_m: pose_team, ball_team_m, the beacon
+// beliefs, obstacle relative positions, and the goals (a sighting this tick
+// first, else geometric from the pose and the goal-mouth centres).
+void derive_from_pose(const FieldModel& field, const Percepts& percepts, WorldState* state);
 
 class WorldModel {
  public:

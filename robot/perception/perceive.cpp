@@ -38,8 +38,8 @@ Clip clip_of(const Blob& b, const CameraView& view) {
 }
 
 // Continuous image coordinate of a blob centroid given in pixel-index units.
-double centre_u(const Blob& b) { return b.centroid_x_px + 0.5; }
-double centre_v(const Blob& b) { return b.centroid_y_px + 0.5; }
+double centre_u(const Blob& b) { return b.centroid_x_px; }
+double centre_v(const Blob& b) { return b.centroid_y_px; }
 
 // The image coordinate of the direction halfway (in angle) between two
 // image edges: for a sphere, the image of its centre along that axis.

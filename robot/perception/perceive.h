@@ -2,8 +2,8 @@
 // then goals, then the ball, whose sanity checks use the landmarks.
 //
 // REQUIRES: the blobs of one camera image (common/core/blob.h; centroids in
-//           pixel-index units, so a centroid of 3.0 is the centre of pixel
-//           column 3, continuous u = 3.5), the head tilt/pan readings at which
+//           continuous image coordinates, the mean of pixel centres), the
+//           head tilt/pan readings at which
 //           the image was taken, the robot model (camera, head geometry) and
 //           the field model (object sizes, beacon colours).
 // PROVIDES: Percepts (robot/perception/percepts.h), neck-relative, in the

@@ -13,8 +13,7 @@ int main(int argc, char** argv) {
       "It publishes WorldTruth and each robot's SensorFrame, steps the world when every robot\n"
       "has answered, and obeys the referee's WorldControl. Usually started by `legged match`.",
       "worldsim"};
-  app.add_option("--domain", o.domain_id, "DDS domain id (0..232)")->capture_default_str();
-  app.add_option("--seed", o.seed, "match seed: every random draw derives from it")->capture_default_str();
+  legged::dds::add_process_options(app, o);
   app.add_option("--camera", o.camera_mode, "camera mode: blobs (synthesised blobs)")
       ->check(CLI::IsMember({"blobs"}))
       ->capture_default_str();
@@ -29,11 +28,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
   app.add_option("--timing-out", o.timing_out, "write per-tick timing (world, waiting) as JSON here");
-  app.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  app.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
-  if (auto s = legged::dds::check_domain_id(o.domain_id); !s.ok()) return legged::cli::fail(s);
-  o.config_dir = legged::config_dir(o.config_dir);
-  if (o.dds_profile.empty()) o.dds_profile = legged::dds::default_profile_path(o.config_dir);
+  if (auto s = legged::dds::resolve_process_options(o); !s.ok()) return legged::cli::fail(s);
   return legged::worldsim::run_world_node(o);
 }

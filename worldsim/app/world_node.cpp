@@ -63,10 +63,12 @@ Scene scene_of(const World& world) {
 class WorldLoop {
  public:
   WorldLoop(const WorldNodeOptions& o, const WorldDef& def) : o_(o), world_(def), camera_(world_.def().field, world_.def().robot) {}
+  // The command callback uses members declared after ep_: stop it first.
+  ~WorldLoop() { ep_.command.close_callbacks(); }
 
   int run(dds::DdsContext& ctx) {
     if (Status s = ep_.init(ctx); !s.ok()) return cli::fail(s, cli::kExitFailed);
-    if (!wait_for_peers()) return cli::kExitFailed;
+    if (!wait_for_peers(ctx)) return cli::kExitFailed;
     const auto start = Clock::now();
     while (!dds::shutdown_requested()) {
       const int64_t t = world_.tick();
@@ -109,9 +111,9 @@ class WorldLoop {
   // Waits until every robot has said hello (ActuatorCommand tick -1) and
   // the referee has published its first GameState, and every writer has
   // matched its readers, so no sample of tick 0 is lost.
-  bool wait_for_peers() {
+  bool wait_for_peers(dds::DdsContext& ctx) {
     const auto deadline = Clock::now() + std::chrono::seconds(o_.start_timeout_s);
-    ep_.command.set_on_data([this] { on_commands(); });
+    ep_.command.set_on_data(ctx, [this] { on_commands(); });
     on_commands();
     std::array<bool, kMaxRobots> hello{};
     bool referee = false;

@@ -13,13 +13,11 @@
 #include <cstdint>
 #include <string>
 
+#include "common/dds/process_options.h"
+
 namespace legged::worldsim {
 
-struct WorldNodeOptions {
-  int domain_id = 0;
-  uint64_t seed = 1;
-  std::string config_dir;
-  std::string dds_profile;
+struct WorldNodeOptions : dds::ProcessOptions {
   std::string camera_mode = "blobs";
   bool realtime = false;
   int tick_timeout_ms = 2000;     // wait for one robot's command

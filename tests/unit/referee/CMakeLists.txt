@@ -2,3 +2,5 @@
 legged_add_unit_test(referee_core_test SOURCES referee_core_test.cpp LIBS legged_referee_core)
 legged_add_unit_test(referee_rules_def_test SOURCES rules_def_test.cpp LIBS legged_referee_core)
 legged_add_unit_test(referee_kickoff_test SOURCES kickoff_test.cpp LIBS legged_referee_core)
+
+add_subdirectory(tournament)

@@ -10,3 +10,9 @@ legged_add_unit_test(robot_simple_behaviour_test SOURCES simple_behaviour_test.c
 legged_add_unit_test(robot_motion_test SOURCES motion_test.cpp LIBS legged_robot_core)
 legged_add_unit_test(robot_brain_test SOURCES robot_brain_test.cpp
   LIBS legged_robot_core legged_robot_test_support)
+
+foreach(stage localisation pwalk vision)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()

@@ -106,8 +106,9 @@ BlobList SyntheticCamera::render() const {
     b.x_max_px = a.x_max;
     b.y_max_px = a.y_max;
     b.pixel_count = a.count;
-    b.centroid_x_px = a.sx / a.count;
-    b.centroid_y_px = a.sy / a.count;
+    // Mean of pixel centres, the convention of common/core/blob.h.
+    b.centroid_x_px = a.sx / a.count + 0.5;
+    b.centroid_y_px = a.sy / a.count + 0.5;
     blobs.push_back(b);
   }
   return blobs;

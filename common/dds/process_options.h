@@ -1,0 +1,40 @@
+// The options every process of a match takes (worldsim, referee, robot):
+// the DDS domain, the match seed, the configs/ directory and the DDS
+// profile, with one meaning and one check everywhere. A process's own
+// options struct derives from ProcessOptions.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <string>
+
+#include "common/config/config_paths.h"
+#include "common/core/status.h"
+#include "common/dds/dds_context.h"
+
+namespace legged::dds {
+
+struct ProcessOptions {
+  int domain_id = 0;
+  uint64_t seed = 1;
+  std::string config_dir;   // empty: $LEGGED_CONFIG_DIR or the source tree's configs/
+  std::string dds_profile;  // empty: $LEGGED_DDS_PROFILE or configs/dds/loopback.xml
+};
+
+inline void add_process_options(CLI::App& app, ProcessOptions& o) {
+  app.add_option("--domain", o.domain_id, "DDS domain id (0..232)")->capture_default_str();
+  app.add_option("--seed", o.seed, "match seed: every random draw derives from it")->capture_default_str();
+  app.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
+  app.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
+}
+
+// Checks the domain id and fills in the default directories.
+inline Status resolve_process_options(ProcessOptions& o) {
+  if (Status s = check_domain_id(o.domain_id); !s.ok()) return s;
+  o.config_dir = config_dir(o.config_dir);
+  if (o.dds_profile.empty()) o.dds_profile = default_profile_path(o.config_dir);
+  return Status::Ok();
+}
+
+}  // namespace legged::dds

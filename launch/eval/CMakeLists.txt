@@ -1,0 +1,12 @@
+# Evaluation tools behind `legged <tool>-eval` (DESIGN section 9): pure
+# in-process harnesses over the world, robot and referee cores.
+# legged_loc_eval: the localisation harness (loc_eval.h), also used by its
+# unit test; legged_loc_eval_command: the CLI and report around it.
+add_library(legged_loc_eval STATIC loc_eval.cpp)
+target_include_directories(legged_loc_eval PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_loc_eval PUBLIC legged_worldsim_core legged_robot_core legged_localisers legged_common)
+legged_project_target(legged_loc_eval)
+
+add_library(legged_loc_eval_command STATIC loc_eval_command.cpp)
+target_link_libraries(legged_loc_eval_command PUBLIC legged_loc_eval nlohmann_json::nlohmann_json)
+legged_project_target(legged_loc_eval_command)

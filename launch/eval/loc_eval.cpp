@@ -1,0 +1,327 @@
+// The loc-eval harness (contract in loc_eval.h).
+#include "launch/eval/loc_eval.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+
+#include "common/core/geometry.h"
+#include "common/field/kickoff.h"
+#include "robot/core/robot_brain.h"
+#include "robot/localisation/localised_world_model.h"
+#include "robot/motion/motion.h"
+#include "robot/perception/perceive.h"
+#include "worldsim/camera/blob_camera.h"
+#include "worldsim/physics/world.h"
+#include "worldsim/sensors/robot_sensors.h"
+
+namespace legged::eval {
+
+namespace {
+
+using robot::JointAngles;
+using robot::Odometry;
+using robot::WalkCommand;
+
+constexpr double kTickS = worldsim::kTickSeconds;
+
+// Scripted motion as body rates (m/s, rad/s); the head is scripted apart.
+struct Rates {
+  double forward_mps = 0.0;
+  double turn_radps = 0.0;
+};
+
+constexpr double kEightRadiusM = 0.55;
+constexpr double kEightSpeedMps = 0.18;
+constexpr double kTurnRateRadps = kPi / 3.0;  // 90 degrees in 1.5 s
+constexpr double kInitialTurnS = 1.5;
+
+Rates figure_eight_rates(double t_s) {
+  if (t_s < kInitialTurnS) return {0.0, kTurnRateRadps};
+  const double loop_s = 2.0 * kPi * kEightRadiusM / kEightSpeedMps;
+  const int loop = static_cast<int>(std::floor((t_s - kInitialTurnS) / loop_s));
+  const double omega = kEightSpeedMps / kEightRadiusM;
+  return {kEightSpeedMps, loop % 2 == 0 ? -omega : omega};
+}
+
+// Into one side wall, push, turn round, into the other, and so on.
+Rates blocked_rates(double t_s, double max_forward_mps) {
+  if (t_s < kInitialTurnS) return {0.0, kTurnRateRadps};
+  t_s -= kInitialTurnS;
+  const double first_walk_s = 8.0, walk_s = 12.0, turn_s = 3.0;  // 3 s at pi/3 rad/s: half a turn
+  if (t_s < first_walk_s) return {max_forward_mps, 0.0};
+  t_s = std::fmod(t_s - first_walk_s, turn_s + walk_s);
+  if (t_s < turn_s) return {0.0, kTurnRateRadps};
+  return {max_forward_mps, 0.0};
+}
+
+// The head scan: pan a 4 s triangle wave over +-0.8 of the range, level tilt.
+void scan_head(double t_s, const RobotModel& model, WalkCommand* cmd) {
+  const double period_s = 4.0;
+  const double phase = std::fmod(t_s, period_s) / period_s;
+  const double sweep = 1.0 - 4.0 * std::abs(phase - 0.5);  // -1..1
+  cmd->head_type = 2;
+  cmd->head_pan_rad = 0.8 * sweep * model.head.pan_max_rad;
+  cmd->head_tilt_rad = std::clamp(0.0, model.head.tilt_min_rad, model.head.tilt_max_rad);
+}
+
+WalkCommand walk_for(const Rates& r, const TeamConfig& team) {
+  WalkCommand cmd;
+  cmd.walk_type = team.walk.walk_type;
+  cmd.step_period_s = team.walk.step_period_s();
+  cmd.forward_m_per_step = r.forward_mps * cmd.step_period_s;
+  cmd.turn_ccw_rad_per_step = r.turn_radps * cmd.step_period_s;
+  return cmd;
+}
+
+// As worldsim/app/msg_convert.cpp turns an ActuatorCommand into a body command.
+worldsim::RobotCommand body_command(const WalkCommand& walk, const JointAngles& last_frame) {
+  worldsim::RobotCommand c;
+  c.present = true;
+  if (walk.step_period_s > 0.0 && (walk.walk_type == 0 || walk.walk_type == 1)) {
+    c.forward_mps = walk.forward_m_per_step / walk.step_period_s;
+    c.left_mps = walk.left_m_per_step / walk.step_period_s;
+    c.turn_radps = walk.turn_ccw_rad_per_step / walk.step_period_s;
+  }
+  c.head_tilt_rad = last_frame.head_tilt_rad;
+  c.head_pan_rad = last_frame.head_pan_rad;
+  c.mouth_rad = last_frame.mouth_rad;
+  return c;
+}
+
+worldsim::Scene scene_of(const worldsim::World& world) {
+  worldsim::Scene scene;
+  scene.ball_m = world.ball().position_m;
+  for (int id = 0; id < kMaxRobots; ++id) {
+    const worldsim::RobotState& r = world.robot(id);
+    scene.robots[id] = worldsim::SceneRobot{r.id, r.pose, r.head_tilt_rad, r.head_pan_rad, r.active};
+  }
+  return scene;
+}
+
+robot::RobotInputs inputs_for(const worldsim::World& world, const worldsim::BlobCamera& camera,
+                              const worldsim::Scene& scene, int wire, const GameState& game) {
+  const worldsim::SensorReadings s = worldsim::read_sensors(world, wire);
+  robot::RobotInputs in;
+  in.tick = world.tick();
+  in.game = game;
+  in.blobs = camera.render_blobs(scene, wire);
+  in.joints.head_tilt_rad = s.head_tilt_rad;
+  in.joints.head_pan_rad = s.head_pan_rad;
+  in.joints.mouth_rad = s.mouth_rad;
+  in.ir_range_m = s.ir_range_m;
+  in.chin_switch = s.chin_switch;
+  in.mouth_load = s.mouth_load;
+  return in;
+}
+
+GameState game_at(int64_t tick, int set_ticks, TeamColour kickoff) {
+  GameState g;
+  g.tick = tick;
+  g.state = tick < set_ticks ? PlayState::kSet : PlayState::kPlaying;
+  g.kickoff_team = kickoff;
+  g.team(TeamColour::kRed).attacks_yellow = true;
+  g.team(TeamColour::kBlue).attacks_yellow = false;
+  g.team(TeamColour::kRed).name = "red";
+  g.team(TeamColour::kBlue).name = "blue";
+  return g;
+}
+
+struct Errors {
+  std::vector<double> position_m;
+  std::vector<double> heading_rad;
+  void add(const Pose2D& belief, const Pose2D& truth) {
+    position_m.push_back(std::hypot(belief.x_m - truth.x_m, belief.y_m - truth.y_m));
+    heading_rad.push_back(std::abs(normalize_angle_rad(belief.heading_rad - truth.heading_rad)));
+  }
+};
+
+ScenarioResult summarise(LocalisationMethod method, ScenarioKind kind, const Errors& e) {
+  ScenarioResult r;
+  r.method = method;
+  r.scenario = kind;
+  r.samples = static_cast<int>(e.position_m.size());
+  if (e.position_m.empty()) return r;
+  r.mean_cm = 100.0 * mean_of(e.position_m);
+  r.p95_cm = 100.0 * percentile_of(e.position_m, 0.95);
+  r.max_cm = 100.0 * *std::max_element(e.position_m.begin(), e.position_m.end());
+  r.heading_mean_deg = rad_to_deg(mean_of(e.heading_rad));
+  r.heading_p95_deg = rad_to_deg(percentile_of(e.heading_rad, 0.95));
+  return r;
+}
+
+worldsim::WorldDef world_def(const LocEvalSetup& setup) {
+  worldsim::WorldDef def;
+  def.field = setup.field;
+  def.robot = setup.robot;
+  def.seed = setup.seed;
+  return def;
+}
+
+// One robot (blue-2) on a scripted walk, its world model fed by perceive().
+ScenarioResult run_scripted(const LocEvalSetup& setup, LocalisationMethod method, const ScenarioSpec& spec) {
+  const RobotId id{TeamColour::kBlue, 2};
+  const int wire = id.wire();
+  worldsim::World world(world_def(setup));
+  const worldsim::BlobCamera camera(setup.field, setup.robot);
+  for (int w = 0; w < kMaxRobots; ++w) world.set_active(w, w == wire);
+  const TeamColour kickoff = id.team;
+  world.place_robot(wire, kickoff_pose(setup.field, id, /*attacks_yellow=*/false, /*kicking_off=*/true));
+  // The ball lies in a corner, out of the scripted paths' way.
+  world.place_ball({-0.8 * setup.field.half_length_m(), 0.75 * setup.field.half_width_m()});
+
+  LocalisationDef def = setup.team.localisation;
+  def.method = method;
+  std::unique_ptr<robot::WorldModel> model = robot::make_world_model(id, setup.field, def, setup.seed, kTickS);
+
+  const int64_t playing_ticks = static_cast<int64_t>(std::llround(spec.duration_s / kTickS));
+  const int64_t total = spec.set_ticks + playing_ticks;
+  const int64_t kidnap_tick = spec.set_ticks + static_cast<int64_t>(std::llround(spec.kidnap_at_s / kTickS));
+  Errors errors;
+  std::vector<bool> ok;
+  Odometry last_odometry;
+  std::array<worldsim::RobotCommand, kMaxRobots> commands{};
+  for (int64_t tick = 0; tick < total; ++tick) {
+    if (spec.kind == ScenarioKind::kKidnap && tick == kidnap_tick) {
+      const Pose2D p = world.robot(wire).pose;
+      world.place_robot(wire, {-p.x_m, -p.y_m, normalize_angle_rad(p.heading_rad + kPi)});
+    }
+    const GameState game = game_at(tick, spec.set_ticks, kickoff);
+    const robot::RobotInputs in = inputs_for(world, camera, scene_of(world), wire, game);
+    const robot::Percepts percepts = robot::perceive(in.blobs, in.joints, setup.robot, setup.field);
+    model->update(percepts, last_odometry, game, tick);
+    if (game.state == PlayState::kPlaying) {
+      const Pose2D truth = world.robot(wire).pose;
+      errors.add(model->state().pose, truth);
+      ok.push_back(errors.position_m.back() < kRecoveredPositionM &&
+                   errors.heading_rad.back() < kRecoveredHeadingRad);
+    }
+
+    WalkCommand walk;  // SET: stand, head level
+    if (game.state == PlayState::kPlaying) {
+      const double t_s = static_cast<double>(tick - spec.set_ticks) * kTickS;
+      const Rates rates = spec.kind == ScenarioKind::kBlocked ? blocked_rates(t_s, setup.robot.walk.max_forward_mps)
+                                                              : figure_eight_rates(t_s);
+      walk = walk_for(rates, setup.team);
+      scan_head(t_s, setup.robot, &walk);
+    } else {
+      walk = walk_for({}, setup.team);
+    }
+    const robot::MotionOutput motion = robot::run_motion(walk, in.joints, setup.robot, setup.team);
+    last_odometry = motion.odometry;
+    commands[wire] = body_command(walk, motion.frames.back());
+    world.step(commands);
+  }
+
+  ScenarioResult r = summarise(method, spec.kind, errors);
+  if (spec.kind == ScenarioKind::kKidnap) {
+    const size_t from = static_cast<size_t>(std::max<int64_t>(0, kidnap_tick - spec.set_ticks));
+    const size_t hold = static_cast<size_t>(std::llround(kRecoveredHoldS / kTickS));
+    if (auto at = first_stable(ok, from, hold)) r.kidnap_recovery_s = static_cast<double>(*at - from) * kTickS;
+  }
+  return r;
+}
+
+// Red players 1..3 with full brains chase the ball from the kick-off.
+ScenarioResult run_chase(const LocEvalSetup& setup, LocalisationMethod method, const ScenarioSpec& spec) {
+  worldsim::World world(world_def(setup));
+  const worldsim::BlobCamera camera(setup.field, setup.robot);
+  TeamConfig team = setup.team;
+  team.localisation.method = method;
+  std::vector<RobotId> ids;
+  std::vector<std::unique_ptr<robot::RobotBrain>> brains;
+  for (int player = 1; player <= kPlayersPerTeam; ++player) {
+    const RobotId id{TeamColour::kRed, player};
+    ids.push_back(id);
+    brains.push_back(std::make_unique<robot::RobotBrain>(id, team, setup.robot, setup.field, setup.seed));
+  }
+  for (int w = 0; w < kMaxRobots; ++w) world.set_active(w, w < kPlayersPerTeam);
+  for (const RobotId& id : ids) {
+    world.place_robot(id.wire(), kickoff_pose(setup.field, id, /*attacks_yellow=*/true, /*kicking_off=*/true));
+  }
+  world.place_ball({0.0, 0.0});
+
+  const int64_t total = spec.set_ticks + static_cast<int64_t>(std::llround(spec.duration_s / kTickS));
+  Errors errors;
+  std::array<worldsim::RobotCommand, kMaxRobots> commands{};
+  for (int64_t tick = 0; tick < total; ++tick) {
+    if (world.ball_in_goal()) world.place_ball({0.0, 0.0});
+    const GameState game = game_at(tick, spec.set_ticks, TeamColour::kRed);
+    const worldsim::Scene scene = scene_of(world);
+    for (size_t k = 0; k < ids.size(); ++k) {
+      const int wire = ids[k].wire();
+      const robot::RobotInputs in = inputs_for(world, camera, scene, wire, game);
+      const robot::RobotOutputs out = brains[k]->step(in);
+      if (game.state == PlayState::kPlaying) errors.add(out.belief.pose, world.robot(wire).pose);
+      commands[wire] = body_command(out.walk, out.frames.back());
+    }
+    world.step(commands);
+  }
+  return summarise(method, spec.kind, errors);
+}
+
+}  // namespace
+
+const char* camera_mode_name(CameraMode m) { return m == CameraMode::kImage ? "image" : "blobs"; }
+
+const char* scenario_name(ScenarioKind s) {
+  switch (s) {
+    case ScenarioKind::kFigureEight: return "figure_eight";
+    case ScenarioKind::kKidnap: return "kidnap";
+    case ScenarioKind::kBlocked: return "blocked";
+    case ScenarioKind::kChase: return "chase";
+  }
+  return "figure_eight";
+}
+
+std::optional<ScenarioKind> parse_scenario(const std::string& name) {
+  for (ScenarioKind k : {ScenarioKind::kFigureEight, ScenarioKind::kKidnap, ScenarioKind::kBlocked,
+                         ScenarioKind::kChase}) {
+    if (name == scenario_name(k)) return k;
+  }
+  return std::nullopt;
+}
+
+ScenarioSpec default_spec(ScenarioKind kind) {
+  ScenarioSpec s;
+  s.kind = kind;
+  switch (kind) {
+    case ScenarioKind::kFigureEight: s.duration_s = 60.0; break;
+    case ScenarioKind::kKidnap: s.duration_s = 30.0; s.kidnap_at_s = 12.0; break;
+    case ScenarioKind::kBlocked: s.duration_s = 40.0; break;
+    case ScenarioKind::kChase: s.duration_s = 40.0; break;
+  }
+  return s;
+}
+
+ScenarioResult run_scenario(const LocEvalSetup& setup, LocalisationMethod method, const ScenarioSpec& spec) {
+  if (spec.kind == ScenarioKind::kChase) return run_chase(setup, method, spec);
+  return run_scripted(setup, method, spec);
+}
+
+double mean_of(const std::vector<double>& v) {
+  if (v.empty()) return 0.0;
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
+double percentile_of(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double rank = std::ceil(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size()));
+  const size_t index = static_cast<size_t>(std::max(1.0, rank)) - 1;
+  return v[std::min(index, v.size() - 1)];
+}
+
+std::optional<size_t> first_stable(const std::vector<bool>& ok, size_t from, size_t hold) {
+  size_t run = 0;
+  for (size_t i = from; i < ok.size(); ++i) {
+    run = ok[i] ? run + 1 : 0;
+    if (run >= std::max<size_t>(hold, 1)) return i + 1 - run;
+  }
+  return std::nullopt;
+}
+
+}  // namespace legged::eval

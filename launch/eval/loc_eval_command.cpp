@@ -1,0 +1,194 @@
+// `legged loc-eval` (contract in loc_eval_command.h).
+#include "launch/eval/loc_eval_command.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "common/cli/cli_support.h"
+#include "common/config/config_paths.h"
+#include "launch/eval/loc_eval.h"
+
+namespace legged::launch {
+
+namespace {
+
+using eval::ScenarioKind;
+using eval::ScenarioResult;
+
+constexpr double kSeedMeanLimitCm = 15.0;
+constexpr double kMclMeanLimitCm = 10.0;
+constexpr double kMclKidnapLimitS = 5.0;
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
+// Pooled (by samples) mean over the non-kidnap runs of one method.
+bool pooled_mean(const std::vector<ScenarioResult>& results, LocalisationMethod m, double* mean_cm,
+                 std::vector<std::string>* scenarios) {
+  double sum = 0.0;
+  int n = 0;
+  for (const ScenarioResult& r : results) {
+    if (r.method != m || r.scenario == ScenarioKind::kKidnap) continue;
+    sum += r.mean_cm * r.samples;
+    n += r.samples;
+    scenarios->push_back(eval::scenario_name(r.scenario));
+  }
+  if (n == 0) return false;
+  *mean_cm = sum / n;
+  return true;
+}
+
+}  // namespace
+
+void add_loc_eval_options(CLI::App& sub, LocEvalOptions& o) {
+  sub.description(
+      "evaluate localisation against worldsim ground truth: figure_eight (60 s, head scanning), kidnap\n"
+      "(picked up and put at the mirror point), blocked (walking into walls), chase (three robots\n"
+      "with full brains chasing the ball); per localiser the position error (mean, p95, cm), the\n"
+      "heading error (degrees) and the time to recover after the kidnap (s)");
+  sub.add_option("--localiser", o.localiser, "seed, mcl, dead_reckoning (baseline) or all")
+      ->check(CLI::IsMember({"seed", "mcl", "dead_reckoning", "all"}))
+      ->capture_default_str();
+  sub.add_option("--scenario", o.scenario, "figure_eight, kidnap, blocked, chase or all")
+      ->check(CLI::IsMember({"figure_eight", "kidnap", "blocked", "chase", "all"}))
+      ->capture_default_str();
+  sub.add_option("--seed", o.seed, "world seed (walk slip) and robots' seed: same seed, same figures")
+      ->capture_default_str();
+  sub.add_option("--camera", o.camera, "camera mode: blobs (image mode comes with the vision issue)")
+      ->capture_default_str();
+  sub.add_option("--team", o.team, "team config whose walk the robots use")->capture_default_str();
+  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
+  sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
+}
+
+int run_loc_eval(LocEvalOptions o) {
+  eval::LocEvalSetup setup;
+  if (o.camera == "blobs") {
+    setup.camera = eval::CameraMode::kBlobs;
+  } else if (o.camera == "image") {
+    return cli::fail("loc-eval: --camera: image mode is not available yet (it comes with the vision issue); "
+                     "use --camera blobs");
+  } else {
+    return cli::fail("loc-eval: --camera: unknown mode '" + o.camera + "' (blobs)");
+  }
+  o.config_dir = config_dir(o.config_dir);
+  auto field = FieldModel::load(o.config_dir + "/field.yaml");
+  if (!field) return cli::fail(field.status());
+  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
+  if (!robot) return cli::fail(robot.status());
+  auto team_path = team_config_path(o.config_dir, o.team);
+  if (!team_path) return cli::fail("loc-eval: --team: " + team_path.status().message());
+  auto team = TeamConfig::load(*team_path);
+  if (!team) return cli::fail(team.status());
+  setup.field = *field;
+  setup.robot = *robot;
+  setup.team = *team;
+  setup.seed = o.seed;
+
+  std::vector<LocalisationMethod> methods;
+  if (o.localiser == "all") {
+    methods = {LocalisationMethod::kSeed, LocalisationMethod::kMcl, LocalisationMethod::kDeadReckoning};
+  } else {
+    LocalisationMethod m;
+    if (!parse_localisation_method(o.localiser, &m)) return cli::fail("loc-eval: --localiser: unknown '" + o.localiser + "'");
+    methods = {m};
+  }
+  std::vector<ScenarioKind> scenarios;
+  if (o.scenario == "all") {
+    scenarios = {ScenarioKind::kFigureEight, ScenarioKind::kKidnap, ScenarioKind::kBlocked, ScenarioKind::kChase};
+  } else if (auto k = eval::parse_scenario(o.scenario)) {
+    scenarios = {*k};
+  } else {
+    return cli::fail("loc-eval: --scenario: unknown '" + o.scenario + "'");
+  }
+
+  std::vector<ScenarioResult> results;
+  const size_t runs = methods.size() * scenarios.size();
+  const auto start = std::chrono::steady_clock::now();
+  for (ScenarioKind k : scenarios) {
+    for (LocalisationMethod m : methods) {
+      const auto t0 = std::chrono::steady_clock::now();
+      results.push_back(eval::run_scenario(setup, m, eval::default_spec(k)));
+      const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "loc-eval: [%zu/%zu] %s %s: %.1f s\n", results.size(), runs,
+                   localisation_method_name(m), eval::scenario_name(k), took);
+    }
+  }
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::printf("loc-eval: camera mode %s (image mode not available yet), seed %llu, team walk %s\n",
+              eval::camera_mode_name(setup.camera), static_cast<unsigned long long>(o.seed), o.team.c_str());
+  std::printf("%-14s %-15s %8s %8s %8s %9s %9s %11s\n", "scenario", "localiser", "mean_cm", "p95_cm", "max_cm",
+              "head_deg", "head_p95", "recovery_s");
+  for (const ScenarioResult& r : results) {
+    std::string recovery = "-";
+    if (r.scenario == ScenarioKind::kKidnap) recovery = r.kidnap_recovery_s ? fmt(*r.kidnap_recovery_s) : "never";
+    std::printf("%-14s %-15s %8.1f %8.1f %8.1f %9.1f %9.1f %11s\n", eval::scenario_name(r.scenario),
+                localisation_method_name(r.method), r.mean_cm, r.p95_cm, r.max_cm, r.heading_mean_deg,
+                r.heading_p95_deg, recovery.c_str());
+  }
+
+  nlohmann::json targets = nlohmann::json::object();
+  auto mean_target = [&](LocalisationMethod m, double limit, const char* key) {
+    double mean = 0.0;
+    std::vector<std::string> used;
+    if (!pooled_mean(results, m, &mean, &used)) return;
+    targets[key] = {{"limit_cm", limit}, {"value_cm", mean}, {"met", mean < limit}, {"scenarios", used}};
+    std::printf("target %-22s %6.1f cm vs < %.0f cm over %zu runs: %s\n", key, mean, limit, used.size(),
+                mean < limit ? "met" : "NOT met");
+  };
+  mean_target(LocalisationMethod::kSeed, kSeedMeanLimitCm, "seed_mean_cm");
+  mean_target(LocalisationMethod::kMcl, kMclMeanLimitCm, "mcl_mean_cm");
+  for (const ScenarioResult& r : results) {
+    if (r.method != LocalisationMethod::kMcl || r.scenario != ScenarioKind::kKidnap) continue;
+    const bool met = r.kidnap_recovery_s && *r.kidnap_recovery_s < kMclKidnapLimitS;
+    targets["mcl_kidnap_recovery_s"] = {
+        {"limit_s", kMclKidnapLimitS},
+        {"value_s", r.kidnap_recovery_s ? nlohmann::json(*r.kidnap_recovery_s) : nlohmann::json(nullptr)},
+        {"met", met}};
+    std::printf("target %-22s %6s s  vs < %.0f s: %s\n", "mcl_kidnap_recovery_s",
+                r.kidnap_recovery_s ? fmt(*r.kidnap_recovery_s).c_str() : "never", kMclKidnapLimitS,
+                met ? "met" : "NOT met");
+  }
+  if (!targets.empty()) {
+    std::printf("targets are stated for image camera mode; these figures are %s mode\n",
+                eval::camera_mode_name(setup.camera));
+  }
+  std::fprintf(stderr, "loc-eval: %zu runs in %.1f s\n", runs, total_s);
+
+  if (o.json) {
+    nlohmann::json j;
+    j["camera"] = eval::camera_mode_name(setup.camera);
+    j["seed"] = o.seed;
+    j["team_walk"] = o.team;
+    nlohmann::json list = nlohmann::json::array();
+    for (const ScenarioResult& r : results) {
+      nlohmann::json e = {{"localiser", localisation_method_name(r.method)},
+                          {"scenario", eval::scenario_name(r.scenario)},
+                          {"samples", r.samples},
+                          {"mean_cm", r.mean_cm},
+                          {"p95_cm", r.p95_cm},
+                          {"max_cm", r.max_cm},
+                          {"heading_mean_deg", r.heading_mean_deg},
+                          {"heading_p95_deg", r.heading_p95_deg}};
+      if (r.scenario == ScenarioKind::kKidnap) {
+        e["kidnap_recovery_s"] = r.kidnap_recovery_s ? nlohmann::json(*r.kidnap_recovery_s) : nlohmann::json(nullptr);
+      }
+      list.push_back(e);
+    }
+    j["results"] = list;
+    j["targets"] = targets;
+    std::printf("%s\n", j.dump().c_str());
+  }
+  std::fflush(stdout);
+  return cli::kExitOk;
+}
+
+}  // namespace legged::launch

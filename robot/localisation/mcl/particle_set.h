@@ -1,0 +1,54 @@
+// Particle-set operations for Monte Carlo localisation: low-variance
+// resampling and the best-cluster estimate.
+//
+// Particles are team-frame poses with non-negative weights. Functions that
+// read weights treat them as unnormalised; they never throw.
+#pragma once
+
+#include <vector>
+
+#include "common/core/geometry.h"
+#include "common/core/rng.h"
+
+namespace legged::robot::localisation {
+
+struct Particle {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double heading_rad = 0.0;
+  double weight = 1.0;
+};
+
+// Low-variance (systematic) resampling (Thrun et al., Probabilistic
+// Robotics, table 4.4): one uniform draw, then N equally spaced pointers
+// into the cumulative weights. Output weights are 1/N. An all-zero set is
+// returned unchanged with uniform weights.
+std::vector<Particle> low_variance_resample(const std::vector<Particle>& in, RngStream& rng);
+
+// Effective sample size 1 / sum(w_i^2) of the normalised weights.
+double effective_sample_size(const std::vector<Particle>& particles);
+
+struct ClusterParams {
+  double cell_m = 0.5;  // grid cell for finding the densest region
+  int heading_bins = 8;
+  double radius_m = 0.35;                 // particles this close to the densest cell's mean...
+  double heading_window_rad = kPi / 4.0;  // ...and this close in heading form the cluster
+  double confidence_spread_m = 0.25;      // spread at which confidence falls to 1/e
+};
+
+struct ClusterEstimate {
+  Pose2D pose;
+  double weight_fraction = 0.0;  // of the total weight, in the cluster
+  double spread_m = 0.0;         // weighted RMS distance from the cluster mean
+  double confidence = 0.0;       // 1000 * weight_fraction * exp(-spread / confidence_spread)
+};
+
+// The weighted mean (circular mean for the heading) of the best cluster:
+// the heaviest (x, y, heading) grid cell seeds it; the particles within
+// radius_m and heading_window_rad of that cell's mean are averaged. The
+// grid covers [-half_length, half_length] x [-half_width, half_width];
+// particles outside are binned in the edge cells.
+ClusterEstimate best_cluster(const std::vector<Particle>& particles, double half_length_m, double half_width_m,
+                             const ClusterParams& params);
+
+}  // namespace legged::robot::localisation

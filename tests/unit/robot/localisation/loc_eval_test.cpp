@@ -1,0 +1,67 @@
+// The loc-eval harness (launch/eval/loc_eval.h) on short scenarios: the
+// figures must tell a working localiser from dead reckoning.
+#include "launch/eval/loc_eval.h"
+
+#include <gtest/gtest.h>
+
+namespace legged::eval {
+namespace {
+
+ScenarioSpec short_spec(ScenarioKind kind, double duration_s) {
+  ScenarioSpec s = default_spec(kind);
+  s.duration_s = duration_s;
+  return s;
+}
+
+TEST(LocEval, WhileTheWallHoldsTheRobotMclStaysCloseAndDeadReckoningDrifts) {
+  LocEvalSetup setup;  // default field and robot; the default team walk
+  // 16 s: the robot turns, reaches the side wall after ~4.4 s of walking,
+  // pushes against it for ~3.6 s while odometry keeps counting, turns round
+  // and walks back across the field.
+  const ScenarioSpec spec = short_spec(ScenarioKind::kBlocked, 16.0);
+  const ScenarioResult dr = run_scenario(setup, LocalisationMethod::kDeadReckoning, spec);
+  const ScenarioResult mcl = run_scenario(setup, LocalisationMethod::kMcl, spec);
+  const ScenarioResult seed = run_scenario(setup, LocalisationMethod::kSeed, spec);
+  EXPECT_EQ(dr.samples, 400);
+  EXPECT_GT(dr.p95_cm, 50.0);  // ~0.2 m/s of phantom walking for 3.6 s
+  EXPECT_LT(mcl.p95_cm, 25.0);
+  EXPECT_LT(mcl.mean_cm, 0.5 * dr.mean_cm);
+  // The seed's method also corrects the phantom walk, if less evenly
+  // (its triangulation jumps on two beacons seen in one frame).
+  EXPECT_LT(seed.mean_cm, dr.mean_cm);
+}
+
+TEST(LocEval, MclRecoversFromAKidnapThatDeadReckoningNeverNotices) {
+  LocEvalSetup setup;
+  ScenarioSpec spec = short_spec(ScenarioKind::kKidnap, 12.0);
+  spec.kidnap_at_s = 4.0;
+  const ScenarioResult dr = run_scenario(setup, LocalisationMethod::kDeadReckoning, spec);
+  const ScenarioResult mcl = run_scenario(setup, LocalisationMethod::kMcl, spec);
+  EXPECT_FALSE(dr.kidnap_recovery_s.has_value());
+  ASSERT_TRUE(mcl.kidnap_recovery_s.has_value());
+  EXPECT_LT(*mcl.kidnap_recovery_s, 6.0);
+}
+
+TEST(LocEval, TheSameSeedGivesTheSameFigures) {
+  LocEvalSetup setup;
+  setup.seed = 7;
+  const ScenarioSpec spec = short_spec(ScenarioKind::kChase, 3.0);
+  const ScenarioResult a = run_scenario(setup, LocalisationMethod::kMcl, spec);
+  const ScenarioResult b = run_scenario(setup, LocalisationMethod::kMcl, spec);
+  EXPECT_EQ(a.samples, 3 * 75);
+  EXPECT_EQ(a.mean_cm, b.mean_cm);
+  EXPECT_EQ(a.heading_p95_deg, b.heading_p95_deg);
+}
+
+TEST(LocEvalStats, PercentileIsNearestRankAndStableRunsNeedTheirWholeHold) {
+  EXPECT_DOUBLE_EQ(percentile_of({5, 1, 4, 2, 3}, 0.95), 5.0);
+  EXPECT_DOUBLE_EQ(percentile_of({5, 1, 4, 2, 3}, 0.4), 2.0);
+  EXPECT_DOUBLE_EQ(mean_of({1, 2, 3}), 2.0);
+  const std::vector<bool> ok{true, false, true, true, false, true, true, true};
+  EXPECT_EQ(first_stable(ok, 1, 3), std::optional<size_t>(5));
+  EXPECT_EQ(first_stable(ok, 1, 2), std::optional<size_t>(2));
+  EXPECT_EQ(first_stable(ok, 6, 3), std::nullopt);
+}
+
+}  // namespace
+}  // namespace legged::eval

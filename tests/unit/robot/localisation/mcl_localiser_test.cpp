@@ -1,0 +1,141 @@
+// Monte Carlo localisation with sensor resetting on the simulated scenario.
+#include "robot/localisation/mcl/mcl_localiser.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "sim_scenario.h"
+
+namespace legged::robot::localisation {
+namespace {
+
+using testing::position_error_m;
+using testing::Scenario;
+using testing::scripted_motion;
+using testing::SimFrame;
+
+MclLocaliser make_mcl(const Scenario& sim, uint64_t seed, bool resetting = true) {
+  MclParams p;
+  p.sensor_resetting = resetting;
+  return MclLocaliser(sim.landmarks(), p, RngStream(seed, RngEntity::kRobotBase, 1));
+}
+
+SimFrame run_frame(Scenario& sim, MclLocaliser& mcl, int f) {
+  const SimFrame frame = sim.step(scripted_motion(f));
+  mcl.odometry(frame.reported.dx_m, frame.reported.dy_m, frame.reported.dheading_rad);
+  mcl.observe(frame.observations);
+  return frame;
+}
+
+constexpr int kFramesPerS = 25;
+
+TEST(MclLocaliser, ConvergesFromAUniformStartOnTheScriptedPath) {
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    testing::SimParams sp;
+    sp.seed = seed;
+    Scenario sim(sp);
+    MclLocaliser mcl = make_mcl(sim, seed);
+    double sum = 0, worst = 0;
+    int n = 0, first_within = -1;
+    for (int f = 0; f < 20 * kFramesPerS; ++f) {
+      const SimFrame frame = run_frame(sim, mcl, f);
+      const double err = position_error_m(mcl.estimate(), frame.truth);
+      if (first_within < 0 && err < 0.15) first_within = f;
+      if (f >= 5 * kFramesPerS) {
+        sum += err;
+        worst = std::max(worst, err);
+        ++n;
+      }
+    }
+    const RobotPoseEstimate e = mcl.estimate();
+    std::printf(
+        "MCL seed %llu: first within 15 cm at %.2f s; after 5 s mean %.3f m, worst %.3f m; "
+        "final conf %.0f\n",
+        static_cast<unsigned long long>(seed), first_within / 25.0, sum / n, worst, e.confidence);
+    EXPECT_LT(sum / n, 0.15);
+    EXPECT_LT(position_error_m(e, sim.truth()), 0.15);
+    EXPECT_GT(e.confidence, 300.0);
+  }
+}
+
+// Frames until the estimate is within 20 cm for 10 frames in a row, or -1.
+int frames_to_recover_after_kidnap(bool resetting, uint64_t seed, int max_frames) {
+  testing::SimParams sp;
+  sp.seed = seed;
+  Scenario sim(sp);
+  MclLocaliser mcl = make_mcl(sim, seed, resetting);
+  mcl.reset(sim.truth());  // tracking from a known start, then kidnapped
+  int f = 0;
+  for (; f < 10 * kFramesPerS; ++f) run_frame(sim, mcl, f);
+  EXPECT_LT(position_error_m(mcl.estimate(), sim.truth()), 0.15);
+  // Picked up and put down 1.2 m away, turned around; no odometry for it.
+  sim.kidnap({-0.6, 0.0, -kPi / 2});
+  int streak = 0;
+  for (int k = 0; k < max_frames; ++k, ++f) {
+    const SimFrame frame = run_frame(sim, mcl, f);
+    streak = position_error_m(mcl.estimate(), frame.truth) < 0.2 ? streak + 1 : 0;
+    if (streak == 10) return k - 9;
+  }
+  return -1;
+}
+
+TEST(MclLocaliser, SensorResettingRecoversFromAKidnapWithinFiveSeconds) {
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    const int with = frames_to_recover_after_kidnap(true, seed, 5 * kFramesPerS);
+    const int without = frames_to_recover_after_kidnap(false, seed, 30 * kFramesPerS);
+    std::printf("kidnap seed %llu: recovered after %.2f s with resetting, %s without\n",
+                static_cast<unsigned long long>(seed), with / 25.0,
+                without < 0 ? "not within 30 s" : (std::to_string(without / 25.0) + " s").c_str());
+    EXPECT_GE(with, 0);
+    EXPECT_LE(with, 5 * kFramesPerS);
+    EXPECT_TRUE(without < 0 || without > 2 * with) << "without resetting: " << without;
+  }
+}
+
+TEST(MclLocaliser, IsDeterministicForASeed) {
+  auto run = [](uint64_t seed) {
+    testing::SimParams sp;
+    sp.seed = 9;
+    Scenario sim(sp);
+    MclLocaliser mcl = make_mcl(sim, seed);
+    for (int f = 0; f < 100; ++f) run_frame(sim, mcl, f);
+    return mcl.estimate();
+  };
+  const RobotPoseEstimate a = run(4), b = run(4), c = run(5);
+  EXPECT_EQ(a.x_m, b.x_m);
+  EXPECT_EQ(a.y_m, b.y_m);
+  EXPECT_EQ(a.heading_rad, b.heading_rad);
+  EXPECT_EQ(a.confidence, b.confidence);
+  EXPECT_NE(a.x_m, c.x_m);
+}
+
+TEST(MclLocaliser, ResetConcentratesTheParticlesOnThePose) {
+  Scenario sim;
+  MclLocaliser mcl = make_mcl(sim, 1);
+  mcl.reset({0.4, -0.2, 1.0});
+  const RobotPoseEstimate e = mcl.estimate();
+  EXPECT_NEAR(e.x_m, 0.4, 0.01);
+  EXPECT_NEAR(e.y_m, -0.2, 0.01);
+  EXPECT_NEAR(e.heading_rad, 1.0, 0.01);
+  EXPECT_GT(e.confidence, 800.0);
+}
+
+TEST(ParticleSet, LowVarianceResamplingKeepsProportionsAndBestClusterPicksTheHeavierMode) {
+  std::vector<Particle> in;
+  for (int i = 0; i < 100; ++i) in.push_back({i < 50 ? 1.0 : -1.0, 0.5, 0.0, i < 50 ? 3.0 : 1.0});
+  RngStream rng(2, 0);
+  const std::vector<Particle> out = low_variance_resample(in, rng);
+  int positive = 0;
+  for (const Particle& p : out) positive += p.x_m > 0 ? 1 : 0;
+  EXPECT_EQ(positive, 75);  // systematic resampling: exact up to one
+  EXPECT_NEAR(effective_sample_size(out), 100.0, 1e-9);
+  const ClusterEstimate c = best_cluster(in, 1.5, 1.0, ClusterParams());
+  EXPECT_NEAR(c.pose.x_m, 1.0, 1e-12);
+  EXPECT_NEAR(c.weight_fraction, 0.75, 1e-12);
+  EXPECT_NEAR(c.spread_m, 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace legged::robot::localisation

@@ -1,0 +1,8 @@
+# Unit tests of the PWalk core (legged_pwalk).
+legged_add_unit_test(pwalk_tests
+  SOURCES
+    para_walk_params_test.cpp
+    leg_kinematics_test.cpp
+    locus_test.cpp
+    pwalk_test.cpp
+  LIBS legged_pwalk)
