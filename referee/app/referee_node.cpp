@@ -176,7 +176,17 @@ int run_referee_node(const RefereeNodeOptions& o) {
   RefereeCore core(*rules, *field, o.home, o.away);
   GameStatePublisher publisher(game_writer, control_writer);
   // The referee's hello: the first GameState (transient local) and a
-  // TICK_DONE for tick -1, which the world waits for before tick 0.
+  // TICK_DONE for tick -1, which the world waits for before tick 0 — sent
+  // once the truth reader has matched the world, so WorldTruth(0) is not lost.
+  const auto hello_deadline = Clock::now() + std::chrono::seconds(o.start_timeout_s);
+  while (truth_reader.matched() < 1 && !dds::shutdown_requested()) {
+    if (Clock::now() >= hello_deadline) {
+      return cli::fail("referee: no worldsim appeared on domain " + std::to_string(o.domain_id) + " within " +
+                           std::to_string(o.start_timeout_s) + " s",
+                       cli::kExitFailed);
+    }
+    std::this_thread::sleep_for(milliseconds(20));
+  }
   if (!publisher.publish_state(core.state(), -1) || !publisher.tick_done(-1)) {
     return cli::fail("referee: cannot publish GameState", cli::kExitFailed);
   }

@@ -105,8 +105,10 @@ class RobotLoop {
         break;
       }
       // Until the first frame, keep saying hello (tick -1) so the world
-      // knows this robot is ready even if it matched us late.
-      if (last_tick_ < 0 && Clock::now() - last_hello > milliseconds(200) && ep_.command.matched() > 0) {
+      // knows this robot is ready even if it matched us late. Only once
+      // both directions are matched: then no frame of tick 0 is lost.
+      if (last_tick_ < 0 && Clock::now() - last_hello > milliseconds(200) && ep_.command.matched() > 0 &&
+          ep_.sensor.matched() > 0) {
         msg::ActuatorCommand hello;
         to_actuator_command(o_.id, -1, RobotOutputs{}, &hello);
         ep_.command.write(hello);
