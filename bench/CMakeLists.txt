@@ -26,3 +26,12 @@ endif()
 add_executable(pwalk_bench pwalk_bench.cpp)
 target_link_libraries(pwalk_bench PRIVATE legged_pwalk benchmark::benchmark)
 legged_project_target(pwalk_bench)
+
+add_executable(image_camera_bench image_camera_bench.cpp)
+target_link_libraries(image_camera_bench PRIVATE legged_worldsim_core benchmark::benchmark)
+legged_project_target(image_camera_bench)
+
+add_executable(legs_bench legs_bench.cpp)
+target_link_libraries(legs_bench PRIVATE legged_worldsim_core legged_pwalk benchmark::benchmark)
+target_include_directories(legs_bench PRIVATE ${CMAKE_SOURCE_DIR})
+legged_project_target(legs_bench)

@@ -7,8 +7,21 @@ legged_project_target(legged_launch)
 
 add_subdirectory(eval)
 
+# `legged tournament` (tournament_command.h) with its in-process shoot-out kicks.
+add_library(legged_tournament_command STATIC
+  tournament_command.cpp tournament/shootout_kick.cpp tournament/tournament_progress.cpp)
+target_link_libraries(legged_tournament_command PUBLIC legged_launch legged_tournament legged_worldsim_core legged_robot_core)
+legged_project_target(legged_tournament_command)
+
+# `legged ref` (ref_command.h): inject a referee command over DDS.
+add_library(legged_ref_command STATIC ref_command.cpp)
+target_link_libraries(legged_ref_command PUBLIC legged_launch)
+legged_project_target(legged_ref_command)
+
 add_executable(legged main.cpp)
-target_link_libraries(legged PRIVATE legged_launch legged_loc_eval_command)
+target_link_libraries(legged PRIVATE legged_ref_command)
+target_link_libraries(legged PRIVATE legged_launch legged_loc_eval_command legged_walk_eval_command)
+target_link_libraries(legged PRIVATE legged_tournament_command)
 legged_project_target(legged)
 # The processes a match launches sit beside `legged`.
 add_dependencies(legged worldsim referee robot)

@@ -44,6 +44,8 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
       ->check(CLI::Range(1, 600000))
       ->capture_default_str();
   sub.add_flag("--quiet", o.quiet, "no progress line");
+  sub.add_flag("--manual", o.manual,
+               "the referee starts in INITIAL and waits for commands (`legged ref --domain N state ready`)");
 }
 
 namespace {
@@ -90,6 +92,7 @@ Status start_processes(const MatchOptions& o, const std::string& referee_result,
   if (Status s = procs->spawn("worldsim", world, logs_dir + "/worldsim.log"); !s.ok()) return s;
   std::vector<std::string> ref = with({bin + "/referee", "--home", o.home, "--away", o.away, "--half",
                                        std::to_string(o.half_s), "--result", referee_result, "--camera", o.camera});
+  if (o.manual) ref.push_back("--manual");
   if (!o.log_path.empty()) {
     ref.push_back("--log");
     ref.push_back(o.log_path);

@@ -31,6 +31,7 @@ struct MatchOptions {
   std::string dds_profile;
   int tick_timeout_ms = 2000;
   bool quiet = false;
+  bool manual = false;       // the referee waits in INITIAL for `legged ref` commands
 };
 
 // Adds the `match` subcommand's options to `sub`, bound to `o`.

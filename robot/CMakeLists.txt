@@ -7,8 +7,9 @@ add_library(legged_robot_core STATIC
   perception/perceive.cpp
   localisation/world_model.cpp
   behaviour/simple_behaviour.cpp
-  motion/motion.cpp)
-target_link_libraries(legged_robot_core PUBLIC legged_common)
+  motion/motion.cpp
+  motion/pwalk_motion.cpp)
+target_link_libraries(legged_robot_core PUBLIC legged_common legged_pwalk)
 legged_project_target(legged_robot_core)
 
 # Stage libraries that grow beside the foundation's thin stages.

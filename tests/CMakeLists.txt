@@ -11,7 +11,7 @@ function(legged_add_unit_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 endfunction()
 
-foreach(module common worldsim robot referee teamcomm launch adapters)
+foreach(module common worldsim robot referee teamcomm launch adapters tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${module}/CMakeLists.txt)
     add_subdirectory(unit/${module})
   endif()

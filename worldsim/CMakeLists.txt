@@ -4,11 +4,15 @@
 add_library(legged_worldsim_core STATIC
   physics/world.cpp
   physics/field_bodies.cpp
+  physics/leg_locomotion.cpp
   camera/blob_camera.cpp
   camera/scene_geometry.cpp
   camera/rasteriser.cpp
+  camera/image_camera.cpp
+  camera/image_palette.cpp
   sensors/robot_sensors.cpp)
-target_link_libraries(legged_worldsim_core PUBLIC legged_common box2d::box2d)
+# legged_pwalk: the leg model (leg_fk, body geometry) that moves bodies by their legs.
+target_link_libraries(legged_worldsim_core PUBLIC legged_common legged_pwalk box2d::box2d)
 legged_project_target(legged_worldsim_core)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)

@@ -14,3 +14,16 @@ goal_celebration_s: 1.0      # clock stopped after a goal, before READY
 inactive_after_ticks: 25     # one second of unanswered ticks -> inactive
 switch_ends_at_half: true    # teams change goals for the second half
 auto_start: true             # leave INITIAL at once (false: wait for a start command)
+
+# Fouls and stoppages. Seed 1.2.2: "only one defender allowed in the region
+# in front of each goal"; seed 8.1.1: robots "overlap their legs and lock
+# together ... they can take a long time to separate". The numbers are not
+# in the seed; assumed. A zero time disables the rule.
+stuck_ball_s: 10.0           # ball made no progress this long: dropped at the nearest neutral spot
+stuck_ball_progress_m: 0.10  # (neutral spots: centre and (+-L/4, +-W/4), referee_core.h)
+penalty_s: 30.0              # a penalised robot leaves the field this long (game time)
+illegal_defender: true       # a second defender in its own penalty region is penalised
+locked_s: 3.0                # robots of different teams locked this long are separated:
+locked_distance_m: 0.30      #   centres closer than this,
+locked_move_m: 0.05          #   each staying within this of where the lock began;
+separate_m: 0.20             #   each is put this far from their midpoint

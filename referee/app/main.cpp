@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   app.add_option("--result", o.result_path, "write the result JSON here");
   app.add_option("--log", o.log_path, "write WorldTruth and GameState changes as JSON lines here");
   app.add_option("--camera", o.camera_mode, "camera mode of the match (recorded in the result)");
+  app.add_flag("--manual", o.manual, "stay in INITIAL until `legged ref state ready` (or kickoff) starts the game");
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   if (auto s = legged::dds::resolve_process_options(o); !s.ok()) return legged::cli::fail(s);
   if (o.rules_path.empty()) o.rules_path = o.config_dir + "/rules/robocup2000.yaml";

@@ -85,6 +85,11 @@ Status MatchRecord::write_result(const RefereeCore& core, bool finished) const {
     if (e.team) je["team"] = team_colour_name(*e.team);
     events.push_back(je);
   }
+  json commands = json::array();
+  for (const auto& a : core.answers()) {
+    commands.push_back({{"tick", a.tick}, {"command_id", a.command_id}, {"verb", a.verb},
+                        {"type", a.applied ? "applied" : "rejected"}, {"detail", a.detail}, {"robots", a.robots}});
+  }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   json result{{"home", o_.home},
               {"away", o_.away},
@@ -99,6 +104,7 @@ Status MatchRecord::write_result(const RefereeCore& core, bool finished) const {
               {"sim_s", ticks_ * 0.04},
               {"wall_s", wall_s},
               {"events", events},
+              {"commands", commands},
               {"truth_hash", hex64(hash_.value())}};
   const auto dir = std::filesystem::path(o_.result_path).parent_path();
   std::error_code ec;

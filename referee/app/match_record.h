@@ -6,7 +6,8 @@
 //   {"home","away","score":[h,a],"status":"finished"|"stopped","seed",
 //    "half_s","ticks","playing_ticks","sim_s","wall_s","camera",
 //    "missed_answers":[per robot wire id],"events":[{"tick","type","detail",
-//    "robots","team"}],"truth_hash"}
+//    "robots","team"}],"commands":[{"tick","command_id","verb","type"
+//    (applied|rejected),"detail","robots"}],"truth_hash"}
 #pragma once
 
 #include <array>

@@ -82,6 +82,27 @@ void to_event_msg(const GameEvent& e, msg::RefereeEvent* m) {
   }
 }
 
+void to_answer_msg(const OrderAnswer& a, msg::RefereeEvent* m) {
+  m->command_id(a.command_id.substr(0, 64));
+  m->tick(static_cast<int32_t>(a.tick));
+  m->type(a.applied ? "applied" : "rejected");
+  m->accepted(a.applied);
+  m->detail(a.detail.substr(0, 256));
+  m->robot_ids().clear();
+  for (int r : a.robots) {
+    if (m->robot_ids().size() < 6) m->robot_ids().push_back(static_cast<uint16_t>(r));
+  }
+}
+
+RefereeOrder to_order(const msg::RefereeCommand& c) {
+  RefereeOrder o;
+  o.command_id = c.command_id();
+  o.verb = c.verb();
+  o.args.assign(c.args().begin(), c.args().end());
+  o.reason = c.reason();
+  return o;
+}
+
 // Publishes WorldControls with consecutive sequence numbers and the
 // GameState when it changes (ignoring the clock) or a simulated second
 // after the last one, each with the next revision.
@@ -156,6 +177,7 @@ int run_referee_node(const RefereeNodeOptions& o) {
   auto rules = RulesDef::load(o.rules_path);
   if (!rules) return cli::fail(rules.status());
   if (o.half_s > 0) rules->half_s = o.half_s;
+  if (o.manual) rules->auto_start = false;
 
   MatchRecord record(o, *rules);
   if (Status s = record.open_log(); !s.ok()) return cli::fail(s);
@@ -166,7 +188,9 @@ int run_referee_node(const RefereeNodeOptions& o) {
   dds::TopicWriter<msg::WorldControl, msg::WorldControlPubSubType> control_writer;
   dds::TopicWriter<msg::RefereeEvent, msg::RefereeEventPubSubType> event_writer;
   dds::TopicReader<msg::WorldTruth, msg::WorldTruthPubSubType> truth_reader;
-  for (Status s : {game_writer.init(**ctx, dds::kGameState.name, dds::kGameState.writer_profile),
+  dds::TopicReader<msg::RefereeCommand, msg::RefereeCommandPubSubType> command_reader;
+  for (Status s : {command_reader.init(**ctx, dds::kRefereeCommand.name, dds::kRefereeCommand.reader_profile),
+                   game_writer.init(**ctx, dds::kGameState.name, dds::kGameState.writer_profile),
                    control_writer.init(**ctx, dds::kWorldControl.name, dds::kWorldControl.writer_profile),
                    event_writer.init(**ctx, dds::kRefereeEvent.name, dds::kRefereeEvent.writer_profile),
                    truth_reader.init(**ctx, dds::kWorldTruth.name, dds::kWorldTruth.reader_profile)}) {
@@ -194,9 +218,13 @@ int run_referee_node(const RefereeNodeOptions& o) {
   int64_t expected_tick = 0;
   auto last_truth = Clock::now();
   bool started = false;
+  // Commands wait here for the next tick's step: what a step applies
+  // depends only on what arrived before it, never on the wall clock.
+  std::vector<RefereeOrder> orders;
   while (!dds::shutdown_requested()) {
     bool progressed = false;
     std::string bad;
+    command_reader.take_all([&](const msg::RefereeCommand& c) { orders.push_back(to_order(c)); });
     truth_reader.take_all([&](const msg::WorldTruth& m) {
       if (core.finished() || !bad.empty()) return;
       if (m.tick() != expected_tick) {
@@ -210,13 +238,19 @@ int run_referee_node(const RefereeNodeOptions& o) {
         bad = "WorldTruth at tick " + std::to_string(m.tick()) + " is malformed";
         return;
       }
-      RefereeStep step = core.step(truth);
+      RefereeStep step = core.step(truth, orders);
+      orders.clear();
       for (const ControlRequest& c : step.controls) publisher.control(c, truth.tick);
       publisher.maybe_publish_state(step.state, truth.tick);
       publisher.tick_done(truth.tick);
       for (const GameEvent& e : step.events) {
         msg::RefereeEvent em;
         to_event_msg(e, &em);
+        event_writer.write(em);
+      }
+      for (const OrderAnswer& a : step.answers) {
+        msg::RefereeEvent em;
+        to_answer_msg(a, &em);
         event_writer.write(em);
       }
       record.on_tick(m, step);

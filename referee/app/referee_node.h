@@ -4,6 +4,9 @@
 // RefereeEvent, and at the end writes the match result JSON.
 // --log writes WorldTruth every tick and every GameState change as JSON
 // lines, for later replay.
+// RefereeCommands are read between ticks and passed to the next tick's
+// step; every one is answered with a RefereeEvent carrying its command_id
+// (type "applied" or "rejected").
 #pragma once
 
 #include <cstdint>
@@ -23,6 +26,7 @@ struct RefereeNodeOptions : dds::ProcessOptions {
   std::string camera_mode = "blobs";  // recorded in the result
   int truth_timeout_ms = 15000;
   int start_timeout_s = 60;
+  bool manual = false;           // stay in INITIAL until a command moves on (rules auto_start false)
 };
 
 int run_referee_node(const RefereeNodeOptions& options);

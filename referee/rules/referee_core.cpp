@@ -40,7 +40,11 @@ RefereeCore::RefereeCore(const RulesDef& rules, const FieldModel& field, std::st
       set_ticks_(ticks_for_s(rules.set_s)),
       half_ticks_(ticks_for_s(rules.half_s)),
       half_time_ticks_(ticks_for_s(rules.half_time_s)),
-      celebration_ticks_(ticks_for_s(rules.goal_celebration_s)) {
+      celebration_ticks_(ticks_for_s(rules.goal_celebration_s)),
+      stuck_ball_ticks_(ticks_for_s(rules.stuck_ball_s)),
+      penalty_ticks_(ticks_for_s(rules.penalty_s)),
+      locked_ticks_(ticks_for_s(rules.locked_s)) {
+  region_entry_tick_.fill(-1);
   state_.teams[0].name = std::move(home_team);
   state_.teams[1].name = std::move(away_team);
   state_.teams[0].attacks_yellow = true;
@@ -51,15 +55,19 @@ RefereeCore::RefereeCore(const RulesDef& rules, const FieldModel& field, std::st
   state_.half_remaining_s = static_cast<double>(half_remaining_ticks_) * kTickS;
 }
 
-RefereeStep RefereeCore::step(const TruthView& truth) {
+RefereeStep RefereeCore::step(const TruthView& truth) { return step(truth, {}); }
+
+RefereeStep RefereeCore::step(const TruthView& truth, const std::vector<RefereeOrder>& orders) {
   const GameState before = state_;
   RefereeStep out;
   tick_ = truth.tick;
+  ball_m_ = truth.ball_m;
   state_.tick = truth.tick;
   ++ticks_stepped_;
 
-  if (phase_ != Phase::kFinished) {
-    track_answers(truth, &out);
+  if (phase_ != Phase::kFinished) track_answers(truth, &out);
+  // While paused (tick t-1 was paused in the world) nothing advances.
+  if (phase_ != Phase::kFinished && !state_.paused) {
     // Steps already shown in the current phase, step t-1 included: a phase
     // of n ticks is left at the step where this reaches n.
     ++phase_ticks_;
@@ -85,26 +93,41 @@ RefereeStep RefereeCore::step(const TruthView& truth) {
       case Phase::kPlaying: {
         // Step t-1 was played: the ball may have entered a goal during it.
         --half_remaining_ticks_;
+        count_down_penalties(&out);
         if (truth.ball_in_goal) {
           const GoalColour g = *truth.ball_in_goal;
-          const TeamColour scorer = scorer_for(state_, g);
-          TeamGameState& team = state_.team(scorer);
-          ++team.score;
-          state_.kickoff_team = other_team(scorer);
-          const std::string detail = std::string(team_colour_name(scorer)) + " (" + team.name + ") scores in the " +
-                                     (g == GoalColour::kYellow ? "yellow" : "blue") +
-                                     " goal: " + std::to_string(state_.teams[0].score) + "-" +
-                                     std::to_string(state_.teams[1].score);
-          emit(&out, "goal", detail, {}, scorer);
+          score(scorer_for(state_, g), std::string("in the ") + (g == GoalColour::kYellow ? "yellow" : "blue") + " goal",
+                &out);
           if (half_remaining_ticks_ > 0) enter(Phase::kGoalCelebration, &out);
         }
-        if (half_remaining_ticks_ <= 0) end_half(&out);
+        if (half_remaining_ticks_ <= 0) {
+          end_half(&out);
+        } else if (phase_ == Phase::kPlaying) {
+          run_fouls(truth, &out);
+        }
         break;
       }
       case Phase::kFinished:
         break;
     }
-    if (phase_ == Phase::kPlaying) ++playing_ticks_;
+  }
+  for (const RefereeOrder& order : orders) {
+    if (auto it = answered_ids_.find(order.command_id); it != answered_ids_.end()) {
+      out.answers.push_back(answers_[it->second]);  // a resend: the original answer, applied once
+      continue;
+    }
+    OrderAnswer a = apply(order, &out);
+    a.command_id = order.command_id;
+    a.verb = order.verb;
+    a.tick = tick_;
+    if (!order.command_id.empty()) answered_ids_[order.command_id] = answers_.size();
+    answers_.push_back(a);
+    out.answers.push_back(std::move(a));
+  }
+  if (clock_running()) ++playing_ticks_;
+  for (int wire = 0; wire < kMaxRobots; ++wire) {
+    const RobotId id = *RobotId::from_wire(static_cast<uint32_t>(wire));
+    state_.team(id.team).penalty_remaining_s[id.player - 1] = static_cast<double>(penalty_ticks_left_[wire]) * kTickS;
   }
 
   state_.half_remaining_s = static_cast<double>(half_remaining_ticks_) * kTickS;
@@ -135,6 +158,7 @@ void RefereeCore::enter(Phase phase, RefereeStep* out) {
       break;
     case Phase::kPlaying:
       state_.state = PlayState::kPlaying;
+      reset_fouls();
       break;
     case Phase::kGoalCelebration:
       state_.state = PlayState::kPlaying;
@@ -150,6 +174,7 @@ void RefereeCore::enter_ready(RefereeStep* out) {
   const TeamColour kicking = state_.kickoff_team;
   for (int wire = 0; wire < kMaxRobots; ++wire) {
     const RobotId id = *RobotId::from_wire(static_cast<uint32_t>(wire));
+    if (penalized(wire)) continue;  // stays off the field until it returns
     ControlRequest c;
     c.kind = ControlKind::kPlaceRobot;
     c.robot_wire_id = wire;
@@ -181,6 +206,11 @@ void RefereeCore::end_half(RefereeStep* out) {
     enter(Phase::kHalfTimeBreak, out);
     return;
   }
+  finish(out);
+}
+
+void RefereeCore::finish(RefereeStep* out) {
+  const std::string score = std::to_string(state_.teams[0].score) + "-" + std::to_string(state_.teams[1].score);
   emit(out, "finished", "full time: " + score, {}, std::nullopt);
   enter(Phase::kFinished, out);
   if (!end_sent_) {
@@ -189,6 +219,15 @@ void RefereeCore::end_half(RefereeStep* out) {
     control(out, end);
     end_sent_ = true;
   }
+}
+
+void RefereeCore::score(TeamColour scorer, const std::string& how, RefereeStep* out) {
+  TeamGameState& team = state_.team(scorer);
+  ++team.score;
+  state_.kickoff_team = other_team(scorer);
+  const std::string detail = std::string(team_colour_name(scorer)) + " (" + team.name + ") scores " + how + ": " +
+                             std::to_string(state_.teams[0].score) + "-" + std::to_string(state_.teams[1].score);
+  emit(out, "goal", detail, {}, scorer);
 }
 
 void RefereeCore::track_answers(const TruthView& truth, RefereeStep* out) {

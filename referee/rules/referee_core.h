@@ -40,12 +40,45 @@
 //   - GameState.last_control_seq counts every control emitted so far; the
 //     k-th control (0-based) of a step of n controls has sequence number
 //     last_control_seq - n + 1 + k.
+//
+// Fouls and stoppages (only while the clock runs: PLAYING, not paused, no
+// goal celebration; each is an event with the robots involved):
+//   - Stuck ball ("dropball"): the ball stayed within stuck_ball_progress_m
+//     of where it was when it last made progress for stuck_ball_ticks; it is
+//     put (kPlaceBall) on the nearest neutral spot (neutral_spots() below).
+//   - Illegal defender ("penalized", reason "illegal defender"): seed 1.2.2
+//     allows one defender in the penalty region in front of each goal. When
+//     two or more of a team's active robots stand in the region of the goal
+//     it defends, the one that entered first (ties: lowest player) stays and
+//     every other one is penalised.
+//   - Penalties: a penalised robot gets kSetActive false (the world parks it
+//     off the field) and GameState.penalized; penalty_remaining_s counts down
+//     with the game clock. At 0 it gets kSetActive true and kPlaceRobot at
+//     return_pose() ("unpenalized"). Kick-off placement leaves it alone.
+//   - Locked robots ("robots_separated", seed 8.1.1): two robots of different
+//     teams whose centres are closer than locked_distance_m, each staying
+//     within locked_move_m of where the lock began, for locked_ticks, are
+//     each moved (kPlaceRobot) separate_m away from their midpoint.
+//   - Robots that stop answering are marked inactive (above); a penalised
+//     robot is still tracked.
+//
+// Operator orders (RefereeOrder, from RefereeCommand over DDS) are passed to
+// step() and applied in order after the tick's automatic progression, so an
+// order applied at step t acts from tick t on (a pause applied at t leaves
+// the clock for t-1 counted and stops it from t). Each gets one OrderAnswer
+// in the same step: applied, or rejected with a reason that starts with
+// "unknown verb", "unknown robot", "bad arguments" or "illegal in this
+// state". An id seen before is not applied again; it gets the original
+// answer. While paused nothing advances: no phase timer, clock, penalty
+// timer or foul detection.
 #pragma once
 
 #include <array>
+#include <map>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/core/game_state.h"
@@ -72,6 +105,15 @@ struct RulesDef {
   bool switch_ends_at_half = true;
   // Leave INITIAL on the first step; false waits for start() (operator mode).
   bool auto_start = true;
+  // Fouls and stoppages (see the top of this file); a zero time disables.
+  double stuck_ball_s = 10.0;           // no progress this long: drop ball
+  double stuck_ball_progress_m = 0.10;  // moving less than this is no progress
+  double penalty_s = 30.0;              // a penalised robot stays out this long
+  bool illegal_defender = true;         // penalise a second defender in its own region
+  double locked_s = 3.0;                // locked together this long: separate
+  double locked_distance_m = 0.30;      // centres closer than this ...
+  double locked_move_m = 0.05;          // ... each moving less than this
+  double separate_m = 0.20;             // each robot moved this far from the midpoint
 
   // configs/rules/<name>.yaml; errors name the file, line and key. Unknown
   // keys, half_s that is not at least one tick, negative durations and
@@ -107,17 +149,53 @@ struct ControlRequest {
 
 struct GameEvent {
   int64_t tick = 0;
-  std::string type;         // kickoff, goal, half_time, second_half, finished, robot_inactive, robot_active
+  // kickoff, goal, half_time, second_half, finished, robot_inactive,
+  // robot_active, dropball, penalized, unpenalized, robots_separated, paused,
+  // resumed, state
+  std::string type;
   std::string detail;       // human-readable
   std::vector<int> robots;  // wire ids involved
   std::optional<TeamColour> team;
+};
+
+// An operator's command (RefereeCommand). Verbs and args:
+//   pause | resume | status | dropball
+//   goal <team> | kickoff <team>
+//   penalize <team> <player> (reason in `reason`) | unpenalize <team> <player>
+//   state <initial|ready|set|playing|finished>
+// <team> is red, blue, or a team's config name; <player> is 1..3.
+struct RefereeOrder {
+  std::string command_id;
+  std::string verb;
+  std::vector<std::string> args;
+  std::string reason;
+};
+
+struct OrderAnswer {
+  std::string command_id;
+  std::string verb;
+  int64_t tick = 0;         // the step it was decided at
+  bool applied = false;
+  std::string detail;       // what was done, or why it was rejected
+  std::vector<int> robots;  // wire ids involved
 };
 
 struct RefereeStep {
   GameState state;                       // GameState(t)
   std::vector<ControlRequest> controls;  // to send before GameState(t)
   std::vector<GameEvent> events;         // decided at t
+  std::vector<OrderAnswer> answers;      // one per order passed to step(), in order
 };
+
+// The five neutral spots a stuck ball is dropped on (not in the seed's
+// text; assumed): the centre spot and the points halfway from the centre
+// to each corner, (+-length/4, +-width/4).
+std::vector<Vec2> neutral_spots(const FieldModel& field);
+// The neutral spot nearest to p (ties: the first in neutral_spots order).
+Vec2 nearest_neutral_spot(const FieldModel& field, const Vec2& p);
+// Where a robot returns after a penalty: on the halfway line by the +y
+// sideline, in its own half, facing into the field; players spaced apart.
+Pose2D return_pose(const FieldModel& field, RobotId id, bool attacks_yellow);
 
 class RefereeCore {
  public:
@@ -128,6 +206,8 @@ class RefereeCore {
   // Call exactly once per tick, with increasing ticks. After FINISHED the
   // state only follows the tick and no controls or events are produced.
   RefereeStep step(const TruthView& truth);
+  // The same, applying `orders` after the tick's automatic progression.
+  RefereeStep step(const TruthView& truth, const std::vector<RefereeOrder>& orders);
 
   // Asks to leave INITIAL at the next step (when auto_start is false).
   // No effect in any other state.
@@ -136,13 +216,15 @@ class RefereeCore {
   const GameState& state() const { return state_; }
   bool finished() const { return state_.state == PlayState::kFinished; }
   const std::vector<GameEvent>& events() const { return events_; }
+  // Every answer given (duplicates of an id are not repeated here).
+  const std::vector<OrderAnswer>& answers() const { return answers_; }
   // Ticks of PLAYING so far with the clock running.
   int64_t playing_ticks() const { return playing_ticks_; }
   // Number of step() calls so far.
   int64_t ticks_stepped() const { return ticks_stepped_; }
   // Whether the game clock runs in the current state (PLAYING, no goal
   // celebration).
-  bool clock_running() const { return phase_ == Phase::kPlaying; }
+  bool clock_running() const { return phase_ == Phase::kPlaying && !state_.paused; }
   const RulesDef& rules() const { return rules_; }
 
  private:
@@ -157,6 +239,40 @@ class RefereeCore {
   void emit(RefereeStep* out, std::string type, std::string detail, std::vector<int> robots,
             std::optional<TeamColour> team);
   void control(RefereeStep* out, ControlRequest request);
+
+  // Fouls (referee_fouls.cpp), run on each played tick.
+  void run_fouls(const TruthView& truth, RefereeStep* out);
+  void check_stuck_ball(const TruthView& truth, RefereeStep* out);
+  void check_defenders(const TruthView& truth, RefereeStep* out);
+  void check_locked(const TruthView& truth, RefereeStep* out);
+  void count_down_penalties(RefereeStep* out);
+  void penalize(int wire, const std::string& reason, RefereeStep* out);
+  void unpenalize(int wire, const std::string& why, RefereeStep* out);
+  void reset_fouls();
+  void drop_ball(const Vec2& from, const std::string& why, RefereeStep* out);
+  bool penalized(int wire) const;
+
+  // Orders (referee_orders.cpp).
+  OrderAnswer apply(const RefereeOrder& order, RefereeStep* out);
+  OrderAnswer apply_state(const std::string& target, RefereeStep* out);
+  void score(TeamColour scorer, const std::string& how, RefereeStep* out);
+  void finish(RefereeStep* out);
+
+  std::vector<OrderAnswer> answers_;
+  std::map<std::string, size_t> answered_ids_;  // command id -> index in answers_
+  Vec2 ball_m_;                                 // ball of the tick being decided
+
+  // Foul state.
+  Vec2 ball_anchor_m_;
+  int64_t ball_still_ticks_ = 0;
+  std::array<int64_t, kMaxRobots> penalty_ticks_left_{};
+  std::array<int64_t, kMaxRobots> region_entry_tick_{};  // -1: outside its own penalty region
+  struct LockTrack {
+    int64_t ticks = 0;  // 0: not locked
+    Vec2 anchor_a, anchor_b;
+  };
+  std::array<LockTrack, 9> locks_{};  // red player i x blue player j: i * 3 + j
+  bool fouls_primed_ = false;        // anchors hold positions from a played tick
 
   RulesDef rules_;
   FieldModel field_;
@@ -179,6 +295,9 @@ class RefereeCore {
   int64_t half_ticks_ = 0;
   int64_t half_time_ticks_ = 0;
   int64_t celebration_ticks_ = 0;
+  int64_t stuck_ball_ticks_ = 0;
+  int64_t penalty_ticks_ = 0;
+  int64_t locked_ticks_ = 0;
 };
 
 }  // namespace legged::referee

@@ -23,7 +23,15 @@ Expected<RulesDef> read_rules(Expected<ConfigFile> file) {
       .optional("goal_celebration_s", &r.goal_celebration_s, Range{0.0, kMaxDurationS})
       .optional("inactive_after_ticks", &r.inactive_after_ticks, Range{1.0, 1e6})
       .optional("switch_ends_at_half", &r.switch_ends_at_half)
-      .optional("auto_start", &r.auto_start);
+      .optional("auto_start", &r.auto_start)
+      .optional("stuck_ball_s", &r.stuck_ball_s, Range{0.0, kMaxDurationS})
+      .optional("stuck_ball_progress_m", &r.stuck_ball_progress_m, Range{0.0, 10.0})
+      .optional("penalty_s", &r.penalty_s, Range{0.0, kMaxDurationS})
+      .optional("illegal_defender", &r.illegal_defender)
+      .optional("locked_s", &r.locked_s, Range{0.0, kMaxDurationS})
+      .optional("locked_distance_m", &r.locked_distance_m, Range{0.0, 10.0})
+      .optional("locked_move_m", &r.locked_move_m, Range{0.0, 10.0})
+      .optional("separate_m", &r.separate_m, Range{0.0, 10.0});
   // A half must hold at least one tick; the range above admits 0.
   if (m.has("half_s") && std::isfinite(r.half_s) && ticks_for_s(r.half_s) < 1) {
     std::ostringstream what;

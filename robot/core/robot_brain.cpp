@@ -13,13 +13,14 @@
 #include "robot/behaviour/simple_behaviour.h"
 #include "robot/localisation/localised_world_model.h"
 #include "robot/motion/motion.h"
+#include "robot/motion/pwalk_motion.h"
 #include "robot/perception/perceive.h"
 
 namespace legged::robot {
 
 struct RobotBrain::Impl {
   Impl(RobotId id_in, const TeamConfig& team_in, const RobotModel& model_in, const FieldModel& field_in,
-       uint64_t seed)
+       uint64_t seed, MotionStage motion)
       : id(id_in),
         team(team_in),
         model(model_in),
@@ -27,7 +28,9 @@ struct RobotBrain::Impl {
         world(make_world_model(id_in, field_in, team_in.localisation, seed, kTickS)),
         behaviour(id_in, team_in, model_in, field_in.def().ball_diameter_m / 2.0),
         rng(seed, RngEntity::kRobotBase, id_in.wire()),
-        reaction_ticks(static_cast<size_t>(std::max(0.0, std::round(team_in.simple.reaction_ticks)))) {}
+        reaction_ticks(static_cast<size_t>(std::max(0.0, std::round(team_in.simple.reaction_ticks)))) {
+    if (motion == MotionStage::kPWalk) pwalk = std::make_unique<PWalkMotion>(model_in, team_in);
+  }
 
   RobotId id;
   TeamConfig team;
@@ -39,11 +42,12 @@ struct RobotBrain::Impl {
   size_t reaction_ticks;
   std::deque<Percepts> pending;  // percepts waiting out the reaction delay
   Odometry last_odometry;
+  std::unique_ptr<PWalkMotion> pwalk;  // null: the thin stage
 };
 
 RobotBrain::RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
-                       uint64_t seed)
-    : impl_(std::make_unique<Impl>(id, team, model, field, seed)) {}
+                       uint64_t seed, MotionStage motion)
+    : impl_(std::make_unique<Impl>(id, team, model, field, seed, motion)) {}
 
 RobotBrain::~RobotBrain() = default;
 
@@ -58,7 +62,8 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
   }
   s.world->update(percepts, s.last_odometry, in.game, in.tick);
   const BehaviourOutput decision = s.behaviour.decide(s.world->state(), in.game, in.tick);
-  const MotionOutput motion = run_motion(decision.walk, in.joints, s.model, s.team);
+  const MotionOutput motion =
+      s.pwalk ? s.pwalk->step(decision.walk) : run_motion(decision.walk, in.joints, s.model, s.team);
   s.last_odometry = motion.odometry;
 
   RobotOutputs out;

@@ -84,10 +84,16 @@ struct RobotOutputs {
   std::string skill;                  // what the behaviour is doing, for monitors
 };
 
+// Which motion stage turns the WalkCommand into effector frames: the
+// foundation's thin stage (standing legs, odometry = commanded speed,
+// robot/motion/motion.h) or PWalk (robot/motion/pwalk_motion.h). The thin
+// stage stays the default until worlds move bodies by their legs.
+enum class MotionStage { kThin, kPWalk };
+
 class RobotBrain {
  public:
   RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
-             uint64_t seed);
+             uint64_t seed, MotionStage motion = MotionStage::kThin);
   ~RobotBrain();
   RobotBrain(const RobotBrain&) = delete;
   RobotBrain& operator=(const RobotBrain&) = delete;

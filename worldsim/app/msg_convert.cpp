@@ -28,6 +28,18 @@ std::optional<RobotCommand> to_robot_command(const legged::msg::ActuatorCommand&
     return std::nullopt;
   }
   RobotCommand c;
+  for (int k = 0; k < kSubstepsPerTick; ++k) {
+    for (int j = 0; j < 12; ++j) {
+      const double v = cmd.frames()[k].leg_rad()[j];
+      if (!std::isfinite(v)) {
+        *why = "frame " + std::to_string(k) + " leg joint " + std::to_string(j) + " is not a finite number";
+        return std::nullopt;
+      }
+      c.leg_frames[k][j] = v;
+    }
+  }
+  c.has_leg_frames = true;
+  c.walk_type = w.walk_type();
   c.present = true;
   // walk_type 2 (kick) and 255 (head only) do not move the body here.
   if (w.step_period_s() > 0.0 && (w.walk_type() == 0 || w.walk_type() == 1)) {

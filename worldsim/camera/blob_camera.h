@@ -78,6 +78,9 @@ class BlobCamera {
   LabelImage render_labels(const Scene& scene, int viewer_wire_id) const;
   // Blobs of the visible objects, one per visible object part.
   BlobList render_blobs(const Scene& scene, int viewer_wire_id) const;
+  // The drawn canvas itself (object id and colour class per pixel): the
+  // image camera (image_camera.h) paints its YUV image from it.
+  Canvas render_canvas(const Scene& scene, int viewer_wire_id) const { return draw(scene, viewer_wire_id); }
 
  private:
   Canvas draw(const Scene& scene, int viewer_wire_id) const;

@@ -10,6 +10,7 @@
 #include "common/core/hash.h"
 #include "common/field/kickoff.h"
 #include "worldsim/physics/field_bodies.h"
+#include "worldsim/physics/leg_locomotion.h"
 
 namespace legged::worldsim {
 
@@ -67,7 +68,16 @@ Pose2D parking_pose(const FieldModel& field, int wire_id) {
 
 struct World::Impl {
   explicit Impl(const WorldDef& d)
-      : def(d), rules(def.physics), b2(b2Vec2(0.0f, 0.0f)), rng(d.seed, RngEntity::kWorld) {}
+      : def(d),
+        rules(def.physics),
+        b2(b2Vec2(0.0f, 0.0f)),
+        rng(d.seed, RngEntity::kWorld),
+        kick_rng(d.seed, RngEntity::kWorld, kKickStreamOffset) {
+    LegDriveDef legs_def;
+    legs_def.joint_max_speed_radps = deg_to_rad(def.physics.leg_joint_max_speed_dps);
+    legs_def.ground_tolerance_mm = def.physics.leg_ground_tolerance_mm;
+    legs.fill(LegDrive(legs_def));
+  }
 
   WorldDef def;
   ContactRules rules;
@@ -78,10 +88,21 @@ struct World::Impl {
   std::array<RobotState, kMaxRobots> robots;
   int64_t tick = 0;
   bool paused = false;
-  RngStream rng;  // walk slip: the only randomness of the world
+  RngStream rng;  // walk slip
+  RngStream kick_rng;  // kick success and direction
+  std::array<LegDrive, kMaxRobots> legs;
+  std::array<std::array<double, 12>, kMaxRobots> last_leg_target{};
+  std::array<bool, kMaxRobots> has_last_leg_target{};
 
   void build();
-  RobotCommand with_slip(const RobotCommand& cmd);
+  struct SlipFactors {
+    double speed = 1.0;
+    double turn = 1.0;
+  };
+  SlipFactors draw_slip();
+  void walk_on_legs(int i, const RobotCommand& cmd, const SlipFactors& slip, int frame);
+  void maybe_kick(int i, const RobotCommand& cmd, int frame);
+  RobotCommand with_slip(const RobotCommand& cmd, const SlipFactors& slip);
   void drive_robot(int i, const RobotCommand& cmd);
   void move_head(int i, const RobotCommand& cmd);
   void roll_ball();
@@ -90,13 +111,18 @@ struct World::Impl {
 
 // Legs slip on the carpet: the body achieves the commanded walk only up to
 // a random factor, so odometry drifts as the seed says it does (5.1).
-RobotCommand World::Impl::with_slip(const RobotCommand& cmd) {
+World::Impl::SlipFactors World::Impl::draw_slip() {
+  SlipFactors f;
+  f.speed = std::max(0.0, 1.0 + rng.normal(0.0, def.physics.walk_speed_noise_fraction));
+  f.turn = std::max(0.0, 1.0 + rng.normal(0.0, def.physics.walk_turn_noise_fraction));
+  return f;
+}
+
+RobotCommand World::Impl::with_slip(const RobotCommand& cmd, const SlipFactors& slip) {
   RobotCommand c = cmd;
-  const double speed = 1.0 + rng.normal(0.0, def.physics.walk_speed_noise_fraction);
-  const double turn = 1.0 + rng.normal(0.0, def.physics.walk_turn_noise_fraction);
-  c.forward_mps *= std::max(0.0, speed);
-  c.left_mps *= std::max(0.0, speed);
-  c.turn_radps *= std::max(0.0, turn);
+  c.forward_mps *= slip.speed;
+  c.left_mps *= slip.speed;
+  c.turn_radps *= slip.turn;
   return c;
 }
 
@@ -171,6 +197,51 @@ void World::Impl::drive_robot(int i, const RobotCommand& cmd) {
   const double w = b->GetAngularVelocity();
   b->SetLinearVelocity(to_b2(nv));
   b->SetAngularVelocity(static_cast<float>(w + (turn - w) * k));
+}
+
+// The legs' motion of one frame, scaled by the tick's random slip factors
+// (the same draws with_slip() makes) and less the mean leg slip, set as the
+// body's velocity for the substep; Box2D then resolves the contacts.
+void World::Impl::walk_on_legs(int i, const RobotCommand& cmd, const SlipFactors& slip, int frame) {
+  b2Body* b = robot_bodies[i];
+  PlanarMotion m;
+  if (cmd.present && cmd.has_leg_frames) {
+    m = legs[i].frame(cmd.leg_frames[frame]);
+  } else {
+    legs[i].reset();
+  }
+  const double keep = std::max(0.0, 1.0 - def.physics.leg_slip_fraction);
+  const double lin = keep * slip.speed, ang = keep * slip.turn;
+  const Vec2 v = Vec2{m.dx_m, m.dy_m}.rotated(b->GetAngle()) * (lin / kSubstepSeconds);
+  b->SetLinearVelocity(to_b2(v));
+  b->SetAngularVelocity(static_cast<float>(m.dheading_rad * ang / kSubstepSeconds));
+}
+
+void World::Impl::maybe_kick(int i, const RobotCommand& cmd, int frame) {
+  if (!cmd.present || !cmd.has_leg_frames) {
+    has_last_leg_target[i] = false;
+    return;
+  }
+  const auto& target = cmd.leg_frames[frame];
+  const double front_a2 = 0.5 * (target[1] + target[4]);
+  const bool strike = cmd.walk_type == 2 && has_last_leg_target[i] &&
+                      0.5 * (last_leg_target[i][1] + last_leg_target[i][4]) - front_a2 > def.physics.kick_trigger_drop_rad;
+  last_leg_target[i] = target;
+  has_last_leg_target[i] = true;
+  if (!strike) return;
+  const PhysicsDef& p = def.physics;
+  b2Body* b = robot_bodies[i];
+  const double heading = b->GetAngle();
+  const Vec2 rel = (from_b2(ball_body->GetPosition()) - from_b2(b->GetPosition())).rotated(-heading);
+  const double front = def.robot.body.length_m / 2;
+  if (rel.x < front || rel.x > front + p.kick_zone_depth_m || std::abs(rel.y) > p.kick_zone_half_width_m) return;
+  if (!kick_rng.bernoulli(p.kick_success_probability)) {
+    ++robots[i].failed_kicks;
+    return;
+  }
+  const double dir = heading + kick_rng.normal(0.0, p.kick_direction_sd_rad);
+  ball_body->SetLinearVelocity(to_b2(Vec2{p.kick_speed_mps, 0.0}.rotated(dir)));
+  ++robots[i].kicks;
 }
 
 void World::Impl::move_head(int i, const RobotCommand& cmd) {
@@ -254,13 +325,23 @@ void World::step(const std::array<RobotCommand, kMaxRobots>& commands) {
   if (w.paused) return;
   // One slip draw per robot per tick, in wire-id order, so the sequence of
   // draws never depends on anything but the commands.
+  std::array<Impl::SlipFactors, kMaxRobots> slip;
   std::array<RobotCommand, kMaxRobots> slipped;
-  for (int i = 0; i < kMaxRobots; ++i) slipped[i] = w.with_slip(commands[i]);
+  for (int i = 0; i < kMaxRobots; ++i) {
+    slip[i] = w.draw_slip();
+    slipped[i] = w.with_slip(commands[i], slip[i]);
+  }
+  const bool legs = w.def.physics.legs_move_bodies;
   for (int s = 0; s < kSubstepsPerTick; ++s) {
     for (int i = 0; i < kMaxRobots; ++i) {
       if (!w.robots[i].active) continue;
-      w.drive_robot(i, slipped[i]);
+      if (legs) {
+        w.walk_on_legs(i, commands[i], slip[i], s);
+      } else {
+        w.drive_robot(i, slipped[i]);
+      }
       w.move_head(i, commands[i]);
+      w.maybe_kick(i, commands[i], s);
     }
     w.roll_ball();
     w.b2.Step(static_cast<float>(kSubstepSeconds), kVelocityIterations, kPositionIterations);

@@ -8,9 +8,14 @@
 //
 // Deterministic: the same WorldDef (seed included) and command sequence
 // give bit-identical states. No wall clock, no global state; the only
-// randomness, walk slip, comes from RngStream(seed, kWorld).
-// Until the locomotion issue lands, a body follows the commanded walk
-// velocity directly (capped by RobotModel::walk).
+// randomness, walk slip, comes from RngStream(seed, kWorld); the kick's
+// draws come from their own stream (kKickStreamOffset), so they never shift
+// the slip sequence.
+// By default a body follows the commanded walk velocity directly (capped by
+// RobotModel::walk). With PhysicsDef::legs_move_bodies it is moved by its
+// legs instead (leg_locomotion.h): each 8 ms frame, the commanded leg
+// joints (through the motors' speed limit) place the paws, and the body
+// moves so the paws on the ground stay put, less the slip.
 #pragma once
 
 #include <array>
@@ -45,7 +50,38 @@ struct PhysicsDef {
   double goal_restitution = 0.05;       // the goal's net swallows the ball instead of bouncing it out
   double ball_friction = 0.2;
   double robot_friction = 0.3;
+
+  // Bodies moved by legs (leg_locomotion.h). Off: the direct walk above.
+  // On: a robot's body follows its leg frames (RobotCommand::leg_frames);
+  // a robot without them stands still. walk_speed_noise_fraction and
+  // walk_turn_noise_fraction still scale each tick's motion (random slip);
+  // leg_slip_fraction is the mean part of the stride lost on the carpet.
+  // Calibrated by `legged walk-eval` so the seed's parameters give the
+  // seed's speeds (fast trot ~1200 cm/min, trot ~850 cm/min).
+  bool legs_move_bodies = false;
+  double leg_joint_max_speed_dps = 400.0;  // every leg motor's speed limit
+  double leg_slip_fraction = 0.02;          // 0..1 of the paws' motion lost
+  double leg_ground_tolerance_mm = 1.0;     // paws this close to the ground support the body
+
+  // The kick (walk type 2): when the front legs come down (the commanded
+  // front rotators A2 drop by more than kick_trigger_drop_rad from one
+  // frame to the next) with the ball's centre in the chest zone (from the
+  // body's front edge up to kick_zone_depth_m ahead of it, within
+  // kick_zone_half_width_m of the body axis), the ball is kicked with
+  // probability kick_success_probability (seed 6.4: about 80 %): it leaves
+  // at kick_speed_mps along the body heading turned by N(0,
+  // kick_direction_sd_rad). A failed kick leaves the ball where it is.
+  // Needs leg frames; the direct walk's standing legs never trigger it.
+  double kick_success_probability = 0.8;
+  double kick_speed_mps = 1.6;
+  double kick_direction_sd_rad = 0.12;
+  double kick_zone_depth_m = 0.10;
+  double kick_zone_half_width_m = 0.05;
+  double kick_trigger_drop_rad = 0.5;
 };
+
+// RngStream(seed, RngEntity::kWorld, kKickStreamOffset): the kick's draws.
+constexpr uint64_t kKickStreamOffset = 1000;
 
 struct WorldDef {
   FieldModel field;
@@ -63,6 +99,11 @@ struct RobotCommand {
   double head_tilt_rad = 0.0;    // targets, clamped to RobotModel::head
   double head_pan_rad = 0.0;
   double mouth_rad = 0.0;
+  // The 5 effector frames' leg joint targets (FL, FR, RL, RR x A1, A2, A3,
+  // radians), used when PhysicsDef::legs_move_bodies and by the kick.
+  bool has_leg_frames = false;
+  std::array<std::array<double, 12>, kSubstepsPerTick> leg_frames{};
+  int walk_type = 1;             // the WalkRequest's type: 0, 1 trot, 2 kick, 255 head only
 };
 
 struct RobotState {
@@ -75,6 +116,8 @@ struct RobotState {
   double mouth_rad = 0.0;
   bool active = true;            // on the field (false: removed, e.g. penalised)
   bool answered = true;          // its command for the last tick arrived
+  int kicks = 0;                 // kicks that launched the ball (for tests and tools)
+  int failed_kicks = 0;          // strikes with the ball in the chest zone that missed
 };
 
 struct BallState {

@@ -49,6 +49,22 @@ TEST(BadSamples, CommandWithNanOrAbsurdPeriodIsRefused) {
   EXPECT_NE(why.find("step_period_s"), std::string::npos);
 }
 
+TEST(BadSamples, LegFramesAndWalkTypeReachTheWorldAndNanLegsAreRefused) {
+  std::string why;
+  auto c = walking_command();
+  c.walk().walk_type(2);
+  for (int k = 0; k < 5; ++k) c.frames()[k].leg_rad()[4] = 0.1f * static_cast<float>(k + 1);
+  const auto rc = worldsim::to_robot_command(c, &why);
+  ASSERT_TRUE(rc.has_value()) << why;
+  EXPECT_TRUE(rc->has_leg_frames);
+  EXPECT_EQ(rc->walk_type, 2);
+  EXPECT_NEAR(rc->leg_frames[0][4], 0.1, 1e-6);
+  EXPECT_NEAR(rc->leg_frames[4][4], 0.5, 1e-6);
+  c.frames()[3].leg_rad()[7] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FALSE(worldsim::to_robot_command(c, &why).has_value());
+  EXPECT_NE(why.find("leg joint 7"), std::string::npos);
+}
+
 TEST(BadSamples, KickAndHeadOnlyDoNotMoveTheBody) {
   std::string why;
   auto c = walking_command();

@@ -1,6 +1,8 @@
 # Unit tests of the referee's pure core and of the kick-off placement it uses.
 legged_add_unit_test(referee_core_test SOURCES referee_core_test.cpp LIBS legged_referee_core)
 legged_add_unit_test(referee_rules_def_test SOURCES rules_def_test.cpp LIBS legged_referee_core)
+legged_add_unit_test(referee_fouls_test SOURCES referee_fouls_test.cpp LIBS legged_referee_core)
+legged_add_unit_test(referee_orders_test SOURCES referee_orders_test.cpp LIBS legged_referee_core)
 legged_add_unit_test(referee_kickoff_test SOURCES kickoff_test.cpp LIBS legged_referee_core)
 
 add_subdirectory(tournament)

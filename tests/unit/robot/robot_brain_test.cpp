@@ -80,6 +80,27 @@ TEST(RobotBrain, TwoBrainsFedTheSame200InputsGiveIdenticalOutputs) {
   EXPECT_NE(std::find(skills.begin(), skills.end(), "search"), skills.end());
 }
 
+TEST(RobotBrain, PWalkStageWalksOnItsLegsAndIsDeterministic) {
+  const RobotModel model;
+  const FieldModel field;
+  const TeamConfig team;
+  const std::vector<RobotInputs> inputs = scripted_inputs(model, field, 200);
+  RobotBrain a({TeamColour::kBlue, 2}, team, model, field, 42, MotionStage::kPWalk);
+  RobotBrain b({TeamColour::kBlue, 2}, team, model, field, 42, MotionStage::kPWalk);
+  int differing = 0, moving = 0, legs_moving = 0;
+  std::array<double, 12> last_legs{};
+  for (const RobotInputs& in : inputs) {
+    const RobotOutputs oa = a.step(in), ob = b.step(in);
+    if (!same(oa, ob)) ++differing;
+    if (oa.odometry.dx_m != 0.0 || oa.odometry.dheading_rad != 0.0) ++moving;
+    if (oa.frames[4].leg_rad != last_legs) ++legs_moving;
+    last_legs = oa.frames[4].leg_rad;
+  }
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(moving, 100);
+  EXPECT_GT(legs_moving, 100);  // PWalk's legs step, unlike the thin stage's fixed stance
+}
+
 TEST(RobotBrain, BallAheadWhilePlayingWalksAtItAndReportsItsOdometry) {
   const RobotModel model;
   const FieldModel field;

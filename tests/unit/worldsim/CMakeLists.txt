@@ -1,3 +1,5 @@
 legged_add_unit_test(worldsim_world_test SOURCES world_test.cpp LIBS legged_worldsim_core)
 legged_add_unit_test(worldsim_blob_camera_test SOURCES blob_camera_test.cpp LIBS legged_worldsim_core)
 legged_add_unit_test(worldsim_robot_sensors_test SOURCES robot_sensors_test.cpp LIBS legged_worldsim_core)
+legged_add_unit_test(worldsim_image_camera_test SOURCES image_camera_test.cpp LIBS legged_worldsim_core)
+legged_add_unit_test(worldsim_leg_locomotion_test SOURCES leg_locomotion_test.cpp LIBS legged_worldsim_core)

@@ -1,0 +1,20 @@
+# Essex Rovers (University of Essex), new in 2000. Seed 10.1.2: "unable to
+# compete in this match [v UNSW] due to technical difficulties"; that
+# forfeit is in configs/tournaments/robocup2000.yaml, not here (a team config
+# cannot express a forfeit). Their play is not described; ASSUMED: the
+# weakest team, slowest walk, least accurate, late reactions, dead reckoning.
+display_name: Essex Rovers
+walk:
+  walk_type: 1
+  pg: 100                         # 0.8 s per step
+  max_forward_m_per_step: 0.065   # about 490 cm/min
+  max_left_m_per_step: 0.025
+  max_turn_deg_per_step: 22
+simple_behaviour:
+  behind_ball_m: 0.18
+  aligned_rad: 0.7
+  search_turn_fraction: 0.45
+  reaction_ticks: 15
+  ball_memory_s: 1.0
+localisation:
+  method: dead_reckoning

@@ -1,0 +1,18 @@
+# RoboMutts (University of Melbourne), the host, new in 2000. Not described
+# in the seed report; ASSUMED: a weaker new team, slower walk, less accurate
+# pushing, late-ish reactions, dead reckoning only.
+display_name: RoboMutts
+walk:
+  walk_type: 1
+  pg: 90                          # 0.72 s per step
+  max_forward_m_per_step: 0.07    # about 580 cm/min
+  max_left_m_per_step: 0.03
+  max_turn_deg_per_step: 24
+simple_behaviour:
+  behind_ball_m: 0.18
+  aligned_rad: 0.65
+  search_turn_fraction: 0.5
+  reaction_ticks: 10
+  ball_memory_s: 1.2
+localisation:
+  method: dead_reckoning

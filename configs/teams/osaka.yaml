@@ -1,0 +1,19 @@
+# Baby Tigers (Osaka University). The seed report says nothing of their play;
+# ASSUMED: a mid-table 1999 team (taken as 1999's fourth in
+# configs/tournaments/robocup2000.yaml), a standard trot, somewhat slower and
+# less accurate than UNSW.
+display_name: Baby Tigers
+walk:
+  walk_type: 1
+  pg: 80                          # 0.64 s per step
+  max_forward_m_per_step: 0.09    # about 850 cm/min
+  max_left_m_per_step: 0.035
+  max_turn_deg_per_step: 30
+simple_behaviour:
+  behind_ball_m: 0.18
+  aligned_rad: 0.5
+  search_turn_fraction: 0.6
+  reaction_ticks: 3
+  ball_memory_s: 1.5
+localisation:
+  method: seed

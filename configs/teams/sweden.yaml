@@ -1,0 +1,18 @@
+# Team Sweden (Orebro University and 2 universities). Not described in the
+# seed report; ASSUMED: a weaker team, slower walk, less accurate pushing,
+# slightly late reactions, dead reckoning only.
+display_name: Team Sweden
+walk:
+  walk_type: 1
+  pg: 90                          # 0.72 s per step
+  max_forward_m_per_step: 0.075   # about 625 cm/min
+  max_left_m_per_step: 0.03
+  max_turn_deg_per_step: 25
+simple_behaviour:
+  behind_ball_m: 0.18
+  aligned_rad: 0.6
+  search_turn_fraction: 0.5
+  reaction_ticks: 8
+  ball_memory_s: 1.5
+localisation:
+  method: dead_reckoning

@@ -1,0 +1,18 @@
+# UPennalizers (University of Pennsylvania). Not described in the seed
+# report; ASSUMED: a mid-table team, standard trot, slower and less accurate
+# than UNSW.
+display_name: UPennalizers
+walk:
+  walk_type: 1
+  pg: 80                          # 0.64 s per step
+  max_forward_m_per_step: 0.085   # about 800 cm/min
+  max_left_m_per_step: 0.035
+  max_turn_deg_per_step: 28
+simple_behaviour:
+  behind_ball_m: 0.18
+  aligned_rad: 0.55
+  search_turn_fraction: 0.6
+  reaction_ticks: 5
+  ball_memory_s: 1.5
+localisation:
+  method: seed

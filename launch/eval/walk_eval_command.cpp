@@ -1,0 +1,158 @@
+// `legged walk-eval` (contract in walk_eval_command.h).
+#include "launch/eval/walk_eval_command.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "common/cli/cli_support.h"
+#include "common/config/config_paths.h"
+#include "launch/eval/walk_eval.h"
+
+namespace legged::launch {
+
+namespace {
+
+constexpr double kTolerance = 0.15;
+struct SpeedTarget {
+  const char* trial;
+  const char* key;
+  double cm_per_min;
+};
+constexpr SpeedTarget kTargets[] = {
+    {"fast_trot_forward", "fast_trot_forward_cm_per_min", 1200.0},
+    {"trot_forward", "trot_forward_cm_per_min", 850.0},
+};
+
+}  // namespace
+
+void add_walk_eval_options(CLI::App& sub, WalkEvalOptions& o) {
+  sub.description(
+      "evaluate PWalk with bodies moved by their legs: each walk type (fast trot, trot) with its table\n"
+      "defaults walks forward (full stride), sideways and turns on the spot on an empty field; reports\n"
+      "speeds from ground truth and PWalk's odometry error (% of distance, degrees per turn), against\n"
+      "the seed's speeds (fast trot ~1200 cm/min, trot ~850 cm/min, within 15 %)");
+  sub.add_option("--seed", o.seed, "world seed (random slip)")->capture_default_str();
+  sub.add_option("--seconds", o.measure_s, "measured simulated time per trial (after 1 s warm-up)")
+      ->check(CLI::Range(1.0, 600.0))
+      ->capture_default_str();
+  sub.add_option("--motor-dps", o.motor_dps, "leg motor speed limit, deg/s (default: PhysicsDef's)");
+  sub.add_option("--slip", o.slip, "mean fraction of stride lost, 0..1 (default: PhysicsDef's)");
+  sub.add_option("--ground-mm", o.ground_mm, "ground contact tolerance, mm (default: PhysicsDef's)");
+  sub.add_flag("--no-noise", o.no_noise, "turn the random walk slip off");
+  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
+  sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
+}
+
+int run_walk_eval(WalkEvalOptions o) {
+  o.config_dir = config_dir(o.config_dir);
+  auto field = FieldModel::load(o.config_dir + "/field.yaml");
+  if (!field) return cli::fail(field.status());
+  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
+  if (!robot) return cli::fail(robot.status());
+  if (o.slip > 1.0) return cli::fail("walk-eval: --slip: " + std::to_string(o.slip) + " is above 1");
+  eval::WalkEvalSetup setup;
+  setup.field = *field;
+  setup.robot = *robot;
+  setup.seed = o.seed;
+  setup.measure_s = o.measure_s;
+  if (o.motor_dps >= 0.0) setup.physics.leg_joint_max_speed_dps = o.motor_dps;
+  if (o.slip >= 0.0) setup.physics.leg_slip_fraction = o.slip;
+  if (o.ground_mm >= 0.0) setup.physics.leg_ground_tolerance_mm = o.ground_mm;
+  if (o.no_noise) setup.physics.walk_speed_noise_fraction = setup.physics.walk_turn_noise_fraction = 0.0;
+
+  std::vector<eval::WalkTrialResult> results;
+  const auto trials = eval::default_walk_trials();
+  for (const eval::WalkTrialSpec& t : trials) {
+    results.push_back(eval::run_walk_trial(setup, t));
+    std::fprintf(stderr, "walk-eval: [%zu/%zu] %s\n", results.size(), trials.size(), t.name.c_str());
+  }
+
+  std::printf("walk-eval: legs move bodies; motor limit %.0f deg/s, slip %.3f, walk noise %.2f/%.2f, seed %llu\n",
+              setup.physics.leg_joint_max_speed_dps, setup.physics.leg_slip_fraction,
+              setup.physics.walk_speed_noise_fraction, setup.physics.walk_turn_noise_fraction,
+              static_cast<unsigned long long>(o.seed));
+  std::printf("commanded: what a perfect walk of the request gives (cm/min; deg/s for the turns)\n");
+  std::printf("%-20s %4s %10s %10s %9s %10s %10s %10s %8s\n", "trial", "PG", "fwd_cm/min", "left_cm/min", "turn_d/s",
+              "commanded", "odo_err_%", "odo_deg/turn", "clamped");
+  for (const auto& r : results) {
+    const double cmd = r.commanded_forward_cm_per_min != 0.0 ? r.commanded_forward_cm_per_min
+                                                             : (r.commanded_left_cm_per_min != 0.0
+                                                                    ? r.commanded_left_cm_per_min
+                                                                    : r.commanded_turn_deg_per_s);
+    std::printf("%-20s %4d %10.0f %10.0f %9.1f %10.1f %10.1f %10.1f %8d\n", r.name.c_str(), r.pg,
+                r.forward_cm_per_min, r.left_cm_per_min, r.turn_deg_per_s, cmd, r.odometry_position_error_pct,
+                r.odometry_heading_error_deg_per_turn, r.clamped_frames);
+  }
+  nlohmann::json targets = nlohmann::json::object();
+  bool all_met = true;
+  for (const SpeedTarget& t : kTargets) {
+    for (const auto& r : results) {
+      if (r.name != t.trial) continue;
+      const bool met = std::abs(r.forward_cm_per_min - t.cm_per_min) <= kTolerance * t.cm_per_min;
+      all_met = all_met && met;
+      targets[t.key] = {{"target", t.cm_per_min}, {"tolerance", kTolerance}, {"value", r.forward_cm_per_min},
+                        {"met", met}};
+      std::printf("target %-30s %6.0f vs %4.0f +-15 %%: %s\n", t.key, r.forward_cm_per_min, t.cm_per_min,
+                  met ? "met" : "NOT met");
+    }
+  }
+  // The OdometryCalibration gains (pwalk.h) that would make PWalk's
+  // odometry match the truth: achieved / commanded, per walk type and axis.
+  nlohmann::json calibration = nlohmann::json::object();
+  for (const auto& r : results) {
+    const std::string type = r.walk_type == 0 ? "fast_trot" : "trot";
+    if (r.commanded_forward_cm_per_min != 0.0) {
+      calibration[type]["forward_gain"] = r.forward_cm_per_min / r.commanded_forward_cm_per_min;
+    } else if (r.commanded_left_cm_per_min != 0.0) {
+      calibration[type]["left_gain"] = r.left_cm_per_min / r.commanded_left_cm_per_min;
+    } else if (r.commanded_turn_deg_per_s != 0.0) {
+      calibration[type]["turn_gain"] = r.turn_deg_per_s / r.commanded_turn_deg_per_s;
+    }
+  }
+  for (auto it = calibration.begin(); it != calibration.end(); ++it) {
+    std::printf("fitted odometry calibration %-9s forward_gain %.3f left_gain %.3f turn_gain %.3f\n", it.key().c_str(),
+                it.value().value("forward_gain", 1.0), it.value().value("left_gain", 1.0),
+                it.value().value("turn_gain", 1.0));
+  }
+  if (o.json) {
+    nlohmann::json j;
+    j["fitted_calibration"] = calibration;
+    j["seed"] = o.seed;
+    j["measure_s"] = setup.measure_s;
+    j["physics"] = {{"legs_move_bodies", true},
+                    {"leg_joint_max_speed_dps", setup.physics.leg_joint_max_speed_dps},
+                    {"leg_slip_fraction", setup.physics.leg_slip_fraction},
+                    {"leg_ground_tolerance_mm", setup.physics.leg_ground_tolerance_mm},
+                    {"walk_speed_noise_fraction", setup.physics.walk_speed_noise_fraction},
+                    {"walk_turn_noise_fraction", setup.physics.walk_turn_noise_fraction}};
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& r : results) {
+      list.push_back({{"name", r.name},
+                      {"walk_type", r.walk_type},
+                      {"pg", r.pg},
+                      {"commanded_forward_cm_per_min", r.commanded_forward_cm_per_min},
+                      {"commanded_left_cm_per_min", r.commanded_left_cm_per_min},
+                      {"commanded_turn_deg_per_s", r.commanded_turn_deg_per_s},
+                      {"forward_cm_per_min", r.forward_cm_per_min},
+                      {"left_cm_per_min", r.left_cm_per_min},
+                      {"turn_deg_per_s", r.turn_deg_per_s},
+                      {"distance_m", r.distance_m},
+                      {"turned_deg", r.turned_deg},
+                      {"odometry_position_error_m", r.odometry_position_error_m},
+                      {"odometry_position_error_pct", r.odometry_position_error_pct},
+                      {"odometry_heading_error_deg", r.odometry_heading_error_deg},
+                      {"odometry_heading_error_deg_per_turn", r.odometry_heading_error_deg_per_turn},
+                      {"clamped_frames", r.clamped_frames}});
+    }
+    j["results"] = list;
+    j["targets"] = targets;
+    std::printf("%s\n", j.dump().c_str());
+  }
+  return all_met ? cli::kExitOk : cli::kExitFailed;
+}
+
+}  // namespace legged::launch

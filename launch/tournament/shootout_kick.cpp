@@ -1,0 +1,181 @@
+#include "launch/tournament/shootout_kick.h"
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "common/core/game_state.h"
+#include "common/core/rng.h"
+#include "common/core/robot_id.h"
+#include "common/field/kickoff.h"
+#include "robot/core/robot_brain.h"
+#include "worldsim/camera/blob_camera.h"
+#include "worldsim/physics/world.h"
+#include "worldsim/sensors/robot_sensors.h"
+
+namespace legged::launch {
+
+namespace {
+
+constexpr double kTickS = worldsim::kTickSeconds;
+// Placement jitter of the striker (a hand placement is never exact).
+constexpr double kJitterLateralM = 0.02;
+constexpr double kJitterHeadingRad = 0.03;
+// The goalie's guess: anywhere in this fraction of the half mouth.
+constexpr double kGoalieGuessFraction = 0.8;
+
+// As worldsim/app/msg_convert.cpp turns an actuator command into a body
+// command: the walk as body velocities, the head from the last frame.
+worldsim::RobotCommand body_command(const robot::RobotOutputs& out) {
+  worldsim::RobotCommand c;
+  c.present = true;
+  const robot::WalkCommand& walk = out.walk;
+  if (walk.step_period_s > 0.0 && (walk.walk_type == 0 || walk.walk_type == 1)) {
+    c.forward_mps = walk.forward_m_per_step / walk.step_period_s;
+    c.left_mps = walk.left_m_per_step / walk.step_period_s;
+    c.turn_radps = walk.turn_ccw_rad_per_step / walk.step_period_s;
+  }
+  const robot::JointAngles& last = out.frames.back();
+  c.head_tilt_rad = last.head_tilt_rad;
+  c.head_pan_rad = last.head_pan_rad;
+  c.mouth_rad = last.mouth_rad;
+  return c;
+}
+
+worldsim::Scene scene_of(const worldsim::World& world) {
+  worldsim::Scene scene;
+  scene.ball_m = world.ball().position_m;
+  for (int id = 0; id < kMaxRobots; ++id) {
+    const worldsim::RobotState& r = world.robot(id);
+    scene.robots[id] = worldsim::SceneRobot{r.id, r.pose, r.head_tilt_rad, r.head_pan_rad, r.active};
+  }
+  return scene;
+}
+
+robot::RobotInputs inputs_for(const worldsim::World& world, const worldsim::BlobCamera& camera,
+                              const worldsim::Scene& scene, int wire, const GameState& game) {
+  const worldsim::SensorReadings s = worldsim::read_sensors(world, wire);
+  robot::RobotInputs in;
+  in.tick = world.tick();
+  in.game = game;
+  in.blobs = camera.render_blobs(scene, wire);
+  in.joints.head_tilt_rad = s.head_tilt_rad;
+  in.joints.head_pan_rad = s.head_pan_rad;
+  in.joints.mouth_rad = s.mouth_rad;
+  in.ir_range_m = s.ir_range_m;
+  in.chin_switch = s.chin_switch;
+  in.mouth_load = s.mouth_load;
+  return in;
+}
+
+// The game as one robot is told it: SET for the first set_ticks ticks, then
+// PLAYING; the goalie (held) is told SET throughout, so it keeps its line.
+GameState game_at(int64_t tick, const KickSetup& setup, bool held) {
+  GameState g;
+  g.tick = tick;
+  g.state = tick < setup.set_ticks || held ? PlayState::kSet : PlayState::kPlaying;
+  g.kickoff_team = TeamColour::kRed;
+  g.team(TeamColour::kRed).attacks_yellow = true;
+  g.team(TeamColour::kBlue).attacks_yellow = false;
+  g.team(TeamColour::kRed).name = setup.striker.name;
+  g.team(TeamColour::kBlue).name = setup.goalie ? setup.goalie->name : "";
+  return g;
+}
+
+struct Player {
+  RobotId id;
+  std::unique_ptr<robot::RobotBrain> brain;
+};
+
+}  // namespace
+
+FieldModel penalty_arena(const FieldModel& field, double run_up_m) {
+  FieldDef arena = field.def();
+  arena.length_m = 2.0 * (arena.penalty_depth_m + run_up_m - kKickoffStrikerBehindBallM);
+  return FieldModel(arena);
+}
+
+Vec2 penalty_spot(const FieldModel& arena) { return {arena.half_length_m() - arena.def().penalty_depth_m, 0.0}; }
+
+uint64_t kick_seed(uint64_t match_seed, int side, int number) {
+  // Stream ids above every RngEntity, one per side and kick.
+  RngStream rng(match_seed, 1000 + static_cast<uint64_t>(side) * 1000 + static_cast<uint64_t>(number));
+  return rng.next_u64();
+}
+
+KickOutcome simulate_kick(const KickSetup& setup) {
+  const FieldModel arena = penalty_arena(setup.field, setup.run_up_m);
+  worldsim::WorldDef def;
+  def.field = arena;
+  def.robot = setup.robot;
+  def.seed = setup.seed;
+  worldsim::World world(def);
+  const worldsim::BlobCamera camera(arena, setup.robot);
+  RngStream placement(setup.seed, RngEntity::kTournament);
+
+  std::vector<Player> players;
+  const RobotId striker{TeamColour::kRed, 2};
+  const RobotId goalie{TeamColour::kBlue, 1};
+  players.push_back(
+      {striker, std::make_unique<robot::RobotBrain>(striker, setup.striker, setup.robot, arena, setup.seed)});
+  if (setup.goalie) {
+    players.push_back(
+        {goalie, std::make_unique<robot::RobotBrain>(goalie, *setup.goalie, setup.robot, arena, setup.seed)});
+  }
+  for (int w = 0; w < kMaxRobots; ++w) world.set_active(w, false);
+  for (const Player& p : players) world.set_active(p.id.wire(), true);
+  // The striker stands run_up_m straight behind the ball facing the goal,
+  // a hand placement off by a little.
+  const Vec2 spot = penalty_spot(arena);
+  Pose2D striker_pose{spot.x - setup.run_up_m, placement.uniform(-kJitterLateralM, kJitterLateralM),
+                      placement.uniform(-kJitterHeadingRad, kJitterHeadingRad)};
+  // The goalie guesses: it takes its place on the line at a seeded point of
+  // the mouth, as a keeper picks a side.
+  const double half_mouth = arena.def().goal_width_m / 2.0;
+  Pose2D goalie_pose = kickoff_pose(arena, goalie, /*attacks_yellow=*/false, /*kicking_off=*/false);
+  goalie_pose.x_m = arena.half_length_m() - kGoalieFromLineM;
+  goalie_pose.y_m = placement.uniform(-kGoalieGuessFraction, kGoalieGuessFraction) * half_mouth;
+  world.place_robot(striker.wire(), striker_pose);
+  if (setup.goalie) {
+    world.place_robot(goalie.wire(), goalie_pose);
+  }
+  world.place_ball(penalty_spot(arena));
+
+  const int64_t total = setup.set_ticks + static_cast<int64_t>(setup.duration_s / kTickS + 0.5);
+  std::array<worldsim::RobotCommand, kMaxRobots> commands{};
+  KickOutcome outcome;
+  for (int64_t tick = 0; tick < total; ++tick) {
+    const worldsim::Scene scene = scene_of(world);
+    for (Player& p : players) {
+      const GameState game = game_at(tick, setup, p.id == goalie);
+      const robot::RobotOutputs out = p.brain->step(inputs_for(world, camera, scene, p.id.wire(), game));
+      commands[p.id.wire()] = body_command(out);
+    }
+    world.step(commands);
+    outcome.ticks = tick + 1;
+    if (auto g = world.ball_in_goal()) {
+      outcome.goal = *g == GoalColour::kYellow;
+      break;
+    }
+  }
+  outcome.ball_end_m = world.ball().position_m;
+  return outcome;
+}
+
+Expected<referee::tournament::Shootout> simulate_shootout(const ShootoutSetup& setup) {
+  using referee::tournament::Kick;
+  using referee::tournament::Side;
+  auto kick = [&setup](const Kick& k) {
+    const bool home = k.side == Side::kHome;
+    KickSetup ks{setup.field,
+                 setup.robot,
+                 home ? setup.home : setup.away,
+                 home ? setup.away : setup.home,
+                 kick_seed(setup.match_seed, home ? 0 : 1, k.number),
+                 setup.kick_duration_s};
+    return simulate_kick(ks).goal;
+  };
+  return referee::tournament::run_shootout(kick, setup.max_sudden_death_rounds);
+}
+
+}  // namespace legged::launch

@@ -1,0 +1,68 @@
+#include "robot/motion/pwalk_motion.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/core/geometry.h"
+
+namespace legged::robot {
+namespace {
+
+constexpr double kFrameS = pwalk::kFrameS;
+
+int team_pg(const TeamWalkDef& walk) {
+  const int pg = static_cast<int>(std::lround(walk.pg / 5.0)) * 5;
+  return std::clamp(pg, 5, 500);
+}
+
+pwalk::PWalkConfig pwalk_config(const RobotModel& model) {
+  pwalk::PWalkConfig c;
+  c.head = model.head;
+  return c;
+}
+
+double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
+
+}  // namespace
+
+pwalk::ParaWalkParams to_para_walk(const WalkCommand& cmd, const TeamWalkDef& walk) {
+  const bool head_only = cmd.walk_type == kHeadOnlyWalkType;
+  const int walk_type = head_only ? pwalk::kHeadOnly : cmd.walk_type;
+  pwalk::ParaWalkParams p = pwalk::default_params(head_only ? walk.walk_type : walk_type);
+  p.walk_type = walk_type;
+  p.pg = team_pg(walk);
+  const double step_s = p.pg * kFrameS;
+  const double scale = cmd.step_period_s > 0.0 && std::isfinite(cmd.step_period_s) ? step_s / cmd.step_period_s : 1.0;
+  p.forward_cm = std::clamp(finite_or_zero(cmd.forward_m_per_step) * scale * 100.0, -10.0, 10.0);
+  p.left_cm = std::clamp(finite_or_zero(cmd.left_m_per_step) * scale * 100.0, -8.0, 8.0);
+  p.turn_ccw_deg = std::clamp(rad_to_deg(finite_or_zero(cmd.turn_ccw_rad_per_step) * scale), -60.0, 60.0);
+  if (head_only) p.forward_cm = p.left_cm = p.turn_ccw_deg = 0.0;
+  p.head_type = cmd.head_type == 1 ? pwalk::kHeadRelative
+                                   : (cmd.head_type == 2 ? pwalk::kHeadAbsolute : pwalk::kHeadNone);
+  p.tilt_deg = std::clamp(rad_to_deg(finite_or_zero(cmd.head_tilt_rad)), -360.0, 360.0);
+  p.pan_deg = std::clamp(rad_to_deg(finite_or_zero(cmd.head_pan_rad)), -360.0, 360.0);
+  p.mouth_deg = std::clamp(rad_to_deg(finite_or_zero(cmd.mouth_rad)), -90.0, 90.0);
+  return p;
+}
+
+PWalkMotion::PWalkMotion(const RobotModel& model, const TeamConfig& team)
+    : walk_(team.walk), pwalk_(pwalk_config(model)) {}
+
+MotionOutput PWalkMotion::step(const WalkCommand& cmd) {
+  pwalk_.request(to_para_walk(cmd, walk_));
+  const auto frames = pwalk_.next_tick();
+  MotionOutput out;
+  for (int k = 0; k < kFramesPerTick; ++k) {
+    JointAngles& f = out.frames[k];
+    f.leg_rad = frames[k].leg_rad;
+    f.head_tilt_rad = frames[k].head_tilt_rad;
+    f.head_pan_rad = frames[k].head_pan_rad;
+    f.head_roll_rad = frames[k].head_roll_rad;
+    f.mouth_rad = frames[k].mouth_rad;
+  }
+  const pwalk::Odometry odo = pwalk_.last_tick_odometry();
+  out.odometry = {odo.dx_m, odo.dy_m, odo.dheading_rad};
+  return out;
+}
+
+}  // namespace legged::robot

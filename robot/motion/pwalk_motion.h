@@ -1,0 +1,53 @@
+// The PWalk motion stage: the behaviour's WalkCommand driven through the
+// parameterised walk (seed section 6.2, appendix "ParaWalk Documentation"),
+// in the place of the foundation's thin stage (motion.h): same inputs, same
+// output.
+//
+// REQUIRES: one WalkCommand per 40 ms tick (SI per step), the team's walk
+//           section (walk type table and PG) and the robot model (head
+//           limits). The joint readings are not needed: PWalk tracks the
+//           pose it commanded, as on the robot.
+// PROVIDES: MotionOutput: the 5 effector frames PWalk produced for the tick
+//           (12 leg joints + head + mouth) and PWalk's odometry for it.
+//
+// CONVERSION (to_para_walk):
+//   - walk type: 0, 1, 2 as given; 255 (head only) is PWalk's 1000.
+//   - stance (hF, hB, hdF, hdB, ffO, fsO, bfO, bsO) from the walk type's
+//     table (default_params); PG from TeamWalkDef::pg, rounded to a
+//     multiple of 5 in [5, 500].
+//   - per-step motion: metres -> cm, radians -> degrees. A command whose
+//     step_period_s differs from PG x 8 ms keeps its velocity: the per-step
+//     amounts are rescaled to PWalk's step. Each is then clamped to
+//     validate()'s range (forward +-10 cm, left +-8 cm, turn +-60 deg).
+//   - head: type 0 none, 1 relative, 2 absolute (the seed's hType);
+//     radians -> degrees; mouth in degrees (absolute).
+// Deterministic; no allocation after construction.
+#pragma once
+
+#include "common/config/robot_model.h"
+#include "common/config/team_config.h"
+#include "robot/core/robot_brain.h"
+#include "robot/motion/motion.h"
+#include "robot/motion/pwalk/pwalk.h"
+
+namespace legged::robot {
+
+// The PWalk request a WalkCommand stands for (see CONVERSION above).
+pwalk::ParaWalkParams to_para_walk(const WalkCommand& cmd, const TeamWalkDef& walk);
+
+class PWalkMotion {
+ public:
+  PWalkMotion(const RobotModel& model, const TeamConfig& team);
+
+  // One tick: requests the command's walk and returns PWalk's 5 frames and
+  // odometry. A request PWalk refuses leaves the previous one in force.
+  MotionOutput step(const WalkCommand& cmd);
+
+  const pwalk::PWalk& pwalk() const { return pwalk_; }
+
+ private:
+  TeamWalkDef walk_;
+  pwalk::PWalk pwalk_;
+};
+
+}  // namespace legged::robot

@@ -1,0 +1,78 @@
+// The penalty kick simulator of `legged tournament` (shootout_kick.h).
+#include "launch/tournament/shootout_kick.h"
+
+#include <gtest/gtest.h>
+
+#include "common/config/config_paths.h"
+
+namespace legged::launch {
+namespace {
+
+KickSetup setup_for(const std::string& striker, const std::optional<std::string>& goalie, uint64_t seed) {
+  const std::string dir = config_dir();
+  KickSetup s;
+  s.field = *FieldModel::load(dir + "/field.yaml");
+  s.robot = *RobotModel::load(dir + "/robot.yaml");
+  s.striker = *TeamConfig::load(*team_config_path(dir, striker));
+  if (goalie) s.goalie = *TeamConfig::load(*team_config_path(dir, *goalie));
+  s.seed = seed;
+  return s;
+}
+
+TEST(ShootoutKick, SameSeedSameKick) {
+  const KickSetup s = setup_for("unsw", "cmu", 42);
+  const KickOutcome a = simulate_kick(s);
+  const KickOutcome b = simulate_kick(s);
+  EXPECT_EQ(a.goal, b.goal);
+  EXPECT_EQ(a.ticks, b.ticks);
+  EXPECT_EQ(a.ball_end_m.x, b.ball_end_m.x);
+  EXPECT_EQ(a.ball_end_m.y, b.ball_end_m.y);
+}
+
+TEST(ShootoutKick, DifferentSeedsDifferentKicks) {
+  const KickOutcome a = simulate_kick(setup_for("unsw", "cmu", 1));
+  const KickOutcome b = simulate_kick(setup_for("unsw", "cmu", 2));
+  EXPECT_TRUE(a.ticks != b.ticks || a.ball_end_m.x != b.ball_end_m.x || a.ball_end_m.y != b.ball_end_m.y);
+}
+
+TEST(ShootoutKick, StrikerWithNoGoalieScoresMostKicks) {
+  int goals = 0;
+  const int kicks = 10;
+  for (int k = 1; k <= kicks; ++k) {
+    const KickOutcome o = simulate_kick(setup_for("unsw", std::nullopt, kick_seed(7, 0, k)));
+    if (o.goal) ++goals;
+  }
+  EXPECT_GE(goals, 6) << goals << " of " << kicks;
+}
+
+TEST(ShootoutKick, GoalieOnTheLineSavesSomeKicks) {
+  int with_goalie = 0, without = 0;
+  for (int k = 1; k <= 10; ++k) {
+    with_goalie += simulate_kick(setup_for("unsw", "cmu", kick_seed(7, 0, k))).goal ? 1 : 0;
+    without += simulate_kick(setup_for("unsw", std::nullopt, kick_seed(7, 0, k))).goal ? 1 : 0;
+  }
+  EXPECT_LT(with_goalie, without);
+  EXPECT_GT(with_goalie, 0);
+}
+
+TEST(ShootoutKick, KickSeedsDifferBySideAndNumber) {
+  EXPECT_EQ(kick_seed(5, 0, 1), kick_seed(5, 0, 1));
+  EXPECT_NE(kick_seed(5, 0, 1), kick_seed(5, 1, 1));
+  EXPECT_NE(kick_seed(5, 0, 1), kick_seed(5, 0, 2));
+  EXPECT_NE(kick_seed(5, 0, 1), kick_seed(6, 0, 1));
+}
+
+TEST(ShootoutKick, ShootoutIsDeterministicAndValid) {
+  const KickSetup k = setup_for("unsw", "cmu", 1);
+  const ShootoutSetup s{k.field, k.robot, k.striker, *k.goalie, 99, kKickDurationS, 50};
+  auto a = simulate_shootout(s);
+  auto b = simulate_shootout(s);
+  ASSERT_TRUE(a) << a.status().message();
+  ASSERT_TRUE(b);
+  EXPECT_EQ(*a, *b);
+  EXPECT_TRUE(referee::tournament::validate_shootout(*a, 50).ok());
+  EXPECT_NE(a->home_goals(), a->away_goals());
+}
+
+}  // namespace
+}  // namespace legged::launch

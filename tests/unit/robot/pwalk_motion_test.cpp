@@ -1,0 +1,93 @@
+// The PWalk motion stage: WalkCommand -> ParaWalkParams, frames and
+// odometry from PWalk, and the brain running on it.
+#include "robot/motion/pwalk_motion.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/core/geometry.h"
+
+namespace legged::robot {
+namespace {
+
+TEST(PWalkMotion, CommandBecomesTheSeedsUnitsWithTheTeamsPg) {
+  TeamWalkDef team;
+  team.walk_type = 0;
+  team.pg = 65;
+  WalkCommand c;
+  c.walk_type = 0;
+  c.forward_m_per_step = 0.08;
+  c.left_m_per_step = -0.02;
+  c.turn_ccw_rad_per_step = deg_to_rad(15.0);
+  c.step_period_s = 0.52;
+  c.head_type = 2;
+  c.head_tilt_rad = deg_to_rad(-20.0);
+  c.head_pan_rad = deg_to_rad(30.0);
+  const pwalk::ParaWalkParams p = to_para_walk(c, team);
+  EXPECT_EQ(p.walk_type, pwalk::kFastTrot);
+  EXPECT_EQ(p.pg, 65);
+  EXPECT_NEAR(p.forward_cm, 8.0, 1e-9);
+  EXPECT_NEAR(p.left_cm, -2.0, 1e-9);
+  EXPECT_NEAR(p.turn_ccw_deg, 15.0, 1e-9);
+  EXPECT_DOUBLE_EQ(p.hf_mm, 73.0);  // the fast trot's table stance
+  EXPECT_EQ(p.head_type, pwalk::kHeadAbsolute);
+  EXPECT_NEAR(p.tilt_deg, -20.0, 1e-9);
+  EXPECT_NEAR(p.pan_deg, 30.0, 1e-9);
+  EXPECT_TRUE(pwalk::validate(p).ok());
+}
+
+TEST(PWalkMotion, OtherStepPeriodKeepsTheVelocityAndRangesAreClamped) {
+  TeamWalkDef team;  // trot, PG 80 (0.64 s)
+  WalkCommand c;
+  c.forward_m_per_step = 0.032;  // over 0.32 s: 0.1 m/s
+  c.step_period_s = 0.32;
+  EXPECT_NEAR(to_para_walk(c, team).forward_cm, 6.4, 1e-9);
+  c.forward_m_per_step = 1.0;
+  c.left_m_per_step = -1.0;
+  c.turn_ccw_rad_per_step = 5.0;
+  c.step_period_s = 0.64;
+  const pwalk::ParaWalkParams p = to_para_walk(c, team);
+  EXPECT_DOUBLE_EQ(p.forward_cm, 10.0);
+  EXPECT_DOUBLE_EQ(p.left_cm, -8.0);
+  EXPECT_DOUBLE_EQ(p.turn_ccw_deg, 60.0);
+  EXPECT_TRUE(pwalk::validate(p).ok());
+  c.walk_type = kHeadOnlyWalkType;
+  EXPECT_EQ(to_para_walk(c, team).walk_type, pwalk::kHeadOnly);
+  EXPECT_DOUBLE_EQ(to_para_walk(c, team).forward_cm, 0.0);
+}
+
+TEST(PWalkMotion, WalkingMovesTheLegsAndReportsPWalksOdometry) {
+  RobotModel model;
+  TeamConfig team;
+  PWalkMotion motion(model, team);
+  WalkCommand c;
+  c.forward_m_per_step = 0.064;  // 0.1 m/s at 0.64 s per step
+  double dx = 0.0;
+  std::array<double, 12> first = motion.step(c).frames[0].leg_rad;
+  bool legs_moved = false;
+  for (int t = 0; t < 32; ++t) {  // 2 steps
+    const MotionOutput out = motion.step(c);
+    dx += out.odometry.dx_m;
+    for (int j = 0; j < 12; ++j) legs_moved = legs_moved || std::abs(out.frames[4].leg_rad[j] - first[j]) > 0.05;
+  }
+  EXPECT_TRUE(legs_moved);
+  EXPECT_NEAR(dx, 0.1 * 32 * 0.04, 0.005);
+}
+
+TEST(PWalkMotion, StandingCommandGivesNoOdometryAndTheHeadFollows) {
+  RobotModel model;
+  TeamConfig team;
+  PWalkMotion motion(model, team);
+  WalkCommand c;
+  c.head_type = 2;
+  c.head_pan_rad = 0.5;
+  MotionOutput out;
+  for (int t = 0; t < 10; ++t) out = motion.step(c);
+  EXPECT_DOUBLE_EQ(out.odometry.dx_m, 0.0);
+  EXPECT_DOUBLE_EQ(out.odometry.dheading_rad, 0.0);
+  EXPECT_NEAR(out.frames[4].head_pan_rad, 0.5, 1e-6);
+}
+
+}  // namespace
+}  // namespace legged::robot

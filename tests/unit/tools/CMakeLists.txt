@@ -1,0 +1,2 @@
+legged_add_unit_test(tools_colour_trainer_test SOURCES colour_trainer_test.cpp
+  LIBS legged_colour_trainer legged_frame_tools)

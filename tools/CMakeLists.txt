@@ -1,0 +1,41 @@
+# Offline tools: labelled frame rendering and the colour-table trainer
+# (docs/vision.md). The default colour table is made here at build time
+# from frames rendered with a fixed seed; it is not committed.
+add_library(legged_frame_tools STATIC
+  frames/frame_set.cpp
+  frames/scene_sampler.cpp
+  frames/render_set.cpp)
+target_include_directories(legged_frame_tools PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_frame_tools PUBLIC legged_worldsim_core nlohmann_json::nlohmann_json)
+legged_project_target(legged_frame_tools)
+
+add_library(legged_colour_trainer STATIC colour_trainer/trainer.cpp)
+target_link_libraries(legged_colour_trainer PUBLIC legged_vision)
+legged_project_target(legged_colour_trainer)
+
+add_executable(render_frames render_frames/main.cpp)
+target_link_libraries(render_frames PRIVATE legged_frame_tools)
+legged_project_target(render_frames)
+
+add_executable(colour_trainer colour_trainer/main.cpp)
+target_link_libraries(colour_trainer PRIVATE legged_colour_trainer legged_frame_tools)
+legged_project_target(colour_trainer)
+
+# The default table: 300 frames (100 each at lighting 1.0, 0.85, 0.7) from
+# seed 2000, trained with the default parameters. Deterministic.
+set(LEGGED_COLOUR_DIR ${CMAKE_BINARY_DIR}/colour)
+set(LEGGED_DEFAULT_FRAMES ${LEGGED_COLOUR_DIR}/default_frames)
+add_custom_command(
+  OUTPUT ${LEGGED_DEFAULT_FRAMES}/index.json
+  COMMAND render_frames --dump-frames ${LEGGED_DEFAULT_FRAMES} --frames 300 --seed 2000
+          --lighting 1.0,0.85,0.7 --config-dir ${CMAKE_SOURCE_DIR}/configs
+  DEPENDS render_frames ${CMAKE_SOURCE_DIR}/configs/field.yaml ${CMAKE_SOURCE_DIR}/configs/robot.yaml
+  COMMENT "Rendering the default colour table's training frames"
+  VERBATIM)
+add_custom_command(
+  OUTPUT ${LEGGED_COLOUR_DIR}/default.lct
+  COMMAND colour_trainer --frames ${LEGGED_DEFAULT_FRAMES} --out ${LEGGED_COLOUR_DIR}/default.lct
+  DEPENDS colour_trainer ${LEGGED_DEFAULT_FRAMES}/index.json
+  COMMENT "Training the default colour table (colour/default.lct)"
+  VERBATIM)
+add_custom_target(default_colour_table ALL DEPENDS ${LEGGED_COLOUR_DIR}/default.lct)

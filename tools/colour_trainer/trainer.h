@@ -1,0 +1,98 @@
+// The offline colour-table trainer (seed section 3.1): from hand- (here:
+// ground-truth-) labelled YUV pixels to the onboard ColourTable.
+//
+// REQUIRES: labelled pixels (YUV bytes and a ColourClass per pixel), the Y
+//           plane boundaries (default: the seed's 14 unequal planes) and the
+//           TrainerParams.
+// PROVIDES: a ColourTable and a report of what training did.
+//
+// Method, per Y plane and per colour class (every class but unclassified):
+//  1. Histogram the class's pixels of that plane over the 256x256 <U,V> grid.
+//     A class with fewer than min_pixels pixels in the plane gets no polygon.
+//  2. Robust centre: the per-axis medians of U and V. Outlier rejection:
+//     drop the outlier_fraction of the class's pixels farthest (Euclidean in
+//     UV) from that centre.
+//  3. The polygon: the convex hull of the remaining distinct <U,V> points,
+//     grown by `margin` UV units (each edge moved outward), so held-out
+//     pixels a noise step outside the training points still fall inside.
+//  4. Rasterise every polygon into the plane; cells claimed by polygons of
+//     two or more classes are dropped (left unclassified), as the seed 2000
+//     trainer did to remove ambiguity.
+//  5. Negative evidence (optional, on by default): a cell whose training
+//     pixels labelled unclassified (background clutter, robot bodies)
+//     outnumber those of the cell's class is cleared, so skin and orange-ish
+//     background cannot sit inside the ball's polygon.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "common/core/colour_class.h"
+#include "common/core/status.h"
+#include "robot/vision/colour_table.h"
+
+namespace legged::tools {
+
+struct TrainerParams {
+  std::vector<int> plane_boundaries = robot::vision::ColourTable::default_plane_boundaries();
+  double outlier_fraction = 0.005;
+  int min_pixels = 16;
+  double margin = 1.5;
+  bool negative_evidence = true;
+};
+
+// Accumulated training pixels: per plane and class a UV histogram.
+class TrainingPixels {
+ public:
+  // Boundaries must be valid (ColourTable::validate_boundaries).
+  explicit TrainingPixels(const std::vector<int>& boundaries);
+
+  // `n` pixels: yuv holds 3n bytes, labels n classes.
+  void add(const uint8_t* yuv, const ColourClass* labels, size_t n);
+
+  int plane_count() const { return static_cast<int>(boundaries_.size()) - 1; }
+  const std::vector<int>& boundaries() const { return boundaries_; }
+  // Null if no pixel of `c` fell into `plane`.
+  const std::vector<uint32_t>* histogram(int plane, ColourClass c) const {
+    return hist_[static_cast<size_t>(plane) * kColourClassCount + static_cast<size_t>(c)].get();
+  }
+  uint64_t pixel_count() const { return pixels_; }
+
+ private:
+  std::vector<int> boundaries_;
+  std::array<uint8_t, 256> plane_of_y_{};
+  std::vector<std::unique_ptr<std::vector<uint32_t>>> hist_;  // plane * classes + class -> 65536 counts
+  uint64_t pixels_ = 0;
+};
+
+struct TrainReport {
+  int polygons = 0;
+  uint64_t cells_classified = 0;
+  uint64_t cells_dropped_overlap = 0;
+  uint64_t cells_cleared_negative = 0;
+  uint64_t pixels_rejected_outlier = 0;
+};
+
+Expected<robot::vision::ColourTable> train_colour_table(const TrainingPixels& pixels, const TrainerParams& params,
+                                                        TrainReport* report = nullptr);
+
+// Per-class pixel accuracy of a table against ground truth.
+struct Accuracy {
+  std::array<uint64_t, kColourClassCount> total{};
+  std::array<uint64_t, kColourClassCount> correct{};
+  std::array<std::array<uint64_t, kColourClassCount>, kColourClassCount> confusion{};  // [truth][classified]
+
+  void add(const Accuracy& other);
+  uint64_t pixels() const;
+  double overall() const;                  // correct / all pixels
+  double of_class(ColourClass c) const;    // recall of c; 1 if c never occurs
+  double of_colours() const;               // over pixels whose truth is a colour (not unclassified)
+};
+
+// Classifies the image with robot/vision's classify_image and scores it.
+Accuracy score_image(const robot::vision::ColourTable& table, const uint8_t* yuv, const ColourClass* truth, int width,
+                     int height);
+
+}  // namespace legged::tools
