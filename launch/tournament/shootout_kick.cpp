@@ -25,11 +25,15 @@ constexpr double kJitterHeadingRad = 0.03;
 constexpr double kGoalieGuessFraction = 0.8;
 
 // As worldsim/app/msg_convert.cpp turns an actuator command into a body
-// command: the walk as body velocities, the head from the last frame.
+// command: the leg frames (for the kick and legs_move_bodies), the walk as
+// body velocities, the head from the last frame.
 worldsim::RobotCommand body_command(const robot::RobotOutputs& out) {
   worldsim::RobotCommand c;
   c.present = true;
+  for (int k = 0; k < worldsim::kSubstepsPerTick; ++k) c.leg_frames[k] = out.frames[k].leg_rad;
+  c.has_leg_frames = true;
   const robot::WalkCommand& walk = out.walk;
+  c.walk_type = walk.walk_type;
   if (walk.step_period_s > 0.0 && (walk.walk_type == 0 || walk.walk_type == 1)) {
     c.forward_mps = walk.forward_m_per_step / walk.step_period_s;
     c.left_mps = walk.left_m_per_step / walk.step_period_s;
