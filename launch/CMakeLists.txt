@@ -5,12 +5,13 @@ target_include_directories(legged_launch PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(legged_launch PUBLIC legged_dds legged_common legged_referee_core nlohmann_json::nlohmann_json)
 legged_project_target(legged_launch)
 
+add_subdirectory(sim)
 add_subdirectory(eval)
 
 # `legged tournament` (tournament_command.h) with its in-process shoot-out kicks.
 add_library(legged_tournament_command STATIC
   tournament_command.cpp tournament/shootout_kick.cpp tournament/tournament_progress.cpp)
-target_link_libraries(legged_tournament_command PUBLIC legged_launch legged_tournament legged_worldsim_core legged_robot_core)
+target_link_libraries(legged_tournament_command PUBLIC legged_launch legged_tournament legged_sim_bridge)
 legged_project_target(legged_tournament_command)
 
 # `legged ref` (ref_command.h): inject a referee command over DDS.

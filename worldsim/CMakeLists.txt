@@ -6,6 +6,7 @@ add_library(legged_worldsim_core STATIC
   physics/field_bodies.cpp
   physics/leg_locomotion.cpp
   camera/blob_camera.cpp
+  camera/world_scene.cpp
   camera/scene_geometry.cpp
   camera/rasteriser.cpp
   camera/image_camera.cpp

@@ -8,11 +8,13 @@
 
 #include "common/core/geometry.h"
 #include "common/field/kickoff.h"
+#include "launch/sim/brain_world_bridge.h"
 #include "robot/core/robot_brain.h"
 #include "robot/localisation/localised_world_model.h"
 #include "robot/motion/motion.h"
 #include "robot/perception/perceive.h"
 #include "worldsim/camera/blob_camera.h"
+#include "worldsim/camera/world_scene.h"
 #include "worldsim/physics/world.h"
 #include "worldsim/sensors/robot_sensors.h"
 
@@ -75,46 +77,8 @@ WalkCommand walk_for(const Rates& r, const TeamConfig& team) {
   return cmd;
 }
 
-// As worldsim/app/msg_convert.cpp turns an ActuatorCommand into a body command.
-worldsim::RobotCommand body_command(const WalkCommand& walk, const JointAngles& last_frame) {
-  worldsim::RobotCommand c;
-  c.present = true;
-  if (walk.step_period_s > 0.0 && (walk.walk_type == 0 || walk.walk_type == 1)) {
-    c.forward_mps = walk.forward_m_per_step / walk.step_period_s;
-    c.left_mps = walk.left_m_per_step / walk.step_period_s;
-    c.turn_radps = walk.turn_ccw_rad_per_step / walk.step_period_s;
-  }
-  c.head_tilt_rad = last_frame.head_tilt_rad;
-  c.head_pan_rad = last_frame.head_pan_rad;
-  c.mouth_rad = last_frame.mouth_rad;
-  return c;
-}
 
-worldsim::Scene scene_of(const worldsim::World& world) {
-  worldsim::Scene scene;
-  scene.ball_m = world.ball().position_m;
-  for (int id = 0; id < kMaxRobots; ++id) {
-    const worldsim::RobotState& r = world.robot(id);
-    scene.robots[id] = worldsim::SceneRobot{r.id, r.pose, r.head_tilt_rad, r.head_pan_rad, r.active};
-  }
-  return scene;
-}
 
-robot::RobotInputs inputs_for(const worldsim::World& world, const worldsim::BlobCamera& camera,
-                              const worldsim::Scene& scene, int wire, const GameState& game) {
-  const worldsim::SensorReadings s = worldsim::read_sensors(world, wire);
-  robot::RobotInputs in;
-  in.tick = world.tick();
-  in.game = game;
-  in.blobs = camera.render_blobs(scene, wire);
-  in.joints.head_tilt_rad = s.head_tilt_rad;
-  in.joints.head_pan_rad = s.head_pan_rad;
-  in.joints.mouth_rad = s.mouth_rad;
-  in.ir_range_m = s.ir_range_m;
-  in.chin_switch = s.chin_switch;
-  in.mouth_load = s.mouth_load;
-  return in;
-}
 
 GameState game_at(int64_t tick, int set_ticks, TeamColour kickoff) {
   GameState g;
@@ -188,7 +152,7 @@ ScenarioResult run_scripted(const LocEvalSetup& setup, LocalisationMethod method
       world.place_robot(wire, {-p.x_m, -p.y_m, normalize_angle_rad(p.heading_rad + kPi)});
     }
     const GameState game = game_at(tick, spec.set_ticks, kickoff);
-    const robot::RobotInputs in = inputs_for(world, camera, scene_of(world), wire, game);
+    const robot::RobotInputs in = sim::robot_inputs(world, camera, worldsim::scene_of(world), wire, game);
     const robot::Percepts percepts = robot::perceive(in.blobs, in.joints, setup.robot, setup.field);
     model->update(percepts, last_odometry, game, tick);
     if (game.state == PlayState::kPlaying) {
@@ -210,7 +174,7 @@ ScenarioResult run_scripted(const LocEvalSetup& setup, LocalisationMethod method
     }
     const robot::MotionOutput motion = robot::run_motion(walk, in.joints, setup.robot, setup.team);
     last_odometry = motion.odometry;
-    commands[wire] = body_command(walk, motion.frames.back());
+    commands[wire] = sim::body_command(walk, motion.frames.back());
     world.step(commands);
   }
 
@@ -248,13 +212,13 @@ ScenarioResult run_chase(const LocEvalSetup& setup, LocalisationMethod method, c
   for (int64_t tick = 0; tick < total; ++tick) {
     if (world.ball_in_goal()) world.place_ball({0.0, 0.0});
     const GameState game = game_at(tick, spec.set_ticks, TeamColour::kRed);
-    const worldsim::Scene scene = scene_of(world);
+    const worldsim::Scene scene = worldsim::scene_of(world);
     for (size_t k = 0; k < ids.size(); ++k) {
       const int wire = ids[k].wire();
-      const robot::RobotInputs in = inputs_for(world, camera, scene, wire, game);
+      const robot::RobotInputs in = sim::robot_inputs(world, camera, scene, wire, game);
       const robot::RobotOutputs out = brains[k]->step(in);
       if (game.state == PlayState::kPlaying) errors.add(out.belief.pose, world.robot(wire).pose);
-      commands[wire] = body_command(out.walk, out.frames.back());
+      commands[wire] = sim::body_command(out.walk, out.frames.back());
     }
     world.step(commands);
   }

@@ -8,8 +8,10 @@
 #include "common/core/rng.h"
 #include "common/core/robot_id.h"
 #include "common/field/kickoff.h"
+#include "launch/sim/brain_world_bridge.h"
 #include "robot/core/robot_brain.h"
 #include "worldsim/camera/blob_camera.h"
+#include "worldsim/camera/world_scene.h"
 #include "worldsim/physics/world.h"
 #include "worldsim/sensors/robot_sensors.h"
 
@@ -24,53 +26,8 @@ constexpr double kJitterHeadingRad = 0.03;
 // The goalie's guess: anywhere in this fraction of the half mouth.
 constexpr double kGoalieGuessFraction = 0.8;
 
-// As worldsim/app/msg_convert.cpp turns an actuator command into a body
-// command: the leg frames (for the kick and legs_move_bodies), the walk as
-// body velocities, the head from the last frame.
-worldsim::RobotCommand body_command(const robot::RobotOutputs& out) {
-  worldsim::RobotCommand c;
-  c.present = true;
-  for (int k = 0; k < worldsim::kSubstepsPerTick; ++k) c.leg_frames[k] = out.frames[k].leg_rad;
-  c.has_leg_frames = true;
-  const robot::WalkCommand& walk = out.walk;
-  c.walk_type = walk.walk_type;
-  if (walk.step_period_s > 0.0 && (walk.walk_type == 0 || walk.walk_type == 1)) {
-    c.forward_mps = walk.forward_m_per_step / walk.step_period_s;
-    c.left_mps = walk.left_m_per_step / walk.step_period_s;
-    c.turn_radps = walk.turn_ccw_rad_per_step / walk.step_period_s;
-  }
-  const robot::JointAngles& last = out.frames.back();
-  c.head_tilt_rad = last.head_tilt_rad;
-  c.head_pan_rad = last.head_pan_rad;
-  c.mouth_rad = last.mouth_rad;
-  return c;
-}
 
-worldsim::Scene scene_of(const worldsim::World& world) {
-  worldsim::Scene scene;
-  scene.ball_m = world.ball().position_m;
-  for (int id = 0; id < kMaxRobots; ++id) {
-    const worldsim::RobotState& r = world.robot(id);
-    scene.robots[id] = worldsim::SceneRobot{r.id, r.pose, r.head_tilt_rad, r.head_pan_rad, r.active};
-  }
-  return scene;
-}
 
-robot::RobotInputs inputs_for(const worldsim::World& world, const worldsim::BlobCamera& camera,
-                              const worldsim::Scene& scene, int wire, const GameState& game) {
-  const worldsim::SensorReadings s = worldsim::read_sensors(world, wire);
-  robot::RobotInputs in;
-  in.tick = world.tick();
-  in.game = game;
-  in.blobs = camera.render_blobs(scene, wire);
-  in.joints.head_tilt_rad = s.head_tilt_rad;
-  in.joints.head_pan_rad = s.head_pan_rad;
-  in.joints.mouth_rad = s.mouth_rad;
-  in.ir_range_m = s.ir_range_m;
-  in.chin_switch = s.chin_switch;
-  in.mouth_load = s.mouth_load;
-  return in;
-}
 
 // The game as one robot is told it: SET for the first set_ticks ticks, then
 // PLAYING; the goalie (held) is told SET throughout, so it keeps its line.
@@ -149,11 +106,11 @@ KickOutcome simulate_kick(const KickSetup& setup) {
   std::array<worldsim::RobotCommand, kMaxRobots> commands{};
   KickOutcome outcome;
   for (int64_t tick = 0; tick < total; ++tick) {
-    const worldsim::Scene scene = scene_of(world);
+    const worldsim::Scene scene = worldsim::scene_of(world);
     for (Player& p : players) {
       const GameState game = game_at(tick, setup, p.id == goalie);
-      const robot::RobotOutputs out = p.brain->step(inputs_for(world, camera, scene, p.id.wire(), game));
-      commands[p.id.wire()] = body_command(out);
+      const robot::RobotOutputs out = p.brain->step(sim::robot_inputs(world, camera, scene, p.id.wire(), game));
+      commands[p.id.wire()] = sim::body_command(out);
     }
     world.step(commands);
     outcome.ticks = tick + 1;

@@ -1,5 +1,7 @@
 #include "worldsim/app/msg_convert.h"
 
+#include "worldsim/physics/walk_command.h"
+
 #include <cmath>
 
 namespace legged::worldsim {
@@ -39,14 +41,9 @@ std::optional<RobotCommand> to_robot_command(const legged::msg::ActuatorCommand&
     }
   }
   c.has_leg_frames = true;
-  c.walk_type = w.walk_type();
   c.present = true;
-  // walk_type 2 (kick) and 255 (head only) do not move the body here.
-  if (w.step_period_s() > 0.0 && (w.walk_type() == 0 || w.walk_type() == 1)) {
-    c.forward_mps = w.forward_m_per_step() / w.step_period_s();
-    c.left_mps = w.left_m_per_step() / w.step_period_s();
-    c.turn_radps = w.turn_ccw_rad_per_step() / w.step_period_s();
-  }
+  set_walk_velocity(w.walk_type(), w.forward_m_per_step(), w.left_m_per_step(), w.turn_ccw_rad_per_step(),
+                    w.step_period_s(), &c);
   c.head_tilt_rad = last.head_tilt_rad();
   c.head_pan_rad = last.head_pan_rad();
   c.mouth_rad = last.mouth_rad();

@@ -20,6 +20,7 @@
 #include "worldsim/app/msg_convert.h"
 #include "worldsim/app/tick_timing.h"
 #include "worldsim/camera/blob_camera.h"
+#include "worldsim/camera/world_scene.h"
 #include "worldsim/physics/world.h"
 #include "worldsim/sensors/robot_sensors.h"
 
@@ -50,15 +51,6 @@ struct Endpoints {
   }
 };
 
-Scene scene_of(const World& world) {
-  Scene scene;
-  scene.ball_m = world.ball().position_m;
-  for (int id = 0; id < kMaxRobots; ++id) {
-    const RobotState& r = world.robot(id);
-    scene.robots[id] = SceneRobot{r.id, r.pose, r.head_tilt_rad, r.head_pan_rad, r.active};
-  }
-  return scene;
-}
 
 class WorldLoop {
  public:

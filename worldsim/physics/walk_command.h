@@ -1,0 +1,24 @@
+// The foundation's direct walk: the body velocity a walk request asks for
+// (SI per step, one half locus cycle), shared by the DDS adapter
+// (worldsim/app/msg_convert) and the in-process harnesses (launch/sim) so
+// both turn a robot's walk into motion the same way.
+#pragma once
+
+#include "worldsim/physics/world.h"
+
+namespace legged::worldsim {
+
+// Sets cmd's forward/left/turn velocities from a walk request. Walk types
+// 0 and 1 (trots) move the body; 2 (kick) and 255 (head only) do not; a
+// non-positive step period means standing.
+inline void set_walk_velocity(int walk_type, double forward_m_per_step, double left_m_per_step,
+                              double turn_ccw_rad_per_step, double step_period_s, RobotCommand* cmd) {
+  cmd->walk_type = walk_type;
+  cmd->forward_mps = cmd->left_mps = cmd->turn_radps = 0.0;
+  if (step_period_s <= 0.0 || (walk_type != 0 && walk_type != 1)) return;
+  cmd->forward_mps = forward_m_per_step / step_period_s;
+  cmd->left_mps = left_m_per_step / step_period_s;
+  cmd->turn_radps = turn_ccw_rad_per_step / step_period_s;
+}
+
+}  // namespace legged::worldsim
