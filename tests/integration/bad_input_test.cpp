@@ -12,12 +12,6 @@ namespace {
 
 using std::chrono::seconds;
 
-void expect_bad_input(const RunResult& r, const std::string& message) {
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(message), std::string::npos) << "stderr was: " << r.err;
-  EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
-}
-
 TEST(BadInput, UnknownTeamIsRefusedAndTheKnownOnesListed) {
   const RunResult r = run_binary({"legged", "match", "--home", "nosuchteam", "--quiet"}, seconds(30));
   expect_bad_input(r, "error: --home: team 'nosuchteam': unknown team (known: ");

@@ -37,6 +37,10 @@ std::string fresh_dir(const std::string& name);
 nlohmann::json read_json(const std::string& path);
 std::vector<nlohmann::json> read_json_lines(const std::string& path);
 
+// Expects a refusal of bad input: exit code 2 and stderr starting with
+// "error: " and containing `message`.
+void expect_bad_input(const RunResult& r, const std::string& message);
+
 // Process ids whose parent is `parent`.
 std::vector<pid_t> children_of(pid_t parent);
 bool pid_alive(pid_t pid);

@@ -13,12 +13,6 @@ namespace {
 
 using std::chrono::seconds;
 
-void expect_bad_input(const RunResult& r, const std::string& message) {
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(message), std::string::npos) << "stderr was: " << r.err;
-  EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
-}
-
 TEST(Tournament, ShortTournamentFinishesWritesItsFilesAndResumesWithoutReplaying) {
   const std::string out = fresh_dir("tournament") + "/out";
   const std::vector<std::string> argv = {"legged",        "tournament",
