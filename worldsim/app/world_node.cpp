@@ -33,6 +33,9 @@ using std::chrono::milliseconds;
 namespace {
 
 constexpr auto kPollSlice = milliseconds(50);
+// Consecutive unanswered ticks after which the world stops waiting for a
+// robot (the referee marks it inactive after its own count).
+constexpr int kAbsentAfterMisses = 3;
 
 struct Endpoints {
   dds::TopicWriter<msg::SensorFrame, msg::SensorFramePubSubType> sensor;
@@ -213,6 +216,7 @@ class WorldLoop {
       if (c.tick() != collecting_tick_ || got_[id]) return;
       got_[id] = true;
       ++have_;
+      if (!absent_[id]) ++have_present_;
       std::string why;
       if (auto rc = to_robot_command(c, &why)) {
         commands_[id] = *rc;
@@ -221,22 +225,35 @@ class WorldLoop {
                      RobotId::from_wire(id)->name().c_str(), c.tick(), why.c_str());
       }
     });
-    if (have_ >= o_.robots) cv_.notify_all();
+    if (have_present_ >= present_) cv_.notify_all();
   }
 
   // Gathers ActuatorCommand(t) from every robot, waiting at most
-  // tick_timeout_ms for the slowest; a missing one stands still.
+  // tick_timeout_ms for the slowest; a missing one stands still. A robot
+  // that missed kAbsentAfterMisses ticks in a row is absent: the world stops
+  // waiting for it (so a hung robot does not cost every tick the timeout)
+  // but still takes its command when it comes with the others', and it is
+  // present again from its first answer.
   void collect_commands(int64_t t) {
     std::unique_lock<std::mutex> lock(mu_);
     cv_.wait_until(lock, Clock::now() + milliseconds(o_.tick_timeout_ms),
-                   [&] { return have_ >= o_.robots || dds::shutdown_requested(); });
-    for (int id = 0; id < kMaxRobots; ++id) {
-      answered_[id] = id < o_.robots ? got_[id] : false;
-      if (id < o_.robots && !got_[id]) {
+                   [&] { return have_present_ >= present_ || dds::shutdown_requested(); });
+    for (int id = 0; id < o_.robots; ++id) {
+      answered_[id] = got_[id];
+      misses_[id] = got_[id] ? 0 : misses_[id] + 1;
+      if (!got_[id] && !absent_[id]) {
         std::fprintf(stderr, "worldsim: tick %lld: no command from %s within %d ms; it stands still\n",
                      static_cast<long long>(t), RobotId::from_wire(id)->name().c_str(), o_.tick_timeout_ms);
       }
+      const bool absent = misses_[id] >= kAbsentAfterMisses;
+      if (absent != absent_[id]) {
+        std::fprintf(stderr, "worldsim: tick %lld: %s is %s\n", static_cast<long long>(t),
+                     RobotId::from_wire(id)->name().c_str(),
+                     absent ? "absent: not waited for until it answers again" : "answering again");
+      }
+      absent_[id] = absent;
     }
+    for (int id = o_.robots; id < kMaxRobots; ++id) answered_[id] = false;
   }
 
   // Opens collection for tick t (before its frames go out, so no answer
@@ -246,6 +263,9 @@ class WorldLoop {
     collecting_tick_ = t;
     got_ = {};
     have_ = 0;
+    have_present_ = 0;
+    present_ = 0;
+    for (int id = 0; id < o_.robots; ++id) present_ += absent_[id] ? 0 : 1;
     for (auto& c : commands_) c = RobotCommand{};
   }
 
@@ -261,6 +281,10 @@ class WorldLoop {
   std::condition_variable cv_;
   int64_t collecting_tick_ = -2;
   std::array<bool, kMaxRobots> got_{};
+  std::array<bool, kMaxRobots> absent_{};
+  std::array<int, kMaxRobots> misses_{};
+  int present_ = 0;       // robots waited for this tick
+  int have_present_ = 0;  // of them, answered
   std::array<bool, kMaxRobots> hello_{};
   int have_ = 0;
   uint32_t controls_applied_ = 0;
