@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/config/robot_model.h"
 #include "common/config/team_config.h"
@@ -25,6 +26,7 @@
 #include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
+#include "teamcomm/team_report.h"
 
 namespace legged::robot {
 
@@ -46,6 +48,9 @@ struct RobotInputs {
   double ir_range_m = 1.501;
   bool chin_switch = false;
   double mouth_load = 0.0;
+  // The newest report of each teammate that teamcomm delivered for this
+  // tick (own team only, well formed); empty with --teamcomm off.
+  std::vector<teamcomm::TeamReport> teammates;
 };
 
 // The walk PWalk is asked for, SI per step (one half locus cycle).
@@ -82,6 +87,7 @@ struct RobotOutputs {
   Odometry odometry;
   Belief belief;
   std::string skill;                  // what the behaviour is doing, for monitors
+  teamcomm::TeamReport team_report;   // what this robot would tell its teammates now
 };
 
 // Which motion stage turns the WalkCommand into effector frames: the
