@@ -48,6 +48,9 @@ BENCHMARK(BM_BlobCameraRenderOneRobot);
 
 void BM_WorldStepOneTick(benchmark::State& state) {
   worldsim::WorldDef def;
+  // The direct walk (worldsim --legs off); legs_bench measures the world
+  // with bodies moved by their legs, the default.
+  def.physics.legs_move_bodies = false;
   worldsim::World world(def);
   std::array<worldsim::RobotCommand, kMaxRobots> commands;
   RngStream rng(5, 2);

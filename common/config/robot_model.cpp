@@ -16,6 +16,15 @@ void optional_deg(ConfigMap& m, const std::string& key, double* out_rad, Range r
 
 }  // namespace
 
+void read_odometry_calibration(ConfigMap& m, OdometryCalibration* c) {
+  m.optional("forward_gain", &c->forward_gain, Range{0.1, 3.0})
+      .optional("forward_offset_cm", &c->forward_offset_cm, Range{-5.0, 5.0})
+      .optional("left_gain", &c->left_gain, Range{0.1, 3.0})
+      .optional("left_offset_cm", &c->left_offset_cm, Range{-5.0, 5.0})
+      .optional("turn_gain", &c->turn_gain, Range{0.1, 3.0})
+      .optional("turn_offset_deg", &c->turn_offset_deg, Range{-20.0, 20.0});
+}
+
 Expected<RobotModel> RobotModel::load(const std::string& path) {
   auto file = ConfigFile::load(path);
   if (!file) return file.status();
@@ -57,6 +66,12 @@ Expected<RobotModel> RobotModel::load(const std::string& path) {
       .optional("max_range_m", &r.ir.max_range_m, Range{0.05, 5.0})
       .optional("no_target_m", &r.ir.no_target_m, Range{0.05, 10.0});
   optional_deg(ir, "pitch_cutoff_deg", &r.ir.pitch_cutoff_rad, Range{-90, 0});
+
+  ConfigMap odo = root.child("odometry_calibration");
+  ConfigMap fast = odo.child("fast_trot");
+  read_odometry_calibration(fast, &r.odometry_calibration[0]);
+  ConfigMap trot = odo.child("trot");
+  read_odometry_calibration(trot, &r.odometry_calibration[1]);
 
   Status s = root.finish();
   if (!s.ok()) return s;

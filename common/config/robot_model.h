@@ -4,6 +4,8 @@
 // struct, degrees in the file where the key says so.
 #pragma once
 
+#include <array>
+
 #include <string>
 
 #include "common/core/status.h"
@@ -51,12 +53,36 @@ struct IrDef {
   double pitch_cutoff_rad = -0.2618;  // pointing down more than 15 degrees reads full range
 };
 
+// PWalk's odometry calibration (robot/motion/pwalk/pwalk.h, seed 6.5:
+// "scaled using calibration equations"): the step a walk actually achieves
+// from the one commanded, per axis: achieved = gain x commanded + offset
+// (offsets apply to every walking step, stepping on the spot included).
+// Identity unless configs/robot.yaml odometry_calibration (fitted by
+// `legged walk-eval --fit-calibration`) or a walk profile says otherwise.
+struct OdometryCalibration {
+  double forward_gain = 1.0;
+  double forward_offset_cm = 0.0;
+  double left_gain = 1.0;
+  double left_offset_cm = 0.0;
+  double turn_gain = 1.0;
+  double turn_offset_deg = 0.0;
+};
+constexpr int kCalibratedWalkTypes = 2;  // 0 fast trot, 1 trot
+
+// Reads the calibration keys (forward_gain, forward_offset_cm, left_gain,
+// left_offset_cm, turn_gain, turn_offset_deg; all optional) of one map
+// into c: robot.yaml's and a walk profile's odometry sections.
+class ConfigMap;
+void read_odometry_calibration(ConfigMap& m, OdometryCalibration* c);
+
 struct RobotModel {
   CameraDef camera;
   HeadDef head;
   BodyDef body;
   WalkLimitsDef walk;
   IrDef ir;
+  // Keys odometry_calibration.fast_trot and .trot; indexed by walk type.
+  std::array<OdometryCalibration, kCalibratedWalkTypes> odometry_calibration{};
 
   static Expected<RobotModel> load(const std::string& path);
 };

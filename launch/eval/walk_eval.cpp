@@ -34,7 +34,7 @@ WalkTrialSpec trial(const std::string& name, int walk_type, double fwd, double l
 
 worldsim::PhysicsDef WalkEvalSetup::default_walk_physics() {
   worldsim::PhysicsDef p;
-  p.legs_move_bodies = true;
+  p.legs_move_bodies = true;  // the default; said here because the harness needs it
   return p;
 }
 
@@ -64,6 +64,7 @@ WalkTrialResult run_walk_trial(const WalkEvalSetup& setup, const WalkTrialSpec& 
 
   pw::PWalkConfig config;
   config.head = setup.robot.head;
+  config.calibration = setup.robot.odometry_calibration;
   pw::PWalk walk(config);
   const int warmup = static_cast<int>(std::lround(setup.warmup_s / worldsim::kTickSeconds));
   const int measured = static_cast<int>(std::lround(setup.measure_s / worldsim::kTickSeconds));

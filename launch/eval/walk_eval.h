@@ -1,7 +1,8 @@
 // The walk evaluation harness behind `legged walk-eval`: PWalk driven
 // directly, bodies moved by their legs in the simulated world
 // (PhysicsDef::legs_move_bodies), ground truth against the seed's speeds
-// and against PWalk's own odometry. One process (DESIGN section 3).
+// and against PWalk's own odometry (calibrated by the robot model's
+// odometry_calibration). One process (DESIGN section 3).
 //
 // REQUIRES: a WalkEvalSetup (field, robot model, physics with the leg
 //           model's motor speed limit and slip, seed, durations) and, per

@@ -10,6 +10,7 @@
 
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
+#include "launch/eval/walk_calibration.h"
 #include "launch/eval/walk_eval.h"
 
 namespace legged::launch {
@@ -27,6 +28,8 @@ constexpr SpeedTarget kTargets[] = {
     {"trot_forward", "trot_forward_cm_per_min", 850.0},
 };
 
+const char* calibration_key(int walk_type) { return walk_type == 0 ? "fast_trot" : "trot"; }
+
 }  // namespace
 
 void add_walk_eval_options(CLI::App& sub, WalkEvalOptions& o) {
@@ -43,6 +46,11 @@ void add_walk_eval_options(CLI::App& sub, WalkEvalOptions& o) {
   sub.add_option("--slip", o.slip, "mean fraction of stride lost, 0..1 (default: PhysicsDef's)");
   sub.add_option("--ground-mm", o.ground_mm, "ground contact tolerance, mm (default: PhysicsDef's)");
   sub.add_flag("--no-noise", o.no_noise, "turn the random walk slip off");
+  sub.add_flag("--no-calibration", o.no_calibration,
+               "PWalk's odometry without robot.yaml's odometry_calibration (commanded = achieved)");
+  sub.add_flag("--fit-calibration", o.fit_calibration,
+               "also sweep commanded steps per walk type and axis and fit the calibration equations\n"
+               "(achieved = gain x commanded + offset), printed as robot.yaml's odometry_calibration");
   sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
 }
@@ -63,6 +71,7 @@ int run_walk_eval(WalkEvalOptions o) {
   if (o.slip >= 0.0) setup.physics.leg_slip_fraction = o.slip;
   if (o.ground_mm >= 0.0) setup.physics.leg_ground_tolerance_mm = o.ground_mm;
   if (o.no_noise) setup.physics.walk_speed_noise_fraction = setup.physics.walk_turn_noise_fraction = 0.0;
+  if (o.no_calibration) setup.robot.odometry_calibration = {};
 
   std::vector<eval::WalkTrialResult> results;
   const auto trials = eval::default_walk_trials();
@@ -75,6 +84,7 @@ int run_walk_eval(WalkEvalOptions o) {
               setup.physics.leg_joint_max_speed_dps, setup.physics.leg_slip_fraction,
               setup.physics.walk_speed_noise_fraction, setup.physics.walk_turn_noise_fraction,
               static_cast<unsigned long long>(o.seed));
+  std::printf("odometry calibration: %s\n", o.no_calibration ? "none (--no-calibration)" : "robot.yaml");
   std::printf("commanded: what a perfect walk of the request gives (cm/min; deg/s for the turns)\n");
   std::printf("%-20s %4s %10s %10s %9s %10s %10s %10s %8s\n", "trial", "PG", "fwd_cm/min", "left_cm/min", "turn_d/s",
               "commanded", "odo_err_%", "odo_deg/turn", "clamped");
@@ -100,27 +110,39 @@ int run_walk_eval(WalkEvalOptions o) {
                   met ? "met" : "NOT met");
     }
   }
-  // The OdometryCalibration gains (pwalk.h) that would make PWalk's
-  // odometry match the truth: achieved / commanded, per walk type and axis.
-  nlohmann::json calibration = nlohmann::json::object();
-  for (const auto& r : results) {
-    const std::string type = r.walk_type == 0 ? "fast_trot" : "trot";
-    if (r.commanded_forward_cm_per_min != 0.0) {
-      calibration[type]["forward_gain"] = r.forward_cm_per_min / r.commanded_forward_cm_per_min;
-    } else if (r.commanded_left_cm_per_min != 0.0) {
-      calibration[type]["left_gain"] = r.left_cm_per_min / r.commanded_left_cm_per_min;
-    } else if (r.commanded_turn_deg_per_s != 0.0) {
-      calibration[type]["turn_gain"] = r.turn_deg_per_s / r.commanded_turn_deg_per_s;
+  nlohmann::json fitted = nlohmann::json::object();
+  if (o.fit_calibration) {
+    std::printf("fitted odometry calibration (achieved = gain x commanded + offset, per step), for robot.yaml:\n");
+    std::printf("odometry_calibration:\n");
+    for (int type : {robot::pwalk::kFastTrot, robot::pwalk::kTrot}) {
+      const eval::CalibrationFit fit = eval::fit_calibration(setup, robot::pwalk::default_params(type));
+      std::fprintf(stderr, "walk-eval: calibration sweep of walk type %d done\n", type);
+      const OdometryCalibration& c = fit.calibration;
+      std::printf("  %s:\n    forward_gain: %.3f\n    forward_offset_cm: %.3f\n    left_gain: %.3f\n"
+                  "    left_offset_cm: %.3f\n    turn_gain: %.3f\n    turn_offset_deg: %.3f\n",
+                  calibration_key(type), c.forward_gain, c.forward_offset_cm, c.left_gain, c.left_offset_cm,
+                  c.turn_gain, c.turn_offset_deg);
+      nlohmann::json points = nlohmann::json::array();
+      for (const eval::CalibrationPoint& p : fit.points) {
+        points.push_back({{"axis", std::string(1, p.axis)}, {"commanded", p.commanded}, {"achieved", p.achieved}});
+      }
+      fitted[calibration_key(type)] = {{"forward_gain", c.forward_gain},   {"forward_offset_cm", c.forward_offset_cm},
+                                       {"left_gain", c.left_gain},         {"left_offset_cm", c.left_offset_cm},
+                                       {"turn_gain", c.turn_gain},         {"turn_offset_deg", c.turn_offset_deg},
+                                       {"points", points}};
     }
-  }
-  for (auto it = calibration.begin(); it != calibration.end(); ++it) {
-    std::printf("fitted odometry calibration %-9s forward_gain %.3f left_gain %.3f turn_gain %.3f\n", it.key().c_str(),
-                it.value().value("forward_gain", 1.0), it.value().value("left_gain", 1.0),
-                it.value().value("turn_gain", 1.0));
   }
   if (o.json) {
     nlohmann::json j;
-    j["fitted_calibration"] = calibration;
+    if (o.fit_calibration) j["fitted_calibration"] = fitted;
+    nlohmann::json used = nlohmann::json::object();
+    for (int type : {0, 1}) {
+      const OdometryCalibration& c = setup.robot.odometry_calibration[type];
+      used[calibration_key(type)] = {{"forward_gain", c.forward_gain}, {"forward_offset_cm", c.forward_offset_cm},
+                                     {"left_gain", c.left_gain},       {"left_offset_cm", c.left_offset_cm},
+                                     {"turn_gain", c.turn_gain},       {"turn_offset_deg", c.turn_offset_deg}};
+    }
+    j["odometry_calibration"] = used;
     j["seed"] = o.seed;
     j["measure_s"] = setup.measure_s;
     j["physics"] = {{"legs_move_bodies", true},

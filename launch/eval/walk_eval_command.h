@@ -6,9 +6,13 @@
 //    "left_cm_per_min","turn_deg_per_s","odometry_position_error_pct",
 //    "odometry_heading_error_deg","odometry_heading_error_deg_per_turn",...}],
 //    "targets":{"fast_trot_forward_cm_per_min":{"target","value","met"},...},
-//    "fitted_calibration":{"fast_trot":{"forward_gain","left_gain","turn_gain"},"trot":{...}}}
-// The fitted gains are achieved / commanded per axis: the
-// pwalk::OdometryCalibration that would make PWalk's odometry match.
+//    "odometry_calibration":{"fast_trot":{"forward_gain",...},"trot":{...}},
+//    "fitted_calibration":{"fast_trot":{"forward_gain","forward_offset_cm",
+//    ...,"points":[{"axis","commanded","achieved"}]},"trot":{...}}}
+// odometry_calibration is what PWalk's odometry used (robot.yaml's, or the
+// identity with --no-calibration). --fit-calibration adds the sweep of
+// walk_calibration.h per walk type and prints the fitted equations as the
+// odometry_calibration section of robot.yaml (fitted_calibration in JSON).
 // Targets (seed 6.2.4 and the appendix): fast trot about 1200 cm/min, trot
 // about 850 cm/min, each within 15 %, at full forward stride.
 // --motor-dps, --slip, --ground-mm and --no-noise override the world's leg model for calibration.
@@ -32,6 +36,8 @@ struct WalkEvalOptions {
   double slip = -1.0;       // < 0: PhysicsDef default
   double ground_mm = -1.0;  // < 0: PhysicsDef default
   bool no_noise = false;    // random slip off (walk_*_noise_fraction 0)
+  bool no_calibration = false;   // identity odometry calibration
+  bool fit_calibration = false;  // also fit the calibration equations
   std::string config_dir;
   bool json = false;
 };

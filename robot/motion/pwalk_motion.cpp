@@ -15,9 +15,11 @@ int team_pg(const TeamWalkDef& walk) {
   return std::clamp(pg, 5, 500);
 }
 
-pwalk::PWalkConfig pwalk_config(const RobotModel& model) {
+pwalk::PWalkConfig pwalk_config(const RobotModel& model, const TeamWalkDef& walk) {
   pwalk::PWalkConfig c;
   c.head = model.head;
+  c.calibration = model.odometry_calibration;
+  if (walk.profile && walk.profile->odometry) c.calibration[walk.profile->walk_type] = *walk.profile->odometry;
   return c;
 }
 
@@ -28,7 +30,19 @@ double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
 pwalk::ParaWalkParams to_para_walk(const WalkCommand& cmd, const TeamWalkDef& walk) {
   const bool head_only = cmd.walk_type == kHeadOnlyWalkType;
   const int walk_type = head_only ? pwalk::kHeadOnly : cmd.walk_type;
-  pwalk::ParaWalkParams p = pwalk::default_params(head_only ? walk.walk_type : walk_type);
+  const int stance_type = head_only ? walk.walk_type : walk_type;
+  pwalk::ParaWalkParams p = pwalk::default_params(stance_type);
+  if (walk.profile && walk.profile->walk_type == stance_type) {
+    const WalkProfile& w = *walk.profile;
+    p.hf_mm = w.hf_mm;
+    p.hb_mm = w.hb_mm;
+    p.hdf_mm = w.hdf_mm;
+    p.hdb_mm = w.hdb_mm;
+    p.ffo_mm = w.ffo_mm;
+    p.fso_mm = w.fso_mm;
+    p.bfo_mm = w.bfo_mm;
+    p.bso_mm = w.bso_mm;
+  }
   p.walk_type = walk_type;
   p.pg = team_pg(walk);
   const double step_s = p.pg * kFrameS;
@@ -46,7 +60,7 @@ pwalk::ParaWalkParams to_para_walk(const WalkCommand& cmd, const TeamWalkDef& wa
 }
 
 PWalkMotion::PWalkMotion(const RobotModel& model, const TeamConfig& team)
-    : walk_(team.walk), pwalk_(pwalk_config(model)) {}
+    : walk_(team.walk), pwalk_(pwalk_config(model, team.walk)) {}
 
 MotionOutput PWalkMotion::step(const WalkCommand& cmd) {
   pwalk_.request(to_para_walk(cmd, walk_));

@@ -12,9 +12,12 @@
 //
 // CONVERSION (to_para_walk):
 //   - walk type: 0, 1, 2 as given; 255 (head only) is PWalk's 1000.
-//   - stance (hF, hB, hdF, hdB, ffO, fsO, bfO, bsO) from the walk type's
-//     table (default_params); PG from TeamWalkDef::pg, rounded to a
-//     multiple of 5 in [5, 500].
+//   - stance (hF, hB, hdF, hdB, ffO, fsO, bfO, bsO) from the team's walk
+//     profile (TeamWalkDef::profile) for its walk type, otherwise from the
+//     walk type's table (default_params); PG from TeamWalkDef::pg, rounded
+//     to a multiple of 5 in [5, 500].
+//   - odometry calibration per walk type from RobotModel (robot.yaml
+//     odometry_calibration), the profile's replacing its walk type's.
 //   - per-step motion: metres -> cm, radians -> degrees. A command whose
 //     step_period_s differs from PG x 8 ms keeps its velocity: the per-step
 //     amounts are rescaled to PWalk's step. Each is then clamped to

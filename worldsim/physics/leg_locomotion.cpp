@@ -102,18 +102,26 @@ PlanarMotion rigid_motion_keeping(const GroundContact& before, const GroundConta
   return m;
 }
 
-PlanarMotion LegDrive::frame(const LegJoints& target) {
+void LegDrive::track(const LegJoints& target) {
   if (!initialised_) {
-    joints_ = target;
-    contact_ = ground_contact(paws_in_body(joints_), def_.ground_tolerance_mm);
+    for (int j = 0; j < kLegJoints; ++j) joints_[j] = std::isfinite(target[j]) ? target[j] : joints_[j];
     initialised_ = true;
-    return {};
+    return;
   }
   const double max_step = def_.joint_max_speed_radps * kFrameS;
   for (int j = 0; j < kLegJoints; ++j) {
     const double want = std::isfinite(target[j]) ? target[j] : joints_[j];
     joints_[j] += std::clamp(want - joints_[j], -max_step, max_step);
   }
+}
+
+PlanarMotion LegDrive::frame(const LegJoints& target) {
+  if (!initialised_) {
+    track(target);
+    contact_ = ground_contact(paws_in_body(joints_), def_.ground_tolerance_mm);
+    return {};
+  }
+  track(target);
   const GroundContact now = ground_contact(paws_in_body(joints_), def_.ground_tolerance_mm);
   std::array<bool, 4> use{};
   for (int i = 0; i < 4; ++i) use[i] = contact_.on_ground[i] && now.on_ground[i];

@@ -83,9 +83,14 @@ class LegDrive {
   // One 8 ms frame toward target. The first frame after construction or
   // reset() takes the pose at once (the robot was placed standing so).
   PlanarMotion frame(const LegJoints& target);
+  // Only the motors of frame(): the joints move toward target (speed
+  // limited) and the paws are not looked at (a world with legs off still
+  // reports the joints its motors reached).
+  void track(const LegJoints& target);
   // Forget the pose (the robot was picked up or silent).
   void reset() { initialised_ = false; }
 
+  // The joints the motors reached (all 0 before the first frame).
   const LegJoints& joints() const { return joints_; }
   const GroundContact& contact() const { return contact_; }
 

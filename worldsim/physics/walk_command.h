@@ -1,7 +1,10 @@
 // The foundation's direct walk: the body velocity a walk request asks for
 // (SI per step, one half locus cycle), shared by the DDS adapter
 // (worldsim/app/msg_convert) and the in-process harnesses (launch/sim) so
-// both turn a robot's walk into motion the same way.
+// both turn a robot's walk into motion the same way. Read by the world only
+// with PhysicsDef::legs_move_bodies off (`worldsim --legs off`); with legs
+// on (the default) the body follows the leg frames and these velocities are
+// carried for logs only.
 #pragma once
 
 #include "worldsim/physics/world.h"

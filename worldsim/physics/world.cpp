@@ -224,7 +224,7 @@ void World::Impl::maybe_kick(int i, const RobotCommand& cmd, int frame) {
   }
   const auto& target = cmd.leg_frames[frame];
   const double front_a2 = 0.5 * (target[1] + target[4]);
-  const bool strike = cmd.walk_type == 2 && has_last_leg_target[i] &&
+  const bool strike = has_last_leg_target[i] &&
                       0.5 * (last_leg_target[i][1] + last_leg_target[i][4]) - front_a2 > def.physics.kick_trigger_drop_rad;
   last_leg_target[i] = target;
   has_last_leg_target[i] = true;
@@ -276,6 +276,7 @@ void World::Impl::refresh() {
     r.pose = {b->GetPosition().x, b->GetPosition().y, normalize_angle_rad(b->GetAngle())};
     r.velocity_mps = from_b2(b->GetLinearVelocity());
     r.omega_radps = b->GetAngularVelocity();
+    r.leg_rad = legs[i].joints();
   }
 }
 
@@ -339,6 +340,7 @@ void World::step(const std::array<RobotCommand, kMaxRobots>& commands) {
         w.walk_on_legs(i, commands[i], slip[i], s);
       } else {
         w.drive_robot(i, slipped[i]);
+        if (commands[i].present && commands[i].has_leg_frames) w.legs[i].track(commands[i].leg_frames[s]);
       }
       w.move_head(i, commands[i]);
       w.maybe_kick(i, commands[i], s);

@@ -11,11 +11,14 @@
 // randomness, walk slip, comes from RngStream(seed, kWorld); the kick's
 // draws come from their own stream (kKickStreamOffset), so they never shift
 // the slip sequence.
-// By default a body follows the commanded walk velocity directly (capped by
-// RobotModel::walk). With PhysicsDef::legs_move_bodies it is moved by its
-// legs instead (leg_locomotion.h): each 8 ms frame, the commanded leg
-// joints (through the motors' speed limit) place the paws, and the body
-// moves so the paws on the ground stay put, less the slip.
+// By default (PhysicsDef::legs_move_bodies) a body is moved by its legs
+// (leg_locomotion.h): each 8 ms effector frame, the commanded leg joints
+// (through the motors' speed limit) place the paws, and the body moves so
+// the paws on the ground stay put, less the slip. The walk request in a
+// RobotCommand (walk_type, forward/left/turn) is then never read: it stays
+// in the ActuatorCommand for logs. With legs_move_bodies off (`worldsim
+// --legs off`, for robots on the thin motion stage) a body follows the
+// commanded walk velocity directly (capped by RobotModel::walk) instead.
 #pragma once
 
 #include <array>
@@ -51,21 +54,23 @@ struct PhysicsDef {
   double ball_friction = 0.2;
   double robot_friction = 0.3;
 
-  // Bodies moved by legs (leg_locomotion.h). Off: the direct walk above.
+  // Bodies moved by legs (leg_locomotion.h), the default. Off: the direct
+  // walk (velocities from the walk request).
   // On: a robot's body follows its leg frames (RobotCommand::leg_frames);
   // a robot without them stands still. walk_speed_noise_fraction and
   // walk_turn_noise_fraction still scale each tick's motion (random slip);
   // leg_slip_fraction is the mean part of the stride lost on the carpet.
   // Calibrated by `legged walk-eval` so the seed's parameters give the
   // seed's speeds (fast trot ~1200 cm/min, trot ~850 cm/min).
-  bool legs_move_bodies = false;
+  bool legs_move_bodies = true;
   double leg_joint_max_speed_dps = 400.0;  // every leg motor's speed limit
   double leg_slip_fraction = 0.02;          // 0..1 of the paws' motion lost
   double leg_ground_tolerance_mm = 1.0;     // paws this close to the ground support the body
 
-  // The kick (walk type 2): when the front legs come down (the commanded
-  // front rotators A2 drop by more than kick_trigger_drop_rad from one
-  // frame to the next) with the ball's centre in the chest zone (from the
+  // The kick: when the front legs come down (the commanded front rotators
+  // A2 drop by more than kick_trigger_drop_rad from one frame to the next,
+  // which only the kick's jump between its two poses does; the walk type
+  // of the request is not looked at) with the ball's centre in the chest zone (from the
   // body's front edge up to kick_zone_depth_m ahead of it, within
   // kick_zone_half_width_m of the body axis), the ball is kicked with
   // probability kick_success_probability (seed 6.4: about 80 %): it leaves
@@ -101,9 +106,11 @@ struct RobotCommand {
   double mouth_rad = 0.0;
   // The 5 effector frames' leg joint targets (FL, FR, RL, RR x A1, A2, A3,
   // radians), used when PhysicsDef::legs_move_bodies and by the kick.
+  // Legs on: these are all the world reads of the robot's motion, the
+  // walk fields (forward/left/turn, walk_type) only with legs off.
   bool has_leg_frames = false;
   std::array<std::array<double, 12>, kSubstepsPerTick> leg_frames{};
-  int walk_type = 1;             // the WalkRequest's type: 0, 1 trot, 2 kick, 255 head only
+  int walk_type = 1;             // the WalkRequest's type: 0, 1 trot, 2 kick, 255 head only (logs)
 };
 
 struct RobotState {
@@ -114,6 +121,10 @@ struct RobotState {
   double head_tilt_rad = 0.0;    // actual, after the servo speed limit
   double head_pan_rad = 0.0;
   double mouth_rad = 0.0;
+  // The leg joints the motors reached (FL, FR, RL, RR x A1, A2, A3; each
+  // moves toward its commanded target at most leg_joint_max_speed_dps),
+  // with legs on or off; all 0 until the robot sends leg frames.
+  std::array<double, 12> leg_rad{};
   bool active = true;            // on the field (false: removed, e.g. penalised)
   bool answered = true;          // its command for the last tick arrived
   int kicks = 0;                 // kicks that launched the ball (for tests and tools)

@@ -58,6 +58,7 @@ SensorReadings read_sensors(const World& world, int wire_id) {
   s.head_tilt_rad = me.head_tilt_rad;
   s.head_pan_rad = me.head_pan_rad;
   s.mouth_rad = me.mouth_rad;
+  s.leg_rad = me.leg_rad;
   if (!me.active) {
     s.ir_range_m = def.robot.ir.no_target_m;
     return s;

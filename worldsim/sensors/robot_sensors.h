@@ -16,8 +16,12 @@
 //    centre is where a ball touching the front face dead-centre would be,
 //    falling linearly to 0 at one ball diameter away from that spot.
 //  - head and mouth joint readings: the world's actual (servo-limited) angles.
+//  - leg joint readings: the angles the leg motors actually reached
+//    (RobotState::leg_rad, speed-limited), not the commanded ones.
 // An inactive robot reads no_target_m, no switch and no load.
 #pragma once
+
+#include <array>
 
 #include "worldsim/physics/world.h"
 
@@ -32,6 +36,7 @@ struct SensorReadings {
   double head_tilt_rad = 0.0;
   double head_pan_rad = 0.0;
   double mouth_rad = 0.0;
+  std::array<double, 12> leg_rad{};  // FL, FR, RL, RR x (A1, A2, A3)
 };
 
 SensorReadings read_sensors(const World& world, int wire_id);

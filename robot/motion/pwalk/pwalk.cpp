@@ -95,7 +95,7 @@ std::array<JointFrame, kFramesPerTick> PWalk::next_tick() {
     head.fill(head_);
   }
 
-  const OdometryCalibration& cal = config_.calibration;
+
   Pose2D moved;  // the body at the end of each frame, in the tick's start frame
   std::array<JointFrame, kFramesPerTick> frames;
   for (int i = 0; i < kFramesPerTick; ++i) {
@@ -115,6 +115,7 @@ std::array<JointFrame, kFramesPerTick> PWalk::next_tick() {
       if (++kick_frame_ == kKickFrames) kick_frame_ = -1;
     } else if (stepping_) {
       walk_frame(&trace);
+      const OdometryCalibration& cal = config_.calibration[active_.walk_type == kFastTrot ? 0 : 1];
       const double pg = active_.pg;
       const double forward_m = (cal.forward_gain * step_motion_.forward_mm * 0.1 + cal.forward_offset_cm) * 0.01;
       const double left_m = (cal.left_gain * step_motion_.left_mm * 0.1 + cal.left_offset_cm) * 0.01;

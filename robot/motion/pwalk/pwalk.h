@@ -27,8 +27,9 @@
 // same requests set the mouth (absolute). Roll is always 0.
 //
 // ODOMETRY. While a walk is stepping, each frame moves the body by 1/PG of
-// the step the locus was built from, mapped through OdometryCalibration;
-// frames of a kick or of standing move it by nothing. A tick's odometry is
+// the step the locus was built from, mapped through the OdometryCalibration
+// of its walk type; frames of a kick or of standing move it by nothing.
+// A tick's odometry is
 // the composition of its 5 frames, in the robot frame at the start of the
 // tick (+x forward, +y left, heading counter-clockwise; metres, radians).
 //
@@ -64,23 +65,17 @@ struct Odometry {
   double dheading_rad = 0.0;
 };
 
-// Commanded-to-achieved calibration, per axis: achieved per step =
-// gain * commanded + offset (offsets apply to every walking step, including
-// stepping on the spot). Identity until fitted by walk-eval.
-struct OdometryCalibration {
-  double forward_gain = 1.0;
-  double forward_offset_cm = 0.0;
-  double left_gain = 1.0;
-  double left_offset_cm = 0.0;
-  double turn_gain = 1.0;
-  double turn_offset_deg = 0.0;
-};
+// Commanded-to-achieved calibration (common/config/robot_model.h), per
+// axis: achieved per step = gain * commanded + offset.
+using legged::OdometryCalibration;
 
 struct PWalkConfig {
   LegModel front_leg = front_leg_model();
   LegModel rear_leg = rear_leg_model();
   HeadDef head;  // only the tilt and pan limits are used
-  OdometryCalibration calibration;
+  // By walk type: [0] fast trot, [1] trot (RobotModel::odometry_calibration,
+  // or a walk profile's); identity by default.
+  std::array<OdometryCalibration, kCalibratedWalkTypes> calibration{};
 };
 
 // What PWalk computed for one frame, for tests and the walk-eval tool.

@@ -199,6 +199,35 @@ TEST(LegLocomotionWorld, KickMissesWhenItFailsOrTheBallIsAway) {
   EXPECT_NEAR(ball.x, 0.52, 1e-3);
 }
 
+// The world reads only the leg frames: the kick's frames kick whatever the
+// request's walk type says, and a trot with the ball at the chest does not.
+TEST(LegLocomotionWorld, KickComesFromTheLegFramesNotTheWalkType) {
+  auto w = legs_world({0.0, 0.0, 0.0}, 1.0);
+  w->place_ball({0.165, 0.0});
+  pw::PWalk pwalk;
+  pw::ParaWalkParams kick = pw::default_params(pw::kTrot);
+  kick.walk_type = pw::kKick;
+  pwalk.request(kick);
+  std::array<RobotCommand, kMaxRobots> cmds{};
+  for (int t = 0; t < 12; ++t) {
+    cmds[0] = legs_command(pwalk.next_tick(), pw::kTrot);  // mislabelled: a trot
+    w->step(cmds);
+  }
+  EXPECT_EQ(w->robot(0).kicks, 1);
+
+  auto trot = legs_world({0.0, 0.0, 0.0}, 1.0);
+  pw::PWalk walker;
+  for (int t = 0; t < 50; ++t) {
+    trot->place_ball(trot->robot(0).pose.to_parent({0.165, 0.0}));  // held at the chest
+    walker.request(walk(pw::kFastTrot, 10.0, 0.0, 0.0));
+    cmds[0] = legs_command(walker.next_tick(), pw::kKick);  // mislabelled: a kick
+    trot->step(cmds);
+  }
+  EXPECT_EQ(trot->robot(0).kicks + trot->robot(0).failed_kicks, 0);
+}
+
+TEST(LegLocomotionWorld, DefaultPhysicsMovesBodiesByTheirLegs) { EXPECT_TRUE(PhysicsDef().legs_move_bodies); }
+
 TEST(LegLocomotionWorld, KickSucceedsAboutAsOftenAsConfigured) {
   int hits = 0;
   for (uint64_t seed = 1; seed <= 60; ++seed) {

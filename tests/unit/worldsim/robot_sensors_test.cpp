@@ -6,12 +6,20 @@
 
 #include <memory>
 
+#include "common/core/geometry.h"
+
 namespace legged::worldsim {
 namespace {
 
 class RobotSensorsTest : public ::testing::Test {
  protected:
-  RobotSensorsTest() : world_(std::make_unique<World>(WorldDef())) {
+  // Legs off: the tests below push the body by the direct walk.
+  static WorldDef direct_walk_def() {
+    WorldDef def;
+    def.physics.legs_move_bodies = false;
+    return def;
+  }
+  RobotSensorsTest() : world_(std::make_unique<World>(direct_walk_def())) {
     for (int i = 1; i < kMaxRobots; ++i) world_->set_active(i, false);
     world_->place_ball({-1.2, -0.8});
   }
@@ -115,6 +123,32 @@ TEST_F(RobotSensorsTest, JointReadingsAreActualHeadAngles) {
   EXPECT_EQ(s.head_tilt_rad, world_->robot(0).head_tilt_rad);
   EXPECT_NEAR(s.head_tilt_rad, -0.3, 1e-9);
   EXPECT_NEAR(s.head_pan_rad, 0.4, 1e-9);
+}
+
+// The leg readings are what the speed-limited motors reached: a jump of
+// the commanded knees shows up spread over frames, not at once.
+TEST(RobotSensorsLegs, LegReadingsAreTheReachedNotTheCommandedAngles) {
+  for (bool legs_on : {true, false}) {
+    WorldDef def;
+    def.physics.legs_move_bodies = legs_on;
+    def.physics.leg_joint_max_speed_dps = 100.0;  // 0.8 deg per 8 ms frame
+    World world(def);
+    std::array<RobotCommand, kMaxRobots> c{};
+    c[0].present = true;
+    c[0].has_leg_frames = true;
+    std::array<double, 12> stance{};
+    for (int leg = 0; leg < 4; ++leg) stance[3 * leg + 2] = 1.0;  // knees bent
+    for (auto& f : c[0].leg_frames) f = stance;
+    world.step(c);  // the first frame takes the pose at once
+    EXPECT_EQ(read_sensors(world, 0).leg_rad, stance) << "legs " << legs_on;
+    std::array<double, 12> target = stance;
+    target[2] = 1.5;  // FL knee +0.5 rad
+    for (auto& f : c[0].leg_frames) f = target;
+    world.step(c);  // 5 frames: at most 5 x 0.8 deg = 4 deg = 0.0698 rad
+    const SensorReadings s = read_sensors(world, 0);
+    EXPECT_NEAR(s.leg_rad[2], 1.0 + deg_to_rad(4.0), 1e-9) << "legs " << legs_on;
+    EXPECT_EQ(s.leg_rad[5], 1.0);
+  }
 }
 
 }  // namespace

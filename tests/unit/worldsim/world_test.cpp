@@ -18,9 +18,13 @@ namespace {
 using Commands = std::array<RobotCommand, kMaxRobots>;
 
 // Kinematics tests run without walk slip, so commanded motion is exact.
+// They drive bodies by the direct walk (legs off, `worldsim --legs off`);
+// bodies moved by their legs, the default, are tested in
+// leg_locomotion_test.cpp.
 std::unique_ptr<World> make_world(uint64_t seed = 1, bool slip = false) {
   WorldDef def;
   def.seed = seed;
+  def.physics.legs_move_bodies = false;
   if (!slip) {
     def.physics.walk_speed_noise_fraction = 0.0;
     def.physics.walk_turn_noise_fraction = 0.0;

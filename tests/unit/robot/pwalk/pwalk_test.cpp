@@ -228,8 +228,9 @@ TEST(PWalk, OdometrySumsToTheCommandedStepPerStepPeriod) {
 
 TEST(PWalk, OdometryGoesThroughTheCalibration) {
   PWalkConfig config;
-  config.calibration.forward_gain = 0.5;
-  config.calibration.turn_gain = 2.0;
+  config.calibration[kTrot].forward_gain = 0.5;
+  config.calibration[kTrot].turn_gain = 2.0;
+  config.calibration[kFastTrot].forward_gain = 3.0;  // another walk type's: not used
   PWalk walk(config);
   double x = 0, heading = 0;
   for (int tick = 0; tick < 16; ++tick) {  // one 80-frame trot step
