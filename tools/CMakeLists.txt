@@ -39,3 +39,8 @@ add_custom_command(
   COMMENT "Training the default colour table (colour/default.lct)"
   VERBATIM)
 add_custom_target(default_colour_table ALL DEPENDS ${LEGGED_COLOUR_DIR}/default.lct)
+
+# `legged view-frame` (view_frame/view_frame_command.h): one Figure-7 PNG.
+add_library(legged_view_frame_command STATIC view_frame/view_frame_command.cpp)
+target_link_libraries(legged_view_frame_command PUBLIC legged_frame_tools legged_frame_figure)
+legged_project_target(legged_view_frame_command)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "robot/perception/camera_view.h"
+#include "robot/perception/sanity_checks.h"
 
 namespace legged::robot {
 namespace {
@@ -297,10 +298,15 @@ Percepts perceive(const BlobList& blobs, const JointAngles& head, const RobotMod
     landmark_ray_elevations.push_back(elevation_of(view.ray(u, v)));
   }
 
-  // Goals: the largest remaining blob of each goal colour; never both.
+  // Goals: the largest remaining blob of each goal colour that is shaped
+  // like a goal and stands on the carpet; never both.
   auto largest_unused = [&](ColourClass c) {
     for (int i : indices_by_size(blobs, c)) {
-      if (!used[i]) return i;
+      if (used[i] || !goal_shape_plausible(blobs[i], view.width_px(), view.height_px()) ||
+          !sits_on_green(blobs, i, view.height_px())) {
+        continue;
+      }
+      return i;
     }
     return -1;
   };
@@ -321,6 +327,8 @@ Percepts perceive(const BlobList& blobs, const JointAngles& head, const RobotMod
   // Ball: the biggest orange blob that passes the sanity checks.
   const double radius_m = def.ball_diameter_m / 2.0;
   for (int i : indices_by_size(blobs, ColourClass::kOrange)) {
+    if (more_red_than_orange(blobs, i)) continue;
+    if (near_yellow_goal(blobs, i) && !sits_on_green(blobs, i, view.height_px())) continue;
     auto m = measure_ball(blobs[i], view, radius_m);
     if (!m || m->percept.elevation_rad >= kMaxBallElevationRad) continue;
     const bool below_landmarks =

@@ -15,7 +15,8 @@
 //     cut by the image edge); confidence BeaconCF = 1000*mass/(2*d^2), mass
 //     the pixels of both blobs and d the apparent band side in pixels (the
 //     larger of the pair's mean width and mean band height), capped at 1000.
-//   - goals: the largest remaining yellow and blue blob; when both are seen
+//   - goals: the largest remaining yellow and blue blob that is shaped like
+//     a goal and sits on the carpet (sanity_checks.h); when both are seen
 //     only the bigger is kept. Distance from the ground intersection of the
 //     ray through the blob's bottom edge, or, when the bottom is cut by the
 //     image edge, from the top edge against goal_height_m. GoalCF =
@@ -23,7 +24,10 @@
 //     the height to w/2 or the width to 2h), capped at 1000.
 //   - ball: the orange blobs in decreasing bounding-box size; the first whose
 //     centre lies below 20 degrees of elevation from the neck and lower in the
-//     image geometry (ray elevation) than every beacon and goal seen. Distance
+//     image geometry (ray elevation) than every beacon and goal seen, that
+//     is not mostly red (more robot_red than orange pixels around it: a
+//     blurred red uniform) and, when it touches a yellow blob, sits on the
+//     carpet (sanity_checks.h). Distance
 //     fuses two estimates weighted by their pixel-quantisation variance: the
 //     angular size of the larger uncut extent against ball_diameter_m, and
 //     the ray through the blob centre meeting the plane of the ball centre

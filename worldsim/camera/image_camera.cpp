@@ -46,8 +46,11 @@ HallColour pick(RngStream& rng, const std::array<Weighted, N>& table) {
   return table.back().colour;
 }
 
+// Rounds and clamps to 0..255; written as selects so the compiler emits
+// minss/maxss instead of branches (the noise loop runs it per channel).
 inline uint8_t to_byte(float x) {
-  x = std::min(255.0f, std::max(0.0f, x));
+  x = x > 0.0f ? x : 0.0f;
+  x = x < 255.0f ? x : 255.0f;
   return static_cast<uint8_t>(static_cast<int>(x + 0.5f));
 }
 
@@ -56,7 +59,8 @@ inline uint8_t to_byte(float x) {
 // `len` pixels centred on it. With prefix sums P over the padded row the
 // window integral is P[k] + f * row[k] at both ends, and since the window
 // slides by whole pixels k advances by one and f stays fixed: O(width), no
-// branch, for any length.
+// branch, for any length. The three channels of a row are blurred together
+// so their prefix sums (each a chain of dependent adds) overlap in time.
 struct RowBlur {
   RowBlur(int width, double len) : w(width), inv_len(static_cast<float>(1.0 / len)) {
     pad = static_cast<int>(std::ceil(len / 2)) + 2;
@@ -65,24 +69,46 @@ struct RowBlur {
     kb = static_cast<int>(std::floor(b0));
     fa = static_cast<float>(a0 - ka);
     fb = static_cast<float>(b0 - kb);
-    padded.resize(static_cast<size_t>(w) + 2 * pad);
-    prefix.resize(padded.size() + 1);
+    n = static_cast<size_t>(w) + 2 * pad;
+    for (int c = 0; c < 3; ++c) {
+      padded[c].resize(n);
+      prefix[c].resize(n + 1);
+    }
   }
-  void apply(float* row) {
-    std::fill(padded.begin(), padded.begin() + pad, row[0]);
-    std::copy(row, row + w, padded.begin() + pad);
-    std::fill(padded.begin() + pad + w, padded.end(), row[w - 1]);
-    prefix[0] = 0.0f;
-    for (size_t k = 0; k < padded.size(); ++k) prefix[k + 1] = prefix[k] + padded[k];
-    for (int x = 0; x < w; ++x) {
-      const float hi = prefix[x + kb] + fb * padded[x + kb];
-      const float lo = prefix[x + ka] + fa * padded[x + ka];
-      row[x] = (hi - lo) * inv_len;
+  void apply(std::array<float*, 3> rows) {
+    for (int c = 0; c < 3; ++c) {
+      const float* row = rows[c];
+      std::fill(padded[c].begin(), padded[c].begin() + pad, row[0]);
+      std::copy(row, row + w, padded[c].begin() + pad);
+      std::fill(padded[c].begin() + pad + w, padded[c].end(), row[w - 1]);
+    }
+    float* p0 = prefix[0].data();
+    float* p1 = prefix[1].data();
+    float* p2 = prefix[2].data();
+    const float* q0 = padded[0].data();
+    const float* q1 = padded[1].data();
+    const float* q2 = padded[2].data();
+    p0[0] = p1[0] = p2[0] = 0.0f;
+    for (size_t k = 0; k < n; ++k) {
+      p0[k + 1] = p0[k] + q0[k];
+      p1[k + 1] = p1[k] + q1[k];
+      p2[k + 1] = p2[k] + q2[k];
+    }
+    for (int c = 0; c < 3; ++c) {
+      const float* pc = prefix[c].data();
+      const float* qc = padded[c].data();
+      float* row = rows[c];
+      for (int x = 0; x < w; ++x) {
+        const float hi = pc[x + kb] + fb * qc[x + kb];
+        const float lo = pc[x + ka] + fa * qc[x + ka];
+        row[x] = (hi - lo) * inv_len;
+      }
     }
   }
   int w, pad, ka, kb;
+  size_t n = 0;
   float inv_len, fa, fb;
-  std::vector<float> padded, prefix;
+  std::array<std::vector<float>, 3> padded, prefix;
 };
 
 }  // namespace
@@ -260,8 +286,9 @@ YuvFrame ImageCamera::render(const Scene& scene, int viewer_wire_id, uint64_t se
   const double blur_px = std::min(def_.max_blur_px, std::fabs(angular_speed_radps) * blur_px_per_radps());
   if (blur_px > 0.05) {
     RowBlur blur(w, blur_px);
-    for (float* c : {cy, cu, cv}) {
-      for (int j = 0; j < h; ++j) blur.apply(c + static_cast<size_t>(j) * w);
+    for (int j = 0; j < h; ++j) {
+      const size_t at = static_cast<size_t>(j) * w;
+      blur.apply({cy + at, cu + at, cv + at});
     }
   }
 

@@ -169,8 +169,9 @@ TEST(RobotPerceive, PinkBandBesideAGoalBlobOfOtherWidthIsNoBeacon) {
   Scene s;
   Blob pink{ColourClass::kPink, 40, 10, 43, 13, 16, 41.5, 11.5};
   Blob goal{ColourClass::kBlue, 20, 14, 70, 38, 1200, 45.0, 26.0};
+  Blob carpet{ColourClass::kFieldGreen, 0, 39, 87, 59, 1700, 44.0, 49.0};
   JointAngles head;
-  const Percepts p = perceive({pink, goal}, head, s.model, s.field);
+  const Percepts p = perceive({pink, goal, carpet}, head, s.model, s.field);
   EXPECT_TRUE(p.beacons.empty());
   EXPECT_TRUE(p.blue_goal.seen);
 }
@@ -179,8 +180,9 @@ TEST(RobotPerceive, OnlyTheBiggerGoalIsKeptWhenBothColoursAreSeen) {
   Scene s;
   Blob yellow{ColourClass::kYellow, 5, 20, 25, 30, 200, 15.0, 25.0};
   Blob blue{ColourClass::kBlue, 40, 18, 80, 35, 600, 60.0, 26.5};
+  Blob carpet{ColourClass::kFieldGreen, 0, 31, 87, 59, 2300, 44.0, 45.0};
   JointAngles head;
-  const Percepts p = perceive({yellow, blue}, head, s.model, s.field);
+  const Percepts p = perceive({yellow, blue, carpet}, head, s.model, s.field);
   EXPECT_TRUE(p.blue_goal.seen);
   EXPECT_FALSE(p.yellow_goal.seen);
   EXPECT_EQ(p.blue_goal.blob_index, 1);
@@ -199,8 +201,9 @@ TEST(RobotPerceive, GoalDistanceFromTheBottomEdgeOnTheGround) {
   const Vec3 in_cam = pose.camera_to_body.transposed() * (ground - pose.position_m);
   const int bottom_row = static_cast<int>(std::lround(pin.v(in_cam))) - 1;  // y_max + 1 = edge
   Blob yellow{ColourClass::kYellow, 30, bottom_row - 12, 58, bottom_row, 300, 44.0, bottom_row - 6.0};
+  Blob carpet{ColourClass::kFieldGreen, 0, bottom_row + 1, 87, 59, 1000, 44.0, 55.0};
   JointAngles head;
-  const Percepts p = perceive({yellow}, head, s.model, s.field);
+  const Percepts p = perceive({yellow, carpet}, head, s.model, s.field);
   ASSERT_TRUE(p.yellow_goal.seen);
   EXPECT_NEAR(p.yellow_goal.distance_m, 1.0, 0.1);
   EXPECT_NEAR(p.yellow_goal.bearing_rad, 0.0, deg_to_rad(2.0));

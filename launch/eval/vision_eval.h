@@ -1,0 +1,86 @@
+// The vision evaluation behind `legged vision-eval` (issue 3): the robot's
+// whole onboard vision (colour table, blob formation, recognition) on
+// held-out images the world renders, scored against the renderer's ground
+// truth.
+//
+// REQUIRES: the field and robot model, a colour table, VisionEvalParams
+//           (seed, frames per lighting level, the lighting levels, noise).
+// PROVIDES: per lighting level:
+//   - pixel accuracy: per ground-truth class, the share of its pixels the
+//     table classifies as that class (recall), and over all pixels;
+//   - ball: a frame is positive when at least kMinBallPixels of the ball
+//     are visible and its centre is within kBallRangeM of the neck
+//     (ground distance); a detection is correct when its ground position is
+//     within max(0.15 m, 25 % of the true distance) of the truth. Recall =
+//     positive frames with a correct detection / positive frames; precision
+//     = correct detections / all detections in frames with some of the ball
+//     in view or none; false balls = frames with none of the ball in view
+//     (so only the hall's skin and orange-ish clutter, the robots' red and
+//     the goals are there to fool it) that report a ball, per such frame;
+//   - distances: the median of |measured - true| / true for the ball
+//     (correct detections), the beacons (each recognised beacon against
+//     its true axis; one named for a beacon not in view is counted as
+//     misidentified instead) and the goals (the goal mouth centre; the
+//     percept's reference point, the goal's nearest visible bottom edge,
+//     is near it).
+// Frames are those of tools/frames/render_set.h's sampler (random robots,
+// ball and head directions), view i of seed S depending only on (S, i); the
+// lighting level only changes the light. Deterministic.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "common/config/robot_model.h"
+#include "common/core/colour_class.h"
+#include "common/field/field_model.h"
+#include "robot/vision/colour_table.h"
+
+namespace legged::eval {
+
+constexpr int kMinBallPixels = 4;
+constexpr double kBallRangeM = 1.5;
+
+struct VisionEvalParams {
+  uint64_t seed = 77;            // held out: the default table is trained on seed 2000
+  int frames_per_level = 200;
+  std::vector<double> lighting = {1.0, 0.7, 0.4};
+  double noise_sigma = 2.0;
+};
+
+struct LevelResult {
+  double lighting = 1.0;
+  int frames = 0;
+  std::array<int64_t, kColourClassCount> class_pixels{};
+  std::array<int64_t, kColourClassCount> class_correct{};
+  int64_t pixels = 0, pixels_correct = 0;
+
+  int ball_positive_frames = 0, ball_recalled = 0;  // recall
+  int ball_detections = 0, ball_correct = 0;        // precision
+  int no_ball_frames = 0, false_ball_frames = 0;    // false balls per frame
+
+  std::vector<double> ball_rel_errors, beacon_rel_errors, goal_rel_errors;
+  int beacons_recognised = 0, beacons_misidentified = 0;
+  int goals_recognised = 0, goals_wrong_colour = 0;
+
+  double pixel_accuracy() const { return pixels ? static_cast<double>(pixels_correct) / pixels : 0.0; }
+  // -1 when the class has no pixels at this level.
+  double class_accuracy(ColourClass c) const;
+  double ball_recall() const { return ball_positive_frames ? double(ball_recalled) / ball_positive_frames : 0.0; }
+  double ball_precision() const { return ball_detections ? double(ball_correct) / ball_detections : 1.0; }
+  double false_balls_per_frame() const { return no_ball_frames ? double(false_ball_frames) / no_ball_frames : 0.0; }
+};
+
+// The median of `v` (its middle element, the mean of the two middle ones
+// for an even count); -1 for an empty one.
+double median_of(std::vector<double> v);
+
+// progress(level_index, frames_done) is called every 50 frames; may be empty.
+std::vector<LevelResult> run_vision_eval(const FieldModel& field, const RobotModel& model,
+                                         std::shared_ptr<const robot::vision::ColourTable> table,
+                                         const VisionEvalParams& params,
+                                         void (*progress)(int level, int frames_done) = nullptr);
+
+}  // namespace legged::eval

@@ -1,0 +1,40 @@
+// `legged vision-eval`: the onboard vision on held-out rendered images
+// (vision_eval.h) at full, 70 % and 40 % light; prints a table per level and
+// whether the issue's targets are met, and with --json one JSON object as
+// the last line of stdout:
+//   {"seed":N,"frames_per_level":N,"colour_table":PATH,"held_out":bool,
+//    "levels":[{"lighting","pixel_accuracy","class_accuracy":{class:acc},
+//      "ball_recall","ball_precision","ball_positive_frames",
+//      "false_balls_per_frame","no_ball_frames","median_rel_error":{"ball",
+//      "beacon","goal"},"beacons_misidentified","goals_wrong_colour"}],
+//    "targets":{name:{"value","limit","met"}}}
+// Targets (issue 3): pixel accuracy >= 97 % at full light and >= 90 % at
+// 70 %; ball recall >= 95 %, false balls <= 1 % of frames and beacon
+// distance error <= 10 %, each at full light.
+// Errors: "error: <where>: <what>" on stderr, exit 2. Progress on stderr.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace legged::launch {
+
+struct VisionEvalOptions {
+  uint64_t seed = 77;
+  int frames = 1000;  // per lighting level
+  std::vector<double> lighting = {1.0, 0.7, 0.4};
+  double noise = 2.0;
+  std::string colour_table;  // empty: the default table
+  std::string config_dir;
+  bool json = false;
+};
+
+void add_vision_eval_options(CLI::App& sub, VisionEvalOptions& o);
+int run_vision_eval(VisionEvalOptions o);
+
+}  // namespace legged::launch

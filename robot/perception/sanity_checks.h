@@ -1,0 +1,37 @@
+// The seed's sanity checks of object recognition (section 4.2) that look at
+// the blobs around a candidate, for image camera mode where the colour
+// table's mistakes and the hall's clutter make blobs that are not objects.
+//
+// REQUIRES: the blobs of one image and the candidate's index.
+// PROVIDES (pure predicates; true = the candidate passes):
+//   - sits_on_green(blobs, i): the blob's bottom edge touches the image's
+//     bottom, or a field_green (carpet) blob overlapping it in x has its top
+//     within kOnGreenGapPx below the candidate's bottom edge or overlaps
+//     the candidate's lower half. Used for goals (a goal stands on the
+//     carpet) and for a ball seen near the yellow goal (seed 4.2.3: a red
+//     uniform blurred against the yellow goal is orange, but not on green).
+//   - goal_shape_plausible(b): the seed's "width about twice height":
+//     a whole goal is about 2:1, so a blob cut by no image edge must have
+//     width >= kGoalMinAspect * height (a tall thin yellow or blue patch is
+//     a band, a robot or clutter, not a goal); a cut blob is not judged.
+//   - more_red_than_orange(blobs, i): the robot_red pixels of blobs whose
+//     bounding boxes overlap the orange blob's box outnumber its orange
+//     pixels: a red uniform whose edge blurred into orange, not the ball.
+//   - near_yellow_goal(blobs, i): a yellow blob's bounding box, grown by
+//     kNearGoalPx, overlaps the orange blob's.
+#pragma once
+
+#include "common/core/blob.h"
+
+namespace legged::robot {
+
+constexpr int kOnGreenGapPx = 3;
+constexpr double kGoalMinAspect = 0.8;
+constexpr int kNearGoalPx = 2;
+
+bool sits_on_green(const BlobList& blobs, int index, int image_height_px);
+bool goal_shape_plausible(const Blob& b, int image_width_px, int image_height_px);
+bool more_red_than_orange(const BlobList& blobs, int index);
+bool near_yellow_goal(const BlobList& blobs, int index);
+
+}  // namespace legged::robot

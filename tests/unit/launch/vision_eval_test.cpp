@@ -1,0 +1,58 @@
+// The vision-eval harness (launch/eval/vision_eval.h): the median helper,
+// determinism, and that its scores respond to the colour table: the default
+// table classifies held-out frames well, an empty table classifies nothing
+// but the unclassified background and finds no ball.
+#include <gtest/gtest.h>
+
+#include "common/config/config_paths.h"
+#include "launch/eval/vision_eval.h"
+#include "robot/vision/default_colour_table.h"
+
+namespace legged::eval {
+namespace {
+
+struct Models {
+  FieldModel field = *FieldModel::load(config_dir() + "/field.yaml");
+  RobotModel robot = *RobotModel::load(config_dir() + "/robot.yaml");
+};
+
+TEST(VisionEval, MedianOfOddEvenAndEmpty) {
+  EXPECT_DOUBLE_EQ(median_of({3.0, 1.0, 2.0}), 2.0);
+  EXPECT_DOUBLE_EQ(median_of({4.0, 1.0, 3.0, 2.0}), 2.5);
+  EXPECT_DOUBLE_EQ(median_of({}), -1.0);
+}
+
+TEST(VisionEval, DefaultTableScoresWellAndDeterministically) {
+  const Models m;
+  auto table = robot::vision::load_colour_table(robot::vision::default_colour_table_path());
+  ASSERT_TRUE(table.ok()) << table.status().message();
+  VisionEvalParams p;
+  p.frames_per_level = 30;
+  p.lighting = {1.0};
+  const auto a = run_vision_eval(m.field, m.robot, *table, p);
+  const auto b = run_vision_eval(m.field, m.robot, *table, p);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].frames, 30);
+  EXPECT_EQ(a[0].pixels, 30 * m.robot.camera.width_px * m.robot.camera.height_px);
+  EXPECT_EQ(a[0].pixels_correct, b[0].pixels_correct);
+  EXPECT_EQ(a[0].ball_detections, b[0].ball_detections);
+  EXPECT_GT(a[0].pixel_accuracy(), 0.95);
+  EXPECT_GT(a[0].ball_positive_frames, 0);
+  EXPECT_GT(a[0].ball_recall(), 0.5);
+}
+
+TEST(VisionEval, EmptyTableFindsNothing) {
+  const Models m;
+  VisionEvalParams p;
+  p.frames_per_level = 10;
+  p.lighting = {1.0};
+  const auto r = run_vision_eval(m.field, m.robot, std::make_shared<robot::vision::ColourTable>(), p);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].ball_detections, 0);
+  EXPECT_EQ(r[0].class_accuracy(ColourClass::kFieldGreen), 0.0);
+  EXPECT_LT(r[0].pixel_accuracy(), 0.5);
+  EXPECT_TRUE(r[0].beacon_rel_errors.empty());
+}
+
+}  // namespace
+}  // namespace legged::eval
