@@ -6,6 +6,7 @@
 //           the robots use, camera mode, seed) and, per run, a localisation
 //           method and a ScenarioSpec.
 // PROVIDES: ScenarioResult: position error (mean, 95th percentile, cm),
+//           ball belief error (cm, where a ball is believed),
 //           heading error (mean, 95th percentile, degrees) over every
 //           PLAYING tick of the robot(s) evaluated, and for the kidnap the
 //           time until the belief is back (kRecovered*).
@@ -19,33 +20,53 @@
 //   blocked: walk at full speed into the side wall, push on, turn round,
 //     walk into the other side wall, repeat: odometry says it moves while
 //     the wall holds it.
-//   chase: red players 1..3 run the full RobotBrain (simple behaviour) and
-//     chase the ball from the kick-off; a ball that enters a goal is put
-//     back on the centre spot. Errors pool the three robots.
+//   chase: red players 1..3 run the full RobotBrain (the team's behaviour)
+//     and chase the ball from the kick-off; a ball that enters a goal is put
+//     back on the centre spot. Errors pool the three robots. With
+//     ScenarioSpec::chase_glance_every_s > 0 the harness scripts the seed
+//     players' landmark glance: every glance_every_s (robots staggered) the
+//     head is turned, for chase_glance_s, level to one side and then the
+//     other (+-0.8 of the pan range), overriding the behaviour's head
+//     (the world reads it back through the joint sensors, so perception
+//     stays honest); the behaviour owns the head otherwise.
 // Every scenario starts with set_ticks SET ticks at the kick-off placement
-// (the world model resets there), then PLAYING. The scripted scenarios use
-// the brain's world model class directly (make_world_model) fed by
-// perceive(), with the walk turned into odometry and body motion by
-// run_motion exactly as in the brain.
+// (the world model resets there), then PLAYING.
+// Motion path: the team's walk.motion, as the robots run it. PWalk (the
+// default): the scripted walk goes through PWalkMotion, odometry is PWalk's
+// (calibrated), and the world (legs on, its default) moves the body by the
+// leg frames. thin: run_motion's commanded-speed odometry in a world with
+// legs off. The chase runs the brains' own motion stage the same way.
+// Camera: blobs (BlobCamera) or image (ImageCamera through the launch/sim
+// SimCamera; the scripted robot runs robot/vision's FrameVision on it with
+// LocEvalSetup::colour_table, the chase brains get the table too).
+// The scripted scenarios use the brain's world model class directly
+// (make_world_model) fed by perceive().
+// Trace (ScenarioSpec::trace): one TraceRow per evaluated robot and PLAYING
+// tick: truth, belief, what was seen, and (seed method, scripted runs) which
+// update the localiser made.
 // Pure and deterministic: the same setup, method and spec give the same
 // result.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "common/config/robot_model.h"
 #include "common/config/team_config.h"
+#include "common/core/geometry.h"
 #include "common/field/field_model.h"
+#include "robot/vision/colour_table.h"
+#include "worldsim/camera/camera_mode.h"
 
 namespace legged::eval {
 
-// How robots see: synthesised blobs now; the image camera (worldsim image
-// rendering + robot/vision) comes with the vision issue.
-enum class CameraMode { kBlobs, kImage };
-const char* camera_mode_name(CameraMode m);
+// How robots see: the world's camera modes (worldsim/camera/camera_mode.h):
+// synthesised blobs, or the rendered image run through the onboard vision.
+using CameraMode = worldsim::CameraMode;
+using worldsim::camera_mode_name;
 
 enum class ScenarioKind { kFigureEight, kKidnap, kBlocked, kChase };
 const char* scenario_name(ScenarioKind s);
@@ -56,6 +77,10 @@ struct ScenarioSpec {
   double duration_s = 60.0;   // PLAYING time
   double kidnap_at_s = 12.0;  // kidnap only, from the start of PLAYING
   int set_ticks = 10;
+  // Chase only: the scripted landmark glance (see above); 0 = never.
+  double chase_glance_every_s = 4.0;
+  double chase_glance_s = 1.0;
+  bool trace = false;  // fill ScenarioResult::trace
 };
 // The scenario as the issue asks for it (figure_eight 60 s, kidnap 30 s,
 // blocked 40 s, chase 40 s).
@@ -72,7 +97,28 @@ struct LocEvalSetup {
   RobotModel robot;
   TeamConfig team;  // walk and step period; its localisation.method is overridden per run
   CameraMode camera = CameraMode::kBlobs;
+  // Image mode: the robots' colour table (robot/vision/default_colour_table.h
+  // loads the build's); required there.
+  std::shared_ptr<const robot::vision::ColourTable> colour_table;
   uint64_t seed = 1;
+};
+
+// One robot's tick in a traced run.
+struct TraceRow {
+  double t_s = 0.0;  // since PLAYING began
+  int robot_wire = 0;
+  Pose2D truth;  // field frame
+  Pose2D belief;
+  double confidence = 0.0;
+  int beacons_seen = 0;
+  bool goal_seen = false;
+  bool ball_seen = false;
+  double error_m = 0.0;
+  // Of the beacons seen, the largest measurement errors against truth
+  // (measured - true; 0 when none seen): how good the percepts were.
+  double beacon_distance_error_m = 0.0;
+  double beacon_bearing_error_rad = 0.0;
+  std::string update;  // seed method, scripted: none|triangulation|single_beacon|goal_heading; else ""
 };
 
 struct ScenarioResult {
@@ -87,10 +133,16 @@ struct ScenarioResult {
   // Kidnap only: seconds from the kidnap to recovery; nullopt if the belief
   // never recovered before the run ended.
   std::optional<double> kidnap_recovery_s;
+  // The ball belief (field point) against the true ball, over the PLAYING
+  // ticks where the belief knows a ball (ball_samples of them).
+  int ball_samples = 0;
+  double ball_mean_cm = 0.0;
+  double ball_p95_cm = 0.0;
+  std::vector<TraceRow> trace;  // ScenarioSpec::trace only
 };
 
-// Runs one scenario. An unsupported camera mode is a precondition failure
-// of the caller (the command checks it): it runs in blob mode.
+// Runs one scenario. Image mode without a colour table is a precondition
+// failure of the caller (the command loads one): the robots see nothing.
 ScenarioResult run_scenario(const LocEvalSetup& setup, LocalisationMethod method, const ScenarioSpec& spec);
 
 // Statistics helpers (exposed for tests).

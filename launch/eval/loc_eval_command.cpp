@@ -2,15 +2,17 @@
 #include "launch/eval/loc_eval_command.h"
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <optional>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
 #include "launch/eval/loc_eval.h"
+#include "robot/vision/default_colour_table.h"
 
 namespace legged::launch {
 
@@ -61,8 +63,21 @@ void add_loc_eval_options(CLI::App& sub, LocEvalOptions& o) {
       ->capture_default_str();
   sub.add_option("--seed", o.seed, "world seed (walk slip) and robots' seed: same seed, same figures")
       ->capture_default_str();
-  sub.add_option("--camera", o.camera, "camera mode: blobs (image mode comes with the vision issue)")
+  sub.add_option("--camera", o.camera,
+                 "camera mode: blobs (synthesised blobs) or image (rendered image through the onboard vision)")
       ->capture_default_str();
+  sub.add_option("--seed-improvements", o.seed_improvements,
+                 "seed method: on (the improvements beyond the report), off (the report's rules only) or config\n"
+                 "(the team's localisation.seed_improvements)")
+      ->check(CLI::IsMember({"on", "off", "config"}))
+      ->capture_default_str();
+  sub.add_option("--chase-glance-every", o.chase_glance_every_s,
+                 "chase: seconds between the scripted landmark glances of each robot (0: the behaviour's head only)")
+      ->check(CLI::Range(0.0, 60.0))
+      ->capture_default_str();
+  sub.add_option("--colour-table", o.colour_table, "image mode: the colour table (default: the build's)");
+  sub.add_option("--trace", o.trace_path,
+                 "write a CSV with one row per robot and PLAYING tick (truth, belief, what was seen, update)");
   sub.add_option("--team", o.team, "team config whose walk the robots use")->capture_default_str();
   sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
@@ -70,13 +85,22 @@ void add_loc_eval_options(CLI::App& sub, LocEvalOptions& o) {
 
 int run_loc_eval(LocEvalOptions o) {
   eval::LocEvalSetup setup;
-  if (o.camera == "blobs") {
-    setup.camera = eval::CameraMode::kBlobs;
-  } else if (o.camera == "image") {
-    return cli::fail("loc-eval: --camera: image mode is not available yet (it comes with the vision issue); "
-                     "use --camera blobs");
-  } else {
-    return cli::fail("loc-eval: --camera: unknown mode '" + o.camera + "' (blobs)");
+  const std::optional<worldsim::CameraMode> camera = worldsim::parse_camera_mode(o.camera);
+  if (!camera) return cli::fail("loc-eval: --camera: unknown mode '" + o.camera + "' (image or blobs)");
+  setup.camera = *camera;
+  if (setup.camera == eval::CameraMode::kImage) {
+    auto table = robot::vision::load_colour_table(o.colour_table.empty() ? robot::vision::default_colour_table_path()
+                                                                        : o.colour_table);
+    if (!table) return cli::fail("loc-eval: --colour-table: " + table.status().message());
+    setup.colour_table = *table;
+  }
+  std::ofstream trace;
+  if (!o.trace_path.empty()) {
+    trace.open(o.trace_path);
+    if (!trace) return cli::fail("loc-eval: --trace: cannot write '" + o.trace_path + "'");
+    trace << "scenario,localiser,robot,t_s,truth_x_m,truth_y_m,truth_h_rad,belief_x_m,belief_y_m,belief_h_rad,"
+             "confidence,error_m,beacons_seen,goal_seen,ball_seen,beacon_distance_error_m,beacon_bearing_error_rad,"
+             "update\n";
   }
   o.config_dir = config_dir(o.config_dir);
   auto field = FieldModel::load(o.config_dir + "/field.yaml");
@@ -90,6 +114,7 @@ int run_loc_eval(LocEvalOptions o) {
   setup.field = *field;
   setup.robot = *robot;
   setup.team = *team;
+  if (o.seed_improvements != "config") setup.team.localisation.seed_improvements = o.seed_improvements == "on";
   setup.seed = o.seed;
 
   std::vector<LocalisationMethod> methods;
@@ -97,7 +122,8 @@ int run_loc_eval(LocEvalOptions o) {
     methods = {LocalisationMethod::kSeed, LocalisationMethod::kMcl, LocalisationMethod::kDeadReckoning};
   } else {
     LocalisationMethod m;
-    if (!parse_localisation_method(o.localiser, &m)) return cli::fail("loc-eval: --localiser: unknown '" + o.localiser + "'");
+    if (!parse_localisation_method(o.localiser, &m))
+      return cli::fail("loc-eval: --localiser: unknown '" + o.localiser + "'");
     methods = {m};
   }
   std::vector<ScenarioKind> scenarios;
@@ -115,24 +141,40 @@ int run_loc_eval(LocEvalOptions o) {
   for (ScenarioKind k : scenarios) {
     for (LocalisationMethod m : methods) {
       const auto t0 = std::chrono::steady_clock::now();
-      results.push_back(eval::run_scenario(setup, m, eval::default_spec(k)));
+      eval::ScenarioSpec spec = eval::default_spec(k);
+      spec.trace = trace.is_open();
+      spec.chase_glance_every_s = o.chase_glance_every_s;
+      results.push_back(eval::run_scenario(setup, m, spec));
+      for (const eval::TraceRow& row : results.back().trace) {
+        char line[320];
+        std::snprintf(line, sizeof line,
+                      "%s,%s,%d,%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.0f,%.4f,%d,%d,%d,%.4f,%.4f,%s\n",
+                      eval::scenario_name(k), localisation_method_name(m), row.robot_wire, row.t_s, row.truth.x_m,
+                      row.truth.y_m, row.truth.heading_rad, row.belief.x_m, row.belief.y_m, row.belief.heading_rad,
+                      row.confidence, row.error_m, row.beacons_seen, row.goal_seen ? 1 : 0, row.ball_seen ? 1 : 0,
+                      row.beacon_distance_error_m, row.beacon_bearing_error_rad, row.update.c_str());
+        trace << line;
+      }
+      results.back().trace.clear();
       const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(stderr, "loc-eval: [%zu/%zu] %s %s: %.1f s\n", results.size(), runs,
-                   localisation_method_name(m), eval::scenario_name(k), took);
+      std::fprintf(stderr, "loc-eval: [%zu/%zu] %s %s: %.1f s\n", results.size(), runs, localisation_method_name(m),
+                   eval::scenario_name(k), took);
     }
   }
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::printf("loc-eval: camera mode %s (image mode not available yet), seed %llu, team walk %s\n",
-              eval::camera_mode_name(setup.camera), static_cast<unsigned long long>(o.seed), o.team.c_str());
-  std::printf("%-14s %-15s %8s %8s %8s %9s %9s %11s\n", "scenario", "localiser", "mean_cm", "p95_cm", "max_cm",
-              "head_deg", "head_p95", "recovery_s");
+  std::printf("loc-eval: camera mode %s, seed %llu, team walk %s (motion %s), seed method %s\n",
+              eval::camera_mode_name(setup.camera), static_cast<unsigned long long>(o.seed), o.team.c_str(),
+              walk_motion_name(setup.team.walk.motion),
+              setup.team.localisation.seed_improvements ? "with improvements" : "report rules only");
+  std::printf("%-14s %-15s %8s %8s %8s %9s %9s %11s %8s %8s\n", "scenario", "localiser", "mean_cm", "p95_cm", "max_cm",
+              "head_deg", "head_p95", "recovery_s", "ball_cm", "ball_p95");
   for (const ScenarioResult& r : results) {
     std::string recovery = "-";
     if (r.scenario == ScenarioKind::kKidnap) recovery = r.kidnap_recovery_s ? fmt(*r.kidnap_recovery_s) : "never";
-    std::printf("%-14s %-15s %8.1f %8.1f %8.1f %9.1f %9.1f %11s\n", eval::scenario_name(r.scenario),
+    std::printf("%-14s %-15s %8.1f %8.1f %8.1f %9.1f %9.1f %11s %8.1f %8.1f\n", eval::scenario_name(r.scenario),
                 localisation_method_name(r.method), r.mean_cm, r.p95_cm, r.max_cm, r.heading_mean_deg,
-                r.heading_p95_deg, recovery.c_str());
+                r.heading_p95_deg, recovery.c_str(), r.ball_mean_cm, r.ball_p95_cm);
   }
 
   nlohmann::json targets = nlohmann::json::object();
@@ -157,7 +199,7 @@ int run_loc_eval(LocEvalOptions o) {
                 r.kidnap_recovery_s ? fmt(*r.kidnap_recovery_s).c_str() : "never", kMclKidnapLimitS,
                 met ? "met" : "NOT met");
   }
-  if (!targets.empty()) {
+  if (!targets.empty() && setup.camera != eval::CameraMode::kImage) {
     std::printf("targets are stated for image camera mode; these figures are %s mode\n",
                 eval::camera_mode_name(setup.camera));
   }
@@ -168,6 +210,8 @@ int run_loc_eval(LocEvalOptions o) {
     j["camera"] = eval::camera_mode_name(setup.camera);
     j["seed"] = o.seed;
     j["team_walk"] = o.team;
+    j["motion"] = walk_motion_name(setup.team.walk.motion);
+    j["seed_improvements"] = setup.team.localisation.seed_improvements;
     nlohmann::json list = nlohmann::json::array();
     for (const ScenarioResult& r : results) {
       nlohmann::json e = {{"localiser", localisation_method_name(r.method)},
@@ -177,7 +221,10 @@ int run_loc_eval(LocEvalOptions o) {
                           {"p95_cm", r.p95_cm},
                           {"max_cm", r.max_cm},
                           {"heading_mean_deg", r.heading_mean_deg},
-                          {"heading_p95_deg", r.heading_p95_deg}};
+                          {"heading_p95_deg", r.heading_p95_deg},
+                          {"ball_samples", r.ball_samples},
+                          {"ball_mean_cm", r.ball_mean_cm},
+                          {"ball_p95_cm", r.ball_p95_cm}};
       if (r.scenario == ScenarioKind::kKidnap) {
         e["kidnap_recovery_s"] = r.kidnap_recovery_s ? nlohmann::json(*r.kidnap_recovery_s) : nlohmann::json(nullptr);
       }

@@ -15,8 +15,8 @@ namespace legged::robot {
 
 namespace loc = localisation;
 
-LocalisedWorldModel::LocalisedWorldModel(RobotId id, const FieldModel& field, const LocalisationDef& def,
-                                         uint64_t seed, double tick_s)
+LocalisedWorldModel::LocalisedWorldModel(RobotId id, const FieldModel& field, const LocalisationDef& def, uint64_t seed,
+                                         double tick_s)
     : id_(id), field_(field), def_(def), seed_(seed), tick_s_(tick_s) {}
 
 void LocalisedWorldModel::make_localiser(bool attacks_yellow) {
@@ -30,16 +30,17 @@ void LocalisedWorldModel::make_localiser(bool attacks_yellow) {
                   kLocalisationStreamBase + id_.wire());
     localiser_ = std::make_unique<loc::MclLocaliser>(landmarks, params, rng);
   } else {
-    localiser_ = std::make_unique<loc::SeedLocaliser>(landmarks);
+    localiser_ = std::make_unique<loc::SeedLocaliser>(
+        landmarks, def_.seed_improvements ? loc::SeedLocaliserParams() : loc::SeedLocaliserParams::seed_only());
   }
   ++localisers_made_;
   state_.attacks_yellow = attacks_yellow;
-  ball_model_.forget();
+  ball_model_ = loc::BallModel(def_.seed_improvements ? loc::BallModelParams() : loc::BallModelParams::seed_only());
   obstacle_model_.clear();
 }
 
-void LocalisedWorldModel::update(const Percepts& percepts, const Odometry& last_tick_odometry,
-                                 const GameState& game, int64_t tick) {
+void LocalisedWorldModel::update(const Percepts& percepts, const Odometry& last_tick_odometry, const GameState& game,
+                                 int64_t tick) {
   const TeamGameState& team = game.team(id_.team);
   state_.tick = tick;
   if (!localiser_ || team.attacks_yellow != state_.attacks_yellow) make_localiser(team.attacks_yellow);

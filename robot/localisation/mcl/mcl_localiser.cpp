@@ -173,6 +173,7 @@ bool MclLocaliser::draw_from_observation(const LandmarkObservations& observation
     }
     return false;
   }
+  if (!params_.reset_from_goals) return false;
   for (const GoalObservation& g : observations.goals) {
     if (g.confidence <= 0.0) continue;
     Particle p = uniform_particle();

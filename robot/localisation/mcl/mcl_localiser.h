@@ -28,8 +28,10 @@
 //             0, max_reset_fraction)
 //     of the particles is replaced by poses drawn from the observation: a
 //     point at the (noisy) measured distance around a seen beacon, facing
-//     so the beacon lies at its (noisy) bearing; with only a goal seen, a
-//     uniform position facing so the goal lies at its bearing. The first
+//     so the beacon lies at its (noisy) bearing; with only a goal seen and
+//     reset_from_goals, a uniform position facing so the goal lies at its
+//     bearing (without it, no reset: a goal's bearing alone does not say
+//     where the robot is). The first
 //     term is Augmented MCL's kidnap test, the second Lenser & Veloso's
 //     likelihood threshold. sensor_resetting = false disables it.
 // Deterministic for a given RngStream state.
@@ -46,23 +48,28 @@ namespace legged::robot::localisation {
 struct MclParams {
   int num_particles = 300;
   // Motion noise.
-  double odometry_translation_frac = 0.15;
-  double odometry_rotation_frac = 0.15;
-  double odometry_translation_min_m = 0.002;  // per call (1/25 s)
-  double odometry_rotation_min_rad = 0.004;
+  double odometry_translation_frac = 0.3;
+  double odometry_rotation_frac = 0.3;
+  double odometry_translation_min_m = 0.008;  // per call (1/25 s)
+  double odometry_rotation_min_rad = 0.015;
   // Sensor model.
   double beacon_distance_frac = 0.10;
   double beacon_distance_min_m = 0.05;
   double beacon_bearing_sigma_rad = 6.0 * kPi / 180.0;
-  double goal_bearing_sigma_rad = 10.0 * kPi / 180.0;
+  double goal_bearing_sigma_rad = 20.0 * kPi / 180.0;
   double outlier_likelihood = 0.02;
   // Resampling and sensor resetting.
   double resample_below_ess_fraction = 0.5;
   bool sensor_resetting = true;
   double alpha_slow = 0.02;
-  double alpha_fast = 0.3;
+  double alpha_fast = 0.1;
   double reset_threshold = 0.1;
-  double max_reset_fraction = 0.5;
+  double max_reset_fraction = 0.2;
+  // Sensor resetting from a goal alone (a uniform position facing the goal)
+  // carries no position information: near the own goal, where the goalie
+  // sees only the goal, it scattered a good cloud over the field (loc-eval
+  // chase). Off by default; true restores it.
+  bool reset_from_goals = false;
   ClusterParams cluster;
   double reset_pose_sigma_m = 0.02;  // spread around a reset() pose
   double reset_pose_sigma_rad = 0.03;

@@ -14,6 +14,11 @@
 //   current ball CF)); the confidence becomes CurrentCF (1 - r) + BallCF r.
 //   The first sighting (stored confidence 0) therefore replaces the stored
 //   position. forget() drops the ball (the referee re-placed it).
+// Beyond the seed (BallModelParams::replace_beyond_m; seed_only() turns it
+//   off): a sighting farther than that from the stored ball replaces it
+//   (r = 1). The ball was kicked or re-placed; blending at the seed's rate
+//   (0.4 x ...) left the model trailing a moving ball by 0.3-1 m
+//   (loc-eval chase).
 #pragma once
 
 #include <optional>
@@ -33,6 +38,13 @@ struct BallModelParams {
   // The seed decays every confidence per frame; the ball moves, so it
   // fades faster than the pose: half-life ~0.55 s at 25 Hz.
   double confidence_decay_per_frame = 0.95;
+  double replace_beyond_m = 0.3;  // beyond the seed; <= 0: never (the seed's rule)
+
+  static BallModelParams seed_only() {
+    BallModelParams p;
+    p.replace_beyond_m = 0.0;
+    return p;
+  }
 };
 
 class BallModel {

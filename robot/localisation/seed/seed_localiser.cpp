@@ -14,6 +14,18 @@ bool valid_beacon(const BeaconObservation& b) {
 
 }  // namespace
 
+SeedLocaliserParams SeedLocaliserParams::seed_only() {
+  SeedLocaliserParams p;
+  p.triangulation_min_separation_rad = 0.0;
+  p.triangulation_max_distance_residual_m = 1e9;
+  p.triangulation_max_bearing_residual_rad = 1e9;
+  p.triangulation_max_jump_m = 1e9;
+  p.beacon_gate.min_confidence = 1e9;
+  p.goal_gate_bearing_rad = 1e9;
+  p.clamp_to_field = false;
+  return p;
+}
+
 SeedLocaliser::SeedLocaliser(const TeamLandmarks& landmarks, SeedLocaliserParams params)
     : landmarks_(landmarks), params_(params) {
   reset(Pose2D());
@@ -33,6 +45,13 @@ void SeedLocaliser::odometry(double dx_m, double dy_m, double dheading_rad) {
   // odometry accumulated too much error).
   stationary_.clear();
   pose_ = pose_.moved_by(dx_m, dy_m, dheading_rad);
+  keep_on_field();
+}
+
+void SeedLocaliser::keep_on_field() {
+  if (!params_.clamp_to_field) return;
+  pose_.x_m = std::clamp(pose_.x_m, -landmarks_.half_length_m, landmarks_.half_length_m);
+  pose_.y_m = std::clamp(pose_.y_m, -landmarks_.half_width_m, landmarks_.half_width_m);
 }
 
 RobotPoseEstimate SeedLocaliser::estimate() const { return {pose_.x_m, pose_.y_m, pose_.heading_rad, confidence_}; }
@@ -40,6 +59,7 @@ RobotPoseEstimate SeedLocaliser::estimate() const { return {pose_.x_m, pose_.y_m
 void SeedLocaliser::observe(const LandmarkObservations& observations) {
   confidence_ *= params_.confidence_decay_per_frame;
   last_update_ = SeedUpdate::kNone;
+  stats_ = SeedFrameStats();
   for (const BeaconObservation& b : observations.beacons) {
     if (valid_beacon(b)) remember_stationary(b);
   }
@@ -49,8 +69,16 @@ void SeedLocaliser::observe(const LandmarkObservations& observations) {
     }
   }
   for (const GoalObservation& g : observations.goals) {
-    if (g.confidence > 0.0 && near_goal(g)) goal_heading_update(g);
+    if (g.confidence <= 0.0 || !near_goal(g)) continue;
+    const double predicted = pose_.to_relative(landmarks_.goal_m(g.goal)).angle_rad();
+    if (confidence_ >= params_.beacon_gate.min_confidence &&
+        std::abs(normalize_angle_rad(g.bearing_rad - predicted)) > params_.goal_gate_bearing_rad) {
+      ++stats_.goals_gated;
+      continue;
+    }
+    goal_heading_update(g);
   }
+  keep_on_field();
 }
 
 void SeedLocaliser::remember_stationary(const BeaconObservation& b) {
@@ -66,6 +94,22 @@ void SeedLocaliser::remember_stationary(const BeaconObservation& b) {
   stationary_.push_back(entry);
 }
 
+std::optional<Pose2D> SeedLocaliser::checked_fix(const StationaryLandmark& a, const StationaryLandmark& b) const {
+  if (!well_conditioned(a.fix, b.fix, params_.triangulation_min_separation_rad)) return std::nullopt;
+  const std::optional<Pose2D> pose = triangulate(a.fix, b.fix);
+  if (!pose) return std::nullopt;
+  const TriangulationResiduals res = triangulation_residuals(a.fix, b.fix, *pose);
+  if (res.distance_m > params_.triangulation_max_distance_residual_m ||
+      res.bearing_rad > params_.triangulation_max_bearing_residual_rad) {
+    return std::nullopt;
+  }
+  if (confidence_ >= params_.beacon_gate.min_confidence &&
+      (pose->position() - pose_.position()).norm() > params_.triangulation_max_jump_m) {
+    return std::nullopt;
+  }
+  return pose;
+}
+
 bool SeedLocaliser::triangulate_from_array() {
   if (stationary_.size() < 2) return false;
   std::vector<const StationaryLandmark*> by_cf;
@@ -73,16 +117,30 @@ bool SeedLocaliser::triangulate_from_array() {
   std::stable_sort(by_cf.begin(), by_cf.end(), [](const StationaryLandmark* a, const StationaryLandmark* b) {
     return a->confidence > b->confidence;
   });
-  const std::optional<Pose2D> pose = triangulate(by_cf[0]->fix, by_cf[1]->fix);
-  if (!pose) return false;
-  pose_ = *pose;
-  confidence_ = std::min(by_cf[0]->confidence, by_cf[1]->confidence);
-  last_update_ = SeedUpdate::kTriangulation;
-  return true;
+  // The seed takes the two most confident; beyond it, the most confident
+  // pair the checks accept (pairs in order of their lower confidence).
+  for (size_t j = 1; j < by_cf.size(); ++j) {
+    for (size_t i = 0; i < j; ++i) {
+      const std::optional<Pose2D> pose = checked_fix(*by_cf[i], *by_cf[j]);
+      if (!pose) {
+        ++stats_.triangulations_refused;
+        continue;
+      }
+      pose_ = *pose;
+      confidence_ = std::min(by_cf[i]->confidence, by_cf[j]->confidence);
+      last_update_ = SeedUpdate::kTriangulation;
+      return true;
+    }
+  }
+  return false;
 }
 
 void SeedLocaliser::single_beacon_update(const BeaconObservation& b) {
   const Vec2 beacon = landmarks_.beacons_m[b.beacon_index];
+  if (!landmark_consistent(beacon, b.distance_m, b.bearing_rad, pose_, confidence_, params_.beacon_gate)) {
+    ++stats_.beacons_gated;
+    return;
+  }
   const std::optional<Vec2> perceived = perceived_position_from_landmark(beacon, b.distance_m, pose_.position());
   if (!perceived) return;
   const double r = beacon_rate(b.confidence, confidence_);

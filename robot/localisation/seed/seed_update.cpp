@@ -47,6 +47,15 @@ double perceived_heading_rad(const Vec2& landmark, const Vec2& position, double 
   return normalize_angle_rad((landmark - position).angle_rad() - bearing_rad);
 }
 
+bool landmark_consistent(const Vec2& landmark, double distance_m, double bearing_rad, const Pose2D& estimate,
+                         double estimate_confidence, const LandmarkGate& gate) {
+  if (estimate_confidence < gate.min_confidence) return true;
+  const Vec2 rel = estimate.to_relative(landmark);
+  const double expected_m = rel.norm();
+  if (std::abs(distance_m - expected_m) > gate.distance_frac * expected_m + gate.distance_min_m) return false;
+  return std::abs(normalize_angle_rad(bearing_rad - rel.angle_rad())) <= gate.bearing_rad;
+}
+
 GoalBoxGuess guess_unobstructed_goal_box(int width_px, int height_px, ImageEdge edge) {
   GoalBoxGuess g{static_cast<double>(width_px), static_cast<double>(height_px), 0.0};
   if (width_px <= 0 || height_px <= 0) return g;

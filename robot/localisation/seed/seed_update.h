@@ -44,6 +44,23 @@ std::optional<Vec2> perceived_position_from_landmark(const Vec2& landmark, doubl
 // from a robot standing at `position`.
 double perceived_heading_rad(const Vec2& landmark, const Vec2& position, double bearing_rad);
 
+// Beyond the seed: outlier gating of a single-landmark update against the
+// current estimate. A sighting is consistent when its distance lies within
+// distance_frac * expected + distance_min_m of the distance the estimate
+// predicts and its bearing within bearing_rad of the predicted bearing.
+// The gate applies only while the estimate is trusted (its confidence at
+// least min_confidence): an estimate that keeps being contradicted is not
+// confirmed, its confidence decays below min_confidence and the
+// sightings are let in again (that is how a kidnap is recovered from).
+struct LandmarkGate {
+  double min_confidence = 1e9;  // default: never gate (the seed's rule)
+  double distance_frac = 0.3;
+  double distance_min_m = 0.2;
+  double bearing_rad = 0.5;
+};
+bool landmark_consistent(const Vec2& landmark, double distance_m, double bearing_rad, const Pose2D& estimate,
+                         double estimate_confidence, const LandmarkGate& gate);
+
 // A goal blob's bounding box after the seed's obstruction guess (5.3):
 // unobstructed, the height is about half the width; a box lower than that
 // has its height extended to width/2, otherwise its width is extended to

@@ -37,4 +37,19 @@ std::optional<Pose2D> triangulate(const LandmarkFix& a, const LandmarkFix& b) {
   return best;
 }
 
+bool well_conditioned(const LandmarkFix& a, const LandmarkFix& b, double min_separation_rad) {
+  const double min_sep = std::clamp(min_separation_rad, 0.0, kPi / 2.0);
+  return std::abs(std::sin(a.bearing_rad - b.bearing_rad)) >= std::sin(min_sep);
+}
+
+TriangulationResiduals triangulation_residuals(const LandmarkFix& a, const LandmarkFix& b, const Pose2D& fix) {
+  TriangulationResiduals r;
+  for (const LandmarkFix* l : {&a, &b}) {
+    const Vec2 rel = fix.to_relative(l->position_m);
+    r.distance_m = std::max(r.distance_m, std::abs(rel.norm() - l->distance_m));
+    r.bearing_rad = std::max(r.bearing_rad, std::abs(normalize_angle_rad(rel.angle_rad() - l->bearing_rad)));
+  }
+  return r;
+}
+
 }  // namespace legged::robot::localisation

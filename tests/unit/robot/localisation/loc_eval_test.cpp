@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "robot/vision/default_colour_table.h"
+
 namespace legged::eval {
 namespace {
 
@@ -51,6 +53,53 @@ TEST(LocEval, TheSameSeedGivesTheSameFigures) {
   EXPECT_EQ(a.samples, 3 * 75);
   EXPECT_EQ(a.mean_cm, b.mean_cm);
   EXPECT_EQ(a.heading_p95_deg, b.heading_p95_deg);
+}
+
+double fraction_seeing_beacons(const ScenarioResult& r) {
+  int seeing = 0;
+  for (const TraceRow& row : r.trace) seeing += row.beacons_seen > 0 ? 1 : 0;
+  return r.trace.empty() ? 0.0 : static_cast<double>(seeing) / static_cast<double>(r.trace.size());
+}
+
+TEST(LocEval, TheTraceHasARowPerRobotAndTickAndNamesTheSeedMethodsUpdate) {
+  LocEvalSetup setup;
+  ScenarioSpec spec = short_spec(ScenarioKind::kFigureEight, 4.0);
+  spec.trace = true;
+  const ScenarioResult seed = run_scenario(setup, LocalisationMethod::kSeed, spec);
+  ASSERT_EQ(seed.trace.size(), 100u);
+  int updates = 0;
+  for (const TraceRow& row : seed.trace) updates += row.update != "none" ? 1 : 0;
+  EXPECT_GT(updates, 0);
+  EXPECT_EQ(seed.trace.back().update.empty(), false);
+  spec.trace = false;
+  EXPECT_TRUE(run_scenario(setup, LocalisationMethod::kSeed, spec).trace.empty());
+}
+
+TEST(LocEval, TheScriptedGlanceShowsTheChasingRobotsMoreBeacons) {
+  LocEvalSetup setup;
+  ScenarioSpec spec = short_spec(ScenarioKind::kChase, 8.0);
+  spec.trace = true;
+  const double with = fraction_seeing_beacons(run_scenario(setup, LocalisationMethod::kSeed, spec));
+  spec.chase_glance_every_s = 0.0;
+  const double without = fraction_seeing_beacons(run_scenario(setup, LocalisationMethod::kSeed, spec));
+  EXPECT_GT(with, without + 0.05) << "with glances " << with << ", without " << without;
+}
+
+TEST(LocEval, ImageModeRunsTheOnboardVisionAndLocalises) {
+  auto table = robot::vision::load_colour_table(robot::vision::default_colour_table_path());
+  ASSERT_TRUE(table) << table.status().message();
+  LocEvalSetup setup;
+  setup.camera = CameraMode::kImage;
+  setup.colour_table = *table;
+  ScenarioSpec spec = short_spec(ScenarioKind::kBlocked, 16.0);
+  spec.trace = true;
+  const ScenarioResult mcl = run_scenario(setup, LocalisationMethod::kMcl, spec);
+  const ScenarioResult dr = run_scenario(setup, LocalisationMethod::kDeadReckoning, spec);
+  EXPECT_GT(fraction_seeing_beacons(mcl), 0.2);  // the image is seen, not blank
+  EXPECT_LT(mcl.mean_cm, 0.5 * dr.mean_cm);
+  // Without a table the robot sees nothing (a precondition the command checks).
+  setup.colour_table = nullptr;
+  EXPECT_EQ(fraction_seeing_beacons(run_scenario(setup, LocalisationMethod::kMcl, spec)), 0.0);
 }
 
 TEST(LocEvalStats, PercentileIsNearestRankAndStableRunsNeedTheirWholeHold) {

@@ -46,6 +46,13 @@ TEST(LocalisationConfig, AbsentSectionMeansDeadReckoningAndTheSectionIsRead) {
   ASSERT_TRUE(mcl) << mcl.status().message();
   EXPECT_EQ(mcl->localisation.method, LocalisationMethod::kMcl);
   EXPECT_EQ(mcl->localisation.mcl_particles, 500);
+  EXPECT_TRUE(mcl->localisation.seed_improvements);  // default
+  auto report = load_text("display_name: X\nlocalisation:\n  method: seed\n  seed_improvements: false\n");
+  ASSERT_TRUE(report) << report.status().message();
+  EXPECT_FALSE(report->localisation.seed_improvements);
+  auto bad = load_text("display_name: X\nlocalisation:\n  seed_improvements: maybe\n");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.status().message().find("localisation.seed_improvements"), std::string::npos) << bad.status().message();
 }
 
 TEST(LocalisationConfig, UnknownMethodMisspeltKeyAndBadParticleCountAreErrorsNamingTheKey) {

@@ -137,5 +137,27 @@ TEST(ParticleSet, LowVarianceResamplingKeepsProportionsAndBestClusterPicksTheHea
   EXPECT_NEAR(c.spread_m, 0.0, 1e-12);
 }
 
+TEST(MclLocaliser, AGoalAloneNeverResetsParticlesUnlessAskedToAndABeaconDoes) {
+  const TeamLandmarks lm = make_team_landmarks(FieldModel(), true);
+  // A goal bearing the cloud cannot explain (the robot faces away from it):
+  // the likelihood is poor, so resetting wants to replace particles.
+  LandmarkObservations goal_only;
+  goal_only.goals.push_back({TeamGoal::kTarget, 0.5, kPi, 900.0, 0, 0, ImageEdge::kNone});
+  auto replaced_after = [&](bool reset_from_goals, const LandmarkObservations& obs) {
+    MclParams p;
+    p.reset_from_goals = reset_from_goals;
+    MclLocaliser mcl(lm, p, RngStream(3, RngEntity::kRobotBase, 1));
+    mcl.reset({0.0, 0.0, 0.0});
+    mcl.observe(obs);
+    return mcl.last_reset_fraction();
+  };
+  EXPECT_EQ(replaced_after(false, goal_only), 0.0);
+  EXPECT_GT(replaced_after(true, goal_only), 0.0);
+  // A beacon the cloud cannot explain does reset (drawn from its circle).
+  LandmarkObservations beacon_only;
+  beacon_only.beacons.push_back({0, 0.4, kPi, 900.0});
+  EXPECT_GT(replaced_after(false, beacon_only), 0.0);
+}
+
 }  // namespace
 }  // namespace legged::robot::localisation

@@ -94,7 +94,9 @@ TEST(SeedLocaliser, TriangulationFromTwoExactLandmarksRecoversThePose) {
 TEST(SeedLocaliser, StationaryLandmarksFromConsecutiveImagesTriangulate) {
   const TeamLandmarks lm = default_landmarks();
   const Pose2D truth{0.2, -0.4, 0.7};
-  SeedLocaliser loc(lm);
+  // The report's rules: a start 1.4 m off with confidence 1000 would be
+  // gated by the improvements (tested below).
+  SeedLocaliser loc(lm, SeedLocaliserParams::seed_only());
   loc.reset({-0.8, 0.5, -1.0});
   loc.odometry(0, 0, 0);
   loc.observe(beacons({exact_beacon(lm, truth, 0)}));
@@ -112,7 +114,9 @@ TEST(SeedLocaliser, StationaryLandmarksFromConsecutiveImagesTriangulate) {
 TEST(SeedLocaliser, MotionClearsTheTriangulationArray) {
   const TeamLandmarks lm = default_landmarks();
   Pose2D truth{0.2, -0.4, 0.7};
-  SeedLocaliser loc(lm);
+  // The report's rules: a start 1.4 m off with confidence 1000 would be
+  // gated by the improvements (tested below).
+  SeedLocaliser loc(lm, SeedLocaliserParams::seed_only());
   loc.reset({-0.8, 0.5, -1.0});
   loc.observe(beacons({exact_beacon(lm, truth, 0)}));
   ASSERT_EQ(loc.stationary_landmarks().size(), 1u);
@@ -206,6 +210,128 @@ TEST(SeedLocaliser, TracksTheScriptedPathFromAWrongStart) {
   }
   std::printf("seed localiser on the scripted path (after 5 s): mean %.3f m, worst %.3f m\n", sum / n, worst);
   EXPECT_LT(sum / n, 0.15);
+}
+
+// ---- Beyond the seed: conditioning, gating, field clamp ----
+
+TEST(Triangulation, PairsCloseInBearingAreIllConditionedAndWideOnesWellConditioned) {
+  const LandmarkFix a{{1.5, 1.0}, 1.0, 0.40};
+  EXPECT_FALSE(well_conditioned(a, {{1.5, -1.0}, 1.0, 0.40 - 10 * kDeg}, 25 * kDeg));
+  EXPECT_FALSE(well_conditioned(a, {{1.5, -1.0}, 1.0, 0.40 + 170 * kDeg}, 25 * kDeg));  // nearly opposite
+  EXPECT_TRUE(well_conditioned(a, {{1.5, -1.0}, 1.0, 0.40 - 40 * kDeg}, 25 * kDeg));
+  EXPECT_TRUE(well_conditioned(a, {{1.5, -1.0}, 1.0, 0.40 - 10 * kDeg}, 0.0));  // the seed: every pair
+}
+
+TEST(Triangulation, ResidualsAreZeroForAnExactFixAndNameTheMeasurementThatDisagrees) {
+  const TeamLandmarks lm = default_landmarks();
+  const Pose2D truth{0.3, -0.2, 0.4};
+  const BeaconObservation oa = exact_beacon(lm, truth, 0), ob = exact_beacon(lm, truth, 2);
+  const LandmarkFix a{lm.beacons_m[0], oa.distance_m, oa.bearing_rad},
+      b{lm.beacons_m[2], ob.distance_m, ob.bearing_rad};
+  const TriangulationResiduals exact = triangulation_residuals(a, b, truth);
+  EXPECT_NEAR(exact.distance_m, 0.0, 1e-9);
+  EXPECT_NEAR(exact.bearing_rad, 0.0, 1e-9);
+  LandmarkFix wrong_bearing = b;
+  wrong_bearing.bearing_rad += 20 * kDeg;
+  const auto fix = triangulate(a, wrong_bearing);
+  ASSERT_TRUE(fix.has_value());
+  EXPECT_GT(triangulation_residuals(a, wrong_bearing, *fix).bearing_rad, 5 * kDeg);
+  LandmarkFix short_a = a, short_b = b;
+  short_a.distance_m = short_b.distance_m = 0.3;  // 1.55 m apart: the circles cannot meet
+  const auto miss = triangulate(short_a, short_b);
+  ASSERT_TRUE(miss.has_value());
+  EXPECT_GT(triangulation_residuals(short_a, short_b, *miss).distance_m, 0.3);
+}
+
+TEST(SeedLocaliser, AnIllConditionedPairIsRefusedAndAWellConditionedOneUsed) {
+  const TeamLandmarks lm = default_landmarks();
+  // Beacons 0 (corner) and 2 (halfway) on the +y side, seen from the far
+  // -y corner: about 22 degrees apart in bearing.
+  const Pose2D far{-1.3, -0.9, 0.6};
+  const BeaconObservation b0 = exact_beacon(lm, far, 0), b1 = exact_beacon(lm, far, 2);
+  ASSERT_LT(std::abs(std::sin(b0.bearing_rad - b1.bearing_rad)), std::sin(25 * kDeg));
+  SeedLocaliser loc(lm);
+  loc.reset(far);
+  loc.observe(beacons({b0, b1}));
+  EXPECT_NE(loc.last_update(), SeedUpdate::kTriangulation);
+  EXPECT_EQ(loc.frame_stats().triangulations_refused, 1);
+  // The report's rules triangulate the same pair.
+  SeedLocaliser seed_only(lm, SeedLocaliserParams::seed_only());
+  seed_only.reset(far);
+  seed_only.observe(beacons({b0, b1}));
+  EXPECT_EQ(seed_only.last_update(), SeedUpdate::kTriangulation);
+
+  // Two beacons wide apart in bearing: used, and the fix is exact.
+  const Pose2D truth{0.0, 0.0, 0.5};
+  const BeaconObservation w0 = exact_beacon(lm, truth, 0), w2 = exact_beacon(lm, truth, 2);
+  ASSERT_GT(std::abs(std::sin(w0.bearing_rad - w2.bearing_rad)), std::sin(25 * kDeg));
+  SeedLocaliser wide(lm);
+  wide.reset({0.1, 0.1, 0.45});
+  wide.observe(beacons({w0, w2}));
+  EXPECT_EQ(wide.last_update(), SeedUpdate::kTriangulation);
+  EXPECT_EQ(wide.frame_stats().triangulations_refused, 0);
+  EXPECT_NEAR(wide.estimate().x_m, truth.x_m, 1e-6);
+  EXPECT_NEAR(wide.estimate().y_m, truth.y_m, 1e-6);
+}
+
+TEST(SeedLocaliser, ATriangulationFarFromATrustedEstimateIsRefused) {
+  const TeamLandmarks lm = default_landmarks();
+  const Pose2D truth{0.0, 0.0, 0.5};
+  SeedLocaliser loc(lm);
+  loc.reset({0.6, 0.4, 0.5});  // 0.7 m off, confidence 1000
+  loc.observe(beacons({exact_beacon(lm, truth, 0), exact_beacon(lm, truth, 2)}));
+  EXPECT_NE(loc.last_update(), SeedUpdate::kTriangulation);
+  EXPECT_EQ(loc.frame_stats().triangulations_refused, 1);
+}
+
+TEST(LandmarkGate, ASightingFarFromThePredictionIsInconsistentOnlyWhileTheEstimateIsTrusted) {
+  const Vec2 beacon{1.5, 1.0};
+  const Pose2D estimate{0.0, 0.0, 0.0};
+  const double d = beacon.norm(), bearing = beacon.angle_rad();
+  const LandmarkGate gate{300.0, 0.3, 0.2, 30 * kDeg};
+  EXPECT_TRUE(landmark_consistent(beacon, d * 1.1, bearing + 5 * kDeg, estimate, 900.0, gate));
+  EXPECT_FALSE(landmark_consistent(beacon, d * 1.8, bearing, estimate, 900.0, gate));
+  EXPECT_FALSE(landmark_consistent(beacon, d, bearing + 60 * kDeg, estimate, 900.0, gate));
+  EXPECT_TRUE(landmark_consistent(beacon, d * 1.8, bearing + 60 * kDeg, estimate, 200.0, gate));  // not trusted
+}
+
+TEST(SeedLocaliser, AnOutlierBeaconIsGatedAndLetInOnceTheConfidenceHasDecayed) {
+  const TeamLandmarks lm = default_landmarks();
+  const Pose2D believed{-0.5, 0.0, 0.0};
+  const Pose2D truth{0.7, 0.3, 0.0};  // kidnapped 1.2 m away
+  SeedLocaliser loc(lm);
+  loc.reset(believed);
+  const BeaconObservation b = exact_beacon(lm, truth, 0, 800.0);
+  loc.observe(beacons({b}));
+  EXPECT_EQ(loc.frame_stats().beacons_gated, 1);
+  EXPECT_EQ(loc.last_update(), SeedUpdate::kNone);
+  EXPECT_DOUBLE_EQ(loc.estimate().x_m, believed.x_m);
+  // Contradicted frame after frame, the confidence decays below the gate.
+  int frames = 1;
+  while (loc.last_update() != SeedUpdate::kSingleBeacon && frames < 200) {
+    loc.observe(beacons({b}));
+    ++frames;
+  }
+  EXPECT_EQ(loc.last_update(), SeedUpdate::kSingleBeacon);
+  EXPECT_LT(frames, 60);  // 0.97^n * 1000 < 300: n = 40 frames, 1.6 s
+  // A consistent beacon is used at once.
+  SeedLocaliser near(lm);
+  near.reset(truth.moved_by(0.05, 0.0, 0.0));
+  near.observe(beacons({b}));
+  EXPECT_EQ(near.frame_stats().beacons_gated, 0);
+  EXPECT_EQ(near.last_update(), SeedUpdate::kSingleBeacon);
+}
+
+TEST(SeedLocaliser, OdometryIntoAWallIsClampedToTheField) {
+  const TeamLandmarks lm = default_landmarks();
+  SeedLocaliser loc(lm);
+  loc.reset({0.0, 0.9, kPi / 2});
+  for (int i = 0; i < 20; ++i) loc.odometry(0.02, 0.0, 0.0);  // 0.4 m "through" the side wall
+  EXPECT_DOUBLE_EQ(loc.estimate().y_m, lm.half_width_m);
+  SeedLocaliser seed_only(lm, SeedLocaliserParams::seed_only());
+  seed_only.reset({0.0, 0.9, kPi / 2});
+  for (int i = 0; i < 20; ++i) seed_only.odometry(0.02, 0.0, 0.0);
+  EXPECT_NEAR(seed_only.estimate().y_m, 1.3, 1e-9);
 }
 
 }  // namespace

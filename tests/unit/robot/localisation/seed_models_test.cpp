@@ -56,7 +56,7 @@ TEST(BallModel, KeepsTheFieldPositionWhileUnseenAndDerivesRelativeFromThePose) {
 }
 
 TEST(BallModel, BlendsASightingWithTheStoredBallLikeThePose) {
-  BallModel ball;
+  BallModel ball(BallModelParams::seed_only());  // the report's rule for any distance
   const RobotPoseEstimate robot{0.0, 0.0, 0.0, 900};
   ball.update(BallObservation{0.5, 0.0, 1000}, robot);
   ball.update(BallObservation{0.5, kPi / 2, 700}, robot);  // seen at (0, 0.5)
@@ -67,6 +67,19 @@ TEST(BallModel, BlendsASightingWithTheStoredBallLikeThePose) {
   EXPECT_NEAR(ball.confidence(), 950 * (1 - r) + 700 * r, 1e-9);
   ball.forget();
   EXPECT_FALSE(ball.known());
+}
+
+TEST(BallModel, AFarSightingReplacesTheStoredBallAndANearOneIsBlended) {
+  const RobotPoseEstimate robot{0.0, 0.0, 0.0, 900};
+  BallModel ball;  // replace_beyond_m 0.3 (beyond the seed)
+  ball.update(BallObservation{0.5, 0.0, 1000}, robot);
+  ball.update(BallObservation{0.5, kPi / 2, 700}, robot);  // 0.71 m away: kicked
+  EXPECT_NEAR(ball.position_m().x, 0.0, 1e-9);
+  EXPECT_NEAR(ball.position_m().y, 0.5, 1e-9);
+  EXPECT_NEAR(ball.confidence(), 700.0, 1e-9);
+  ball.update(BallObservation{0.6, kPi / 2, 700}, robot);  // 0.1 m away: the seed's blend
+  const double r = 700 * 0.4 / (700 + 700 * 0.95);
+  EXPECT_NEAR(ball.position_m().y, 0.5 * (1 - r) + 0.6 * r, 1e-9);
 }
 
 TEST(ObstacleModel, LearningRateIsOneOverSqrtOfObservations) {
