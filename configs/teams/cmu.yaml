@@ -17,3 +17,9 @@ localisation:
   # 2000), as the seed report describes the competition (section 2.2).
   method: mcl
   mcl_particles: 300
+behaviour:
+  # Seed roles; CMU kicked hard and often (seed 10.1.4): kicks from farther
+  # and with a wider aim than UNSW.
+  kind: seed
+  kick_range_m: 0.6
+  kick_aim_deg: 35

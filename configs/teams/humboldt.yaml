@@ -23,3 +23,12 @@ simple_behaviour:
   ball_memory_s: 0.5              # loses interest in a ball it kicked away
 localisation:
   method: dead_reckoning
+behaviour:
+  # A powerful kick with very little directional control (seed 10.1.3):
+  # kicks from far, whatever the aim, without aligning first.
+  kind: seed
+  kick_range_m: 0.7
+  kick_aim_deg: 80
+  kick_heading_deg: 20
+  kick_align_steps: 0
+  charge_line_up_deg: 60

@@ -24,3 +24,10 @@ simple_behaviour:
   ball_memory_s: 1.5
 localisation:
   method: seed
+behaviour:
+  # Only dribbles the ball toward the opponent goal, never kicks (seed 10.1.5).
+  kind: seed
+  kick_enabled: false
+  dribble_range_m: 0.5
+  dribble_heading_deg: 25
+  dribble_blind_ticks: 30

@@ -21,3 +21,8 @@ simple_behaviour:
   ball_memory_s: 3.0
 localisation:
   method: seed
+behaviour:
+  # Seed roles; its lateness is simple_behaviour.reaction_ticks (the percept
+  # delay line applies to every behaviour).
+  kind: seed
+  call_hysteresis_s: 2.0

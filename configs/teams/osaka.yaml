@@ -17,3 +17,7 @@ simple_behaviour:
   ball_memory_s: 1.5
 localisation:
   method: seed
+behaviour:
+  # Seed roles, a little less accurate than UNSW (ASSUMED).
+  kind: seed
+  kick_aim_deg: 30

@@ -16,3 +16,9 @@ simple_behaviour:
   ball_memory_s: 1.2
 localisation:
   method: dead_reckoning
+behaviour:
+  # Seed roles, less accurate: kicks from a wide aim, lines up loosely (ASSUMED).
+  kind: seed
+  kick_aim_deg: 40
+  charge_line_up_deg: 45
+  kick_align_steps: 1

@@ -16,3 +16,18 @@ localisation:
   # The seed's own method (report chapter 5): dead reckoning, triangulation
   # from two beacons seen while standing, single-beacon nudges, goal heading.
   method: seed
+  # Improvements beyond the report (docs/localisation.md): triangulation
+  # conditioning, outlier gating, field clamp, ball replacement. false: the
+  # report's rules exactly.
+  seed_improvements: true
+behaviour:
+  # The seed's own roles and parameters (chapters 7 and 8, docs/behaviour.md).
+  kind: seed
+  # Measured (docs/behaviour.md): in this simulation the kick (trap, align,
+  # walk type 2) loses more than it gains against the simple baseline (5 of
+  # 10 won with it, 10 of 10 without), so UNSW charges (dribble/bunt) instead.
+  kick_enabled: false
+  # Measured too: with the ball call on, teamcomm made UNSW lose to itself
+  # without teamcomm (3 won, 11 lost over 20 matches); with it off (teamcomm
+  # still gives backup and the shared ball) 10 won, 7 lost.
+  call_ball: false

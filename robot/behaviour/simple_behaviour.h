@@ -36,6 +36,7 @@
 #include "common/config/team_config.h"
 #include "common/core/game_state.h"
 #include "common/core/robot_id.h"
+#include "robot/behaviour/behaviour_output.h"
 #include "robot/core/robot_brain.h"
 #include "robot/localisation/world_model.h"
 
@@ -43,11 +44,6 @@ namespace legged::robot {
 
 constexpr int kSearchSweepTicks = 50;
 constexpr double kSearchHeadTiltRad = -0.25;
-
-struct BehaviourOutput {
-  WalkCommand walk;
-  std::string skill;
-};
 
 // Scales forward/left into the ellipse of the per-step maxima (keeping the
 // direction) and clamps the turn.

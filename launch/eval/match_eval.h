@@ -1,0 +1,77 @@
+// The match harness behind `legged match-eval`: whole matches played in ONE
+// process with the real cores (DESIGN section 3 allows hosting them
+// together for evaluation): a worldsim::World with bodies moved by their
+// legs, six robot::RobotBrain (each with its team's config, PWalk), and the
+// referee::RefereeCore with the RoboCup 2000 rules.
+//
+// Why in process: the product path (`legged match`, separate processes
+// over DDS) runs ~560 ticks/s; in one process the same cores are not
+// slowed by the lockstep round trips, and many matches fit in minutes. The
+// tick's order is the lockstep one: WorldTruth(t) -> referee -> controls
+// applied -> GameState(t) and SensorFrame(t) -> the six brains ->
+// ActuatorCommand(t) -> world step.
+//
+// Team messages (teamcomm on for a side): every brain's
+// RobotOutputs::team_report is posted at its send ticks
+// (teamcomm::is_send_tick, the team's TeamcommDef) to each teammate's
+// teamcomm::TeamMailbox, the same delivery policy the DDS link uses; a
+// report made at tick t is delivered from t+1 (one tick late, as over the
+// wire). Teamcomm off: RobotInputs::teammates stays empty.
+//
+// REQUIRES: MatchEvalSetup (field, robot model, rules, the two team
+//           configs, teamcomm per side, the match seed, half length).
+// PROVIDES: MatchOutcome: goals per side, ticks played, possession (the
+//           share of clock-running ticks in which the robot nearest the
+//           ball, within kPossessionRangeM, was of that side; ticks with
+//           nobody that close count for neither).
+// Deterministic: the same setup (seed included) gives the same outcome.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+
+#include "common/config/robot_model.h"
+#include "common/config/team_config.h"
+#include "common/field/field_model.h"
+#include "referee/rules/referee_core.h"
+
+namespace legged::launch::eval {
+
+constexpr double kPossessionRangeM = 0.35;
+
+struct MatchEvalSetup {
+  FieldModel field;
+  RobotModel robot;
+  referee::RulesDef rules;
+  TeamConfig home;  // red
+  TeamConfig away;  // blue
+  bool teamcomm_home = true;
+  bool teamcomm_away = true;
+  uint64_t seed = 1;
+};
+
+struct MatchOutcome {
+  int home_goals = 0;
+  int away_goals = 0;
+  int64_t ticks = 0;
+  double home_possession = 0.0;  // 0..1
+  double away_possession = 0.0;
+  int home_kicks = 0;  // kicks that launched the ball (worldsim RobotState::kicks)
+  int away_kicks = 0;
+  // Ticks each skill name (RobotOutputs::skill) ran, summed over a side's robots.
+  std::map<std::string, int64_t> home_skills;
+  std::map<std::string, int64_t> away_skills;
+};
+
+// Called every kProgressTicks ticks with the ticks done.
+constexpr int64_t kProgressTicks = 2500;
+using MatchProgress = std::function<void(int64_t ticks)>;
+
+MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progress = {});
+
+// The seed of match `index` (0-based) of a series started from `base`.
+uint64_t match_seed(uint64_t base, int index);
+
+}  // namespace legged::launch::eval

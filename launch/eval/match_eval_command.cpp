@@ -1,0 +1,147 @@
+// `legged match-eval` (contract in match_eval_command.h).
+#include "launch/eval/match_eval_command.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <cstdio>
+#include <vector>
+
+#include "common/cli/cli_support.h"
+#include "common/config/config_paths.h"
+#include "launch/eval/match_eval.h"
+
+namespace legged::launch {
+namespace {
+
+bool parse_on_off(const std::string& text, bool* out) {
+  if (text == "on") return *out = true, true;
+  if (text == "off") return *out = false, true;
+  return false;
+}
+
+}  // namespace
+
+void add_match_eval_options(CLI::App& sub, MatchEvalOptions& o) {
+  sub.description(
+      "play N seeded matches between two team configs in one process (the real world, robot and referee\n"
+      "cores; bodies moved by their legs; teammates' reports one tick late through teamcomm's mailbox)\n"
+      "and report the home side's wins, draws, losses, goals and possession");
+  sub.add_option("--home", o.home, "home team config (red), configs/teams/<name>.yaml")->capture_default_str();
+  sub.add_option("--away", o.away, "away team config (blue)")->capture_default_str();
+  sub.add_option("--matches", o.matches, "number of matches")->check(CLI::Range(1, 1000))->capture_default_str();
+  sub.add_option("--half", o.half_s, "seconds of playing time per half")
+      ->check(CLI::Range(1.0, 3600.0))
+      ->capture_default_str();
+  sub.add_option("--seed", o.seed, "series seed (match i uses a seed derived from it)")->capture_default_str();
+  sub.add_option("--teamcomm-home", o.teamcomm_home, "team messages for the home side: on or off")
+      ->capture_default_str();
+  sub.add_option("--teamcomm-away", o.teamcomm_away, "team messages for the away side: on or off")
+      ->capture_default_str();
+  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
+  sub.add_flag("--skills", o.skills, "print the robot-ticks each skill ran, per side, over all matches");
+  sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
+}
+
+int run_match_eval(MatchEvalOptions o) {
+  eval::MatchEvalSetup setup;
+  if (!parse_on_off(o.teamcomm_home, &setup.teamcomm_home)) {
+    return cli::fail("match-eval: --teamcomm-home: '" + o.teamcomm_home + "' is not on or off");
+  }
+  if (!parse_on_off(o.teamcomm_away, &setup.teamcomm_away)) {
+    return cli::fail("match-eval: --teamcomm-away: '" + o.teamcomm_away + "' is not on or off");
+  }
+  o.config_dir = config_dir(o.config_dir);
+  auto field = FieldModel::load(o.config_dir + "/field.yaml");
+  if (!field) return cli::fail(field.status());
+  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
+  if (!robot) return cli::fail(robot.status());
+  auto rules = referee::RulesDef::load(o.config_dir + "/rules/robocup2000.yaml");
+  if (!rules) return cli::fail(rules.status());
+  for (auto [name, out] : {std::pair{&o.home, &setup.home}, std::pair{&o.away, &setup.away}}) {
+    auto path = team_config_path(o.config_dir, *name);
+    if (!path) return cli::fail("match-eval: " + path.status().message());
+    auto team = TeamConfig::load(*path);
+    if (!team) return cli::fail(team.status());
+    *out = *team;
+  }
+  setup.field = *field;
+  setup.robot = *robot;
+  setup.rules = *rules;
+  setup.rules.half_s = o.half_s;
+
+  const auto start = std::chrono::steady_clock::now();  // for the report only, never a decision
+  std::vector<eval::MatchOutcome> results;
+  int wins = 0, draws = 0, losses = 0, goals_for = 0, goals_against = 0;
+  double poss_home = 0.0, poss_away = 0.0;
+  nlohmann::json list = nlohmann::json::array();
+  std::map<std::string, int64_t> home_skills, away_skills;
+  for (int i = 0; i < o.matches; ++i) {
+    setup.seed = eval::match_seed(o.seed, i);
+    const eval::MatchOutcome r = eval::play_match(setup, [&](int64_t ticks) {
+      std::fprintf(stderr, "match-eval: match %d/%d: %lld ticks\n", i + 1, o.matches, static_cast<long long>(ticks));
+    });
+    for (const auto& [k, v] : r.home_skills) home_skills[k] += v;
+    for (const auto& [k, v] : r.away_skills) away_skills[k] += v;
+    wins += r.home_goals > r.away_goals;
+    draws += r.home_goals == r.away_goals;
+    losses += r.home_goals < r.away_goals;
+    goals_for += r.home_goals;
+    goals_against += r.away_goals;
+    poss_home += r.home_possession / o.matches;
+    poss_away += r.away_possession / o.matches;
+    std::fprintf(stderr, "match-eval: [%d/%d] %s %d - %d %s (possession %.0f%% / %.0f%%)\n", i + 1, o.matches,
+                 o.home.c_str(), r.home_goals, r.away_goals, o.away.c_str(), 100 * r.home_possession,
+                 100 * r.away_possession);
+    std::printf("%3d  seed %20llu  %s %2d - %2d %s  possession %3.0f%% / %3.0f%%  kicks %d / %d\n", i + 1,
+                static_cast<unsigned long long>(setup.seed), o.home.c_str(), r.home_goals, r.away_goals,
+                o.away.c_str(), 100 * r.home_possession, 100 * r.away_possession, r.home_kicks, r.away_kicks);
+    list.push_back({{"index", i},
+                    {"seed", setup.seed},
+                    {"home_goals", r.home_goals},
+                    {"away_goals", r.away_goals},
+                    {"home_possession", r.home_possession},
+                    {"away_possession", r.away_possession},
+                    {"home_kicks", r.home_kicks},
+                    {"away_kicks", r.away_kicks},
+                    {"ticks", r.ticks}});
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%s (teamcomm %s) vs %s (teamcomm %s), %d matches of 2 x %.0f s: %d won, %d drawn, %d lost; "
+              "goals %d - %d; possession %.0f%% / %.0f%%; %.1f s wall\n",
+              o.home.c_str(), o.teamcomm_home.c_str(), o.away.c_str(), o.teamcomm_away.c_str(), o.matches, o.half_s,
+              wins, draws, losses, goals_for, goals_against, 100 * poss_home, 100 * poss_away, wall_s);
+  if (o.skills) {
+    for (const auto& [side, skills] : {std::pair{&o.home, &home_skills}, std::pair{&o.away, &away_skills}}) {
+      int64_t total = 0;
+      for (const auto& kv : *skills) total += kv.second;
+      std::printf("skills of %s (robot-ticks):\n", side->c_str());
+      for (const auto& [k, v] : *skills) {
+        std::printf("  %-28s %9lld  %5.1f%%\n", k.c_str(), static_cast<long long>(v), 100.0 * v / std::max<int64_t>(total, 1));
+      }
+    }
+  }
+  if (o.json) {
+    nlohmann::json j;
+    j["home"] = o.home;
+    j["away"] = o.away;
+    j["matches"] = o.matches;
+    j["half_s"] = o.half_s;
+    j["seed"] = o.seed;
+    j["teamcomm_home"] = setup.teamcomm_home;
+    j["teamcomm_away"] = setup.teamcomm_away;
+    j["results"] = list;
+    j["summary"] = {{"home_wins", wins},         {"draws", draws},
+                    {"home_losses", losses},     {"home_goals", goals_for},
+                    {"away_goals", goals_against}, {"home_possession", poss_home},
+                    {"away_possession", poss_away}};
+    j["wall_s"] = wall_s;
+    std::printf("%s\n", j.dump().c_str());
+  }
+  return cli::kExitOk;
+}
+
+}  // namespace legged::launch

@@ -1,0 +1,43 @@
+// `legged match-eval`: plays N seeded matches between two team configs
+// with the in-process harness (match_eval.h: the real world, brain and
+// referee cores in one process, teammates' reports one tick late through
+// teamcomm's mailbox) and reports wins, draws, losses, goals and
+// possession for the home side. With --json one JSON object is the last
+// line of stdout:
+//   {"home","away","matches","half_s","seed","teamcomm_home","teamcomm_away",
+//    "results":[{"index","seed","home_goals","away_goals","home_possession",
+//                "away_possession","home_kicks","away_kicks","ticks"}],
+//    "summary":{"home_wins","draws","home_losses","home_goals","away_goals",
+//               "home_possession","away_possession"},"wall_s"}
+// Match i is played with seed match_seed(--seed, i). Errors: "error:
+// <where>: <what>" on stderr, exit 2 (unknown team, bad value). Progress on
+// stderr: a line per match and every kProgressTicks ticks. --skills prints
+// how many robot-ticks each skill ran per side, over all matches.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace legged::launch {
+
+struct MatchEvalOptions {
+  std::string home = "unsw";
+  std::string away = "simple";
+  int matches = 10;
+  double half_s = 600.0;
+  uint64_t seed = 1;
+  std::string teamcomm_home = "on";
+  std::string teamcomm_away = "on";
+  std::string config_dir;
+  bool skills = false;  // print the ticks per skill of each side
+  bool json = false;
+};
+
+void add_match_eval_options(CLI::App& sub, MatchEvalOptions& o);
+int run_match_eval(MatchEvalOptions o);
+
+}  // namespace legged::launch

@@ -1,0 +1,33 @@
+#include "robot/behaviour/behaviour.h"
+
+#include "robot/behaviour/seed_behaviour.h"
+#include "robot/behaviour/simple_behaviour.h"
+
+namespace legged::robot {
+namespace {
+
+// The foundation's behaviour behind the Behaviour seam.
+class SimpleAdapter : public Behaviour {
+ public:
+  SimpleAdapter(RobotId id, const TeamConfig& team, const RobotModel& model, double ball_radius_m)
+      : simple_(id, team, model, ball_radius_m) {}
+  BehaviourOutput decide(const WorldState& world, const RobotInputs& in) override {
+    BehaviourOutput out = simple_.decide(world, in.game, in.tick);
+    out.intention = out.skill == "push" || out.skill == "approach" ? teamcomm::Intention::kGoingForBall
+                                                                   : teamcomm::Intention::kNone;
+    return out;
+  }
+
+ private:
+  SimpleBehaviour simple_;
+};
+
+}  // namespace
+
+std::unique_ptr<Behaviour> make_behaviour(RobotId id, const TeamConfig& team, const RobotModel& model,
+                                          const FieldModel& field) {
+  if (team.behaviour.kind == BehaviourKind::kSeed) return std::make_unique<SeedBehaviour>(id, team, model, field);
+  return std::make_unique<SimpleAdapter>(id, team, model, field.def().ball_diameter_m / 2.0);
+}
+
+}  // namespace legged::robot
