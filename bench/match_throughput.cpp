@@ -1,10 +1,16 @@
 // The match-throughput benchmark: plays a full-length match in lockstep
-// with the real processes over DDS (blob camera, six robots) and reports
+// with the real processes over DDS (six robots; blob camera by default, the
+// mode of issue 2's target; --camera image runs the whole vision) and reports
 // ticks per second, the speed-up over real time, and where a tick's wall
 // time goes (the world's own work, waiting for the referee, waiting for the
 // robots, and the robots' mean brain cycle).
 //
-//   build/bin/match_throughput [--half 600] [--seed 1] [--json]
+//   build/bin/match_throughput [--half 600] [--seed 1] [--legs on|off] [--camera blobs|image]
+//                              [--teamcomm on|off] [--json]
+//
+// --legs is passed to `legged match` (worldsim --legs): on, the default,
+// moves bodies by their leg frames; off, by the walk request directly.
+// --teamcomm is passed to `legged match` (robot --teamcomm, docs/teamcomm.md).
 //
 // Target (issue 2): at least 1000 ticks/s (40x real time) on a 2-core machine.
 #include <sys/wait.h>
@@ -18,7 +24,7 @@
 #include <vector>
 
 int main(int argc, char** argv) {
-  std::string half = "600", seed = "1";
+  std::string half = "600", seed = "1", legs = "on", camera = "blobs", teamcomm = "on";
   bool json_out = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -26,10 +32,31 @@ int main(int argc, char** argv) {
       half = argv[++i];
     } else if (a == "--seed" && i + 1 < argc) {
       seed = argv[++i];
+    } else if (a == "--legs" && i + 1 < argc) {
+      legs = argv[++i];
+      if (legs != "on" && legs != "off") {
+        std::fprintf(stderr, "error: match_throughput: --legs: '%s' is not on or off\n", legs.c_str());
+        return 2;
+      }
+    } else if (a == "--camera" && i + 1 < argc) {
+      camera = argv[++i];
+      if (camera != "blobs" && camera != "image") {
+        std::fprintf(stderr, "error: match_throughput: --camera: '%s' is not blobs or image\n", camera.c_str());
+        return 2;
+      }
+    } else if (a == "--teamcomm" && i + 1 < argc) {
+      teamcomm = argv[++i];
+      if (teamcomm != "on" && teamcomm != "off") {
+        std::fprintf(stderr, "error: match_throughput: --teamcomm: '%s' is not on or off\n", teamcomm.c_str());
+        return 2;
+      }
     } else if (a == "--json") {
       json_out = true;
     } else if (a == "--help" || a == "-h") {
-      std::puts("match_throughput [--half S] [--seed N] [--json]: plays a full match over DDS and reports ticks/s");
+      std::puts(
+          "match_throughput [--half S] [--seed N] [--legs on|off] [--camera blobs|image] [--teamcomm on|off]\n"
+          "[--json]: plays a full match over DDS and reports ticks/s (camera default blobs, issue 2's\n"
+          "benchmark mode)");
       return 0;
     } else {
       std::fprintf(stderr, "error: match_throughput: unknown argument '%s' (see --help)\n", a.c_str());
@@ -38,8 +65,8 @@ int main(int argc, char** argv) {
   }
   const std::string result = "/tmp/legged-match-throughput-" + std::to_string(getpid()) + ".json";
   const std::string legged = std::string(LEGGED_BIN_DIR) + "/legged";
-  std::vector<std::string> args = {legged, "match", "--half", half, "--seed", seed, "--camera", "blobs",
-                                   "--quiet", "--result", result};
+  std::vector<std::string> args = {legged, "match", "--half", half, "--seed", seed, "--camera", camera,
+                                   "--legs", legs, "--teamcomm", teamcomm, "--quiet", "--result", result};
   std::vector<char*> cargs;
   for (auto& s : args) cargs.push_back(s.data());
   cargs.push_back(nullptr);
@@ -60,7 +87,10 @@ int main(int argc, char** argv) {
   const double ticks = r["ticks"].get<double>();
   const double wall = r["wall_s"].get<double>();
   const auto& t = r["timing"];
-  nlohmann::json report{{"ticks", ticks},
+  nlohmann::json report{{"camera", camera},
+                        {"legs", legs},
+                        {"teamcomm", teamcomm},
+                        {"ticks", ticks},
                         {"wall_s", wall},
                         {"ticks_per_s", ticks / wall},
                         {"speedup_vs_realtime", ticks * 0.04 / wall},

@@ -5,6 +5,7 @@ add_library(legged_common STATIC
   config/config_paths.cpp
   config/robot_model.cpp
   config/team_config.cpp
+  config/walk_profile.cpp
   field/field_model.cpp
   field/kickoff.cpp)
 target_include_directories(legged_common PUBLIC ${CMAKE_SOURCE_DIR})

@@ -21,8 +21,11 @@ legged_project_target(legged_ref_command)
 
 add_executable(legged main.cpp)
 target_link_libraries(legged PRIVATE legged_ref_command)
-target_link_libraries(legged PRIVATE legged_launch legged_loc_eval_command legged_walk_eval_command)
+target_link_libraries(legged PRIVATE legged_launch legged_loc_eval_command legged_walk_eval_command
+  legged_walk_optimise_command)
 target_link_libraries(legged PRIVATE legged_tournament_command)
+target_link_libraries(legged PRIVATE legged_match_eval_command)
+target_link_libraries(legged PRIVATE legged_vision_eval_command legged_view_frame_command)
 legged_project_target(legged)
 # The processes a match launches sit beside `legged`.
-add_dependencies(legged worldsim referee robot)
+add_dependencies(legged worldsim referee robot default_colour_table)

@@ -31,10 +31,17 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
   sub.add_option("--away", o.away, "away team config (plays blue)")->capture_default_str();
   sub.add_option("--half", o.half_s, "half length in simulated seconds")->capture_default_str();
   sub.add_option("--seed", o.seed, "match seed: same seed and configs, same match")->capture_default_str();
-  sub.add_option("--camera", o.camera, "camera mode: blobs (fast, synthesised blobs)")
-      ->check(CLI::IsMember({"blobs"}))
+  sub.add_option("--camera", o.camera,
+                 "camera mode: image (each robot gets its YUV image and runs the whole vision) or\n"
+                 "blobs (fast, synthesised blobs)")
+      ->check(CLI::IsMember({"image", "blobs"}))
       ->capture_default_str();
   sub.add_flag("--realtime", o.realtime, "play at the speed of the clock (40 ms per tick)");
+  sub.add_option("--legs", o.legs,
+                 "worldsim --legs: on (bodies moved by their legs; teams on walk.motion pwalk) or off\n"
+                 "(bodies follow the walk request; teams on walk.motion thin)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   sub.add_option("--result", o.result_path, "result JSON (default results/match-<home>-<away>-seed<N>.json)");
   sub.add_option("--log", o.log_path, "record WorldTruth every tick and GameState changes as JSON lines");
   sub.add_option("--domain", o.domain_id, "DDS domain id 0..232 (default: one picked for this match)");
@@ -43,6 +50,13 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
   sub.add_option("--tick-timeout-ms", o.tick_timeout_ms, "world's longest wait for one robot's command")
       ->check(CLI::Range(1, 600000))
       ->capture_default_str();
+  for (auto [flag, value, what] : {std::tuple{"--teamcomm", &o.teamcomm, "both teams"},
+                                   std::tuple{"--teamcomm-home", &o.teamcomm_home, "the home team (default: --teamcomm)"},
+                                   std::tuple{"--teamcomm-away", &o.teamcomm_away, "the away team (default: --teamcomm)"}}) {
+    auto* opt = sub.add_option(flag, *value, std::string("team messages (docs/teamcomm.md) for ") + what + ": on or off")
+                    ->check(CLI::IsMember({"on", "off"}));
+    if (value == &o.teamcomm) opt->capture_default_str();
+  }
   sub.add_flag("--quiet", o.quiet, "no progress line");
   sub.add_flag("--manual", o.manual,
                "the referee starts in INITIAL and waits for commands (`legged ref --domain N state ready`)");
@@ -78,6 +92,12 @@ std::vector<std::string> common_args(const MatchOptions& o) {
           "--dds-profile", o.dds_profile};
 }
 
+// robot --teamcomm for a team: its own flag, else --teamcomm.
+const std::string& team_teamcomm(const MatchOptions& o, TeamColour team) {
+  const std::string& own = team == TeamColour::kRed ? o.teamcomm_home : o.teamcomm_away;
+  return own.empty() ? o.teamcomm : own;
+}
+
 Status start_processes(const MatchOptions& o, const std::string& referee_result, const std::string& logs_dir,
                        ChildProcesses* procs) {
   const std::string bin = executable_dir();
@@ -87,7 +107,7 @@ Status start_processes(const MatchOptions& o, const std::string& referee_result,
   };
   std::vector<std::string> world = with({bin + "/worldsim", "--camera", o.camera, "--tick-timeout-ms",
                                          std::to_string(o.tick_timeout_ms), "--timing-out",
-                                         logs_dir + "/worldsim.timing.json"});
+                                         logs_dir + "/worldsim.timing.json", "--legs", o.legs});
   if (o.realtime) world.push_back("--realtime");
   if (Status s = procs->spawn("worldsim", world, logs_dir + "/worldsim.log"); !s.ok()) return s;
   std::vector<std::string> ref = with({bin + "/referee", "--home", o.home, "--away", o.away, "--half",
@@ -103,6 +123,7 @@ Status start_processes(const MatchOptions& o, const std::string& referee_result,
       const RobotId id{static_cast<TeamColour>(team), player};
       std::vector<std::string> argv = with({bin + "/robot", "--team", team_colour_name(id.team), "--player",
                                             std::to_string(player), "--team-config", team == 0 ? o.home : o.away,
+                                            "--teamcomm", team_teamcomm(o, id.team),
                                             "--timing-out", logs_dir + "/robot-" + id.name() + ".timing.json"});
       if (Status s = procs->spawn("robot " + id.name(), argv, logs_dir + "/robot-" + id.name() + ".log"); !s.ok()) {
         return s;

@@ -22,8 +22,9 @@ struct MatchOptions {
   std::string away = "cmu";
   double half_s = 600.0;
   uint64_t seed = 1;
-  std::string camera = "blobs";
+  std::string camera = "image";
   bool realtime = false;
+  std::string legs = "on";   // worldsim --legs: on (bodies moved by leg frames) or off
   std::string result_path;   // default results/match-<home>-<away>-seed<N>.json
   std::string log_path;
   int domain_id = -1;        // -1: pick one from the process id
@@ -32,6 +33,9 @@ struct MatchOptions {
   int tick_timeout_ms = 2000;
   bool quiet = false;
   bool manual = false;       // the referee waits in INITIAL for `legged ref` commands
+  std::string teamcomm = "on";   // robot --teamcomm for both teams ...
+  std::string teamcomm_home;     // ... unless set per team here ("on"/"off")
+  std::string teamcomm_away;
 };
 
 // Adds the `match` subcommand's options to `sub`, bound to `o`.

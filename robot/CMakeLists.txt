@@ -5,15 +5,31 @@ add_library(legged_robot_core STATIC
   core/robot_brain.cpp
   perception/camera_view.cpp
   perception/perceive.cpp
+  perception/sanity_checks.cpp
   localisation/world_model.cpp
   behaviour/simple_behaviour.cpp
+  behaviour/behaviour.cpp
+  behaviour/seed_behaviour.cpp
+  behaviour/skills/skill_context.cpp
+  behaviour/skills/track_ball.cpp
+  behaviour/skills/scan_for_ball.cpp
+  behaviour/skills/get_behind_ball.cpp
+  behaviour/skills/bunt_ball.cpp
+  behaviour/skills/kick_ball.cpp
+  behaviour/skills/dribble_ball.cpp
+  behaviour/roles/field_regions.cpp
+  behaviour/roles/role_common.cpp
+  behaviour/roles/forward.cpp
+  behaviour/roles/goalie.cpp
+  behaviour/team/ball_call.cpp
+  behaviour/team/team_report_fill.cpp
   motion/motion.cpp
   motion/pwalk_motion.cpp)
-target_link_libraries(legged_robot_core PUBLIC legged_common legged_pwalk)
+target_link_libraries(legged_robot_core PUBLIC legged_common legged_pwalk legged_vision)
 legged_project_target(legged_robot_core)
 
 # Stage libraries that grow beside the foundation's thin stages.
-foreach(stage localisation/seed motion/pwalk vision)
+foreach(stage localisation/seed motion/pwalk vision perception/figure)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

@@ -1,6 +1,6 @@
 # legged_dds: the DDS glue every process adapter uses (participants from the
 # XML profiles, typed readers/writers, shutdown on signals).
-add_library(legged_dds STATIC dds_context.cpp robot_id_filter.cpp shutdown.cpp)
+add_library(legged_dds STATIC dds_context.cpp shutdown.cpp)
 target_include_directories(legged_dds PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(legged_dds PUBLIC legged_idl legged_common fastrtps fastcdr)
 legged_project_target(legged_dds)

@@ -1,6 +1,5 @@
 #include "common/dds/dds_context.h"
 
-#include "common/dds/robot_id_filter.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -79,16 +78,9 @@ Expected<std::unique_ptr<DdsContext>> DdsContext::create(int domain_id, const st
   }
   qos.name(participant_name);
   fdds::StatusMask mask = fdds::StatusMask::none();
-  ctx->robot_filter_factory_ = make_robot_id_filter_factory();
   ctx->participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos,
                                                   ctx->listener_.get(), mask);
   if (!ctx->participant_) return Status::Error("dds: cannot create a participant on domain " + std::to_string(domain_id));
-  // Every participant can evaluate the robot filter, so writers filter for
-  // their readers.
-  if (ctx->participant_->register_content_filter_factory(kRobotIdFilterClass, ctx->robot_filter_factory_.get()) !=
-      ReturnCode_t::RETCODE_OK) {
-    return Status::Error("dds: cannot register the robot id content filter");
-  }
   ctx->publisher_ = ctx->participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   ctx->subscriber_ = ctx->participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!ctx->publisher_ || !ctx->subscriber_) return Status::Error("dds: cannot create publisher/subscriber");
@@ -101,7 +93,6 @@ DdsContext::~DdsContext() {
   for (auto* r : readers_) subscriber_->delete_datareader(r);
   if (publisher_) participant_->delete_publisher(publisher_);
   if (subscriber_) participant_->delete_subscriber(subscriber_);
-  for (auto* t : filtered_topics_) participant_->delete_contentfilteredtopic(t);
   for (auto* t : topics_) participant_->delete_topic(t);
   participant_->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(participant_);
@@ -127,15 +118,6 @@ Expected<fdds::DataWriter*> DdsContext::create_writer(fdds::Topic* topic, const 
   if (!w) return Status::Error("dds: cannot create writer for " + topic->get_name() + " with QoS profile '" + profile + "'");
   writers_.push_back(w);
   return w;
-}
-
-Expected<fdds::TopicDescription*> DdsContext::robot_filtered_topic(fdds::Topic* topic, int robot_wire_id) {
-  const std::string id = std::to_string(robot_wire_id);
-  fdds::ContentFilteredTopic* cft = participant_->create_contentfilteredtopic(
-      topic->get_name() + "/robot/" + id, topic, kRobotIdFilterExpression, {id}, kRobotIdFilterClass);
-  if (!cft) return Status::Error("dds: cannot create the robot filter on " + topic->get_name());
-  filtered_topics_.push_back(cft);
-  return cft;
 }
 
 Expected<fdds::DataReader*> DdsContext::create_reader(fdds::TopicDescription* topic, const std::string& profile) {

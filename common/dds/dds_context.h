@@ -31,8 +31,6 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
-#include <fastdds/dds/topic/IContentFilterFactory.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -89,11 +87,6 @@ class DdsContext {
                                                               const std::string& profile);
   Expected<eprosima::fastdds::dds::DataReader*> create_reader(eprosima::fastdds::dds::TopicDescription* topic,
                                                               const std::string& profile);
-  // The view of a robot-keyed topic that carries only one robot's samples
-  // (common/dds/robot_id_filter.h): the writer sends each reader only its
-  // robot's samples, so a robot is not woken by the others' frames.
-  Expected<eprosima::fastdds::dds::TopicDescription*> robot_filtered_topic(eprosima::fastdds::dds::Topic* topic,
-                                                                           int robot_wire_id);
 
   // A callback listener owned by this context (see DataCallbackListener).
   DataCallbackListener* make_listener(std::function<void()> on_data) {
@@ -114,12 +107,10 @@ class DdsContext {
   std::string name_;
   int domain_id_ = 0;
   std::unique_ptr<Listener> listener_;
-  std::unique_ptr<eprosima::fastdds::dds::IContentFilterFactory> robot_filter_factory_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::vector<eprosima::fastdds::dds::Topic*> topics_;
-  std::vector<eprosima::fastdds::dds::ContentFilteredTopic*> filtered_topics_;
   std::vector<eprosima::fastdds::dds::DataWriter*> writers_;
   std::vector<eprosima::fastdds::dds::DataReader*> readers_;
   // Declared last, destroyed after the readers that may call them are gone
@@ -177,18 +168,6 @@ class TopicReader {
     auto topic = ctx.topic<PubSubType>(topic_name);
     if (!topic) return topic.status();
     auto reader = ctx.create_reader(*topic, profile);
-    if (!reader) return reader.status();
-    reader_ = *reader;
-    return Status::Ok();
-  }
-  // Reads only one robot's samples of a robot-keyed topic.
-  Status init_for_robot(DdsContext& ctx, const std::string& topic_name, const std::string& profile,
-                        int robot_wire_id) {
-    auto topic = ctx.topic<PubSubType>(topic_name);
-    if (!topic) return topic.status();
-    auto filtered = ctx.robot_filtered_topic(*topic, robot_wire_id);
-    if (!filtered) return filtered.status();
-    auto reader = ctx.create_reader(*filtered, profile);
     if (!reader) return reader.status();
     reader_ = *reader;
     return Status::Ok();

@@ -25,6 +25,10 @@ inline constexpr TopicSpec kRefereeCommand{"legged/RefereeCommand", "referee_com
 inline constexpr TopicSpec kRefereeEvent{"legged/RefereeEvent", "referee_event_writer", "referee_event_reader"};
 inline constexpr TopicSpec kRobotStatus{"legged/RobotStatus", "robot_status_writer", "robot_status_reader"};
 
+// One SensorFrame topic per robot: each robot's reader sees only its own
+// frames, and the unkeyed topic can use data-sharing delivery.
+inline std::string sensor_frame_topic(RobotId id) { return std::string(kSensorFrame.name) + "/" + id.name(); }
+
 // One TeamMessage topic per team, so a robot hears only its own team.
 inline std::string team_message_topic(TeamColour team) {
   return std::string("legged/TeamMessage/") + team_colour_name(team);

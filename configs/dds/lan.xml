@@ -4,9 +4,20 @@
   LAN (one robot per host, say). It uses Fast DDS's builtin transports and
   multicast discovery, so traffic leaves this machine: never use it in tests.
   Select it with --dds-profile configs/dds/lan.xml or LEGGED_DDS_PROFILE.
-  The topic QoS profiles are the same as in loopback.xml.
+  The topic QoS profiles are those of loopback.xml, except that the
+  per-tick topics (SensorFrame, ActuatorCommand, WorldTruth) stay RELIABLE
+  and without data sharing: between hosts samples go over the network,
+  where best effort would lose some.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <!-- No intra-process shortcut: a robot writes and reads its team's topic,
+       and Fast DDS's synchronous delivery of its own sample to its own
+       reader, from inside the cycle, deadlocked robots now and then
+       (lock-order inversion inside Fast DDS). Its own samples now come back
+       through the transport like any other, and are dropped there. -->
+  <library_settings>
+    <intraprocess_delivery>OFF</intraprocess_delivery>
+  </library_settings>
   <profiles>
     <participant profile_name="legged_participant" is_default_profile="true">
       <rtps>
@@ -35,7 +46,7 @@
       </qos>
     </data_writer>
     <data_reader profile_name="actuator_command_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>12</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -55,15 +66,19 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
+    <!-- GameState keeps the last 8 revisions (transient local): a robot acts
+         on exactly the revision its SensorFrame names, and one that matched
+         the referee late must still get that revision, not only the newest
+         (robot/app/robot_node.cpp keeps the recent ones by revision). -->
     <data_writer profile_name="game_state_writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="game_state_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -111,18 +126,23 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
+    <!-- TeamMessage: reliable, not best effort as the IDL first said: the
+         robot's cycle waits for each teammate's due report (docs/teamcomm.md),
+         so a lost sample would cost the wait bound and break determinism.
+         Depth 8 per robot keeps every report until it is taken; transient
+         local hands a teammate matched late the reports it missed. -->
     <data_writer profile_name="team_message_writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <qos>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="team_message_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <qos>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
     <data_writer profile_name="robot_status_writer">

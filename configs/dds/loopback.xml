@@ -11,9 +11,29 @@
 
   The topic QoS of DESIGN section 6 lives here too, one data_writer and one
   data_reader profile per topic; common/dds names them.
+  The per-tick lockstep topics (SensorFrame, ActuatorCommand, WorldTruth)
+  are BEST_EFFORT with data sharing ON: a sample is written once into the
+  writer's shared-memory pool and the reader is woken once, with no RTPS
+  heartbeats or acknowledgements, which measured about 2x the ticks per
+  second of RELIABLE over the SHM transport (docs/performance.md). Data
+  sharing never reuses a pool slot its reader has not taken, so in the
+  lockstep (one sample per robot per tick, each taken before the next is
+  written) nothing is lost; a reader that stops taking costs the writer at
+  most max_blocking_time (5 ms) per write. ON (not AUTOMATIC) makes a
+  machine without shared memory fail loudly at start instead of silently
+  losing samples. Readers of these topics must take promptly: a monitor
+  that wants WorldTruth should use its own reliable profile.
   For several hosts use configs/dds/lan.xml instead (opt-in).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <!-- No intra-process shortcut: a robot writes and reads its team's topic,
+       and Fast DDS's synchronous delivery of its own sample to its own
+       reader, from inside the cycle, deadlocked robots now and then
+       (lock-order inversion inside Fast DDS). Its own samples now come back
+       through the transport like any other, and are dropped there. -->
+  <library_settings>
+    <intraprocess_delivery>OFF</intraprocess_delivery>
+  </library_settings>
   <profiles>
     <transport_descriptors>
       <transport_descriptor>
@@ -56,54 +76,64 @@
     <data_writer profile_name="sensor_frame_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind><max_blocking_time><sec>0</sec><nanosec>5000000</nanosec></max_blocking_time></reliability>
+        <data_sharing><kind>ON</kind></data_sharing>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="sensor_frame_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>ON</kind></data_sharing>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
     <data_writer profile_name="actuator_command_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind><max_blocking_time><sec>0</sec><nanosec>5000000</nanosec></max_blocking_time></reliability>
+        <data_sharing><kind>ON</kind></data_sharing>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="actuator_command_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>12</depth></historyQos></topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>ON</kind></data_sharing>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
     <data_writer profile_name="world_truth_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind><max_blocking_time><sec>0</sec><nanosec>5000000</nanosec></max_blocking_time></reliability>
+        <data_sharing><kind>ON</kind></data_sharing>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="world_truth_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <data_sharing><kind>ON</kind></data_sharing>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
+    <!-- GameState keeps the last 8 revisions (transient local): a robot acts
+         on exactly the revision its SensorFrame names, and one that matched
+         the referee late must still get that revision, not only the newest
+         (robot/app/robot_node.cpp keeps the recent ones by revision). -->
     <data_writer profile_name="game_state_writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="game_state_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -151,18 +181,23 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
+    <!-- TeamMessage: reliable, not best effort as the IDL first said: the
+         robot's cycle waits for each teammate's due report (docs/teamcomm.md),
+         so a lost sample would cost the wait bound and break determinism.
+         Depth 8 per robot keeps every report until it is taken; transient
+         local hands a teammate matched late the reports it missed. -->
     <data_writer profile_name="team_message_writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <qos>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="team_message_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <qos>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
     <data_writer profile_name="robot_status_writer">

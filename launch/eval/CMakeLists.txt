@@ -12,7 +12,7 @@ target_link_libraries(legged_loc_eval_command PUBLIC legged_loc_eval nlohmann_js
 legged_project_target(legged_loc_eval_command)
 
 # legged_walk_eval: the walk harness (bodies moved by their legs, PWalk).
-add_library(legged_walk_eval STATIC walk_eval.cpp)
+add_library(legged_walk_eval STATIC walk_eval.cpp walk_calibration.cpp)
 target_include_directories(legged_walk_eval PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(legged_walk_eval PUBLIC legged_worldsim_core legged_pwalk legged_common)
 legged_project_target(legged_walk_eval)
@@ -20,3 +20,35 @@ legged_project_target(legged_walk_eval)
 add_library(legged_walk_eval_command STATIC walk_eval_command.cpp)
 target_link_libraries(legged_walk_eval_command PUBLIC legged_walk_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_walk_eval_command)
+
+# legged_walk_optimise: the walk search (walk_optimise.h, walk_optimise_es.h).
+add_library(legged_walk_optimise STATIC walk_optimise.cpp walk_optimise_es.cpp)
+target_include_directories(legged_walk_optimise PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_walk_optimise PUBLIC legged_walk_eval)
+legged_project_target(legged_walk_optimise)
+
+add_library(legged_walk_optimise_command STATIC walk_optimise_command.cpp)
+target_link_libraries(legged_walk_optimise_command PUBLIC legged_walk_optimise nlohmann_json::nlohmann_json)
+legged_project_target(legged_walk_optimise_command)
+
+# legged_match_eval: whole matches in one process (match_eval.h): world,
+# six brains, referee core, teammates' reports through teamcomm's mailbox.
+add_library(legged_match_eval STATIC match_eval.cpp)
+target_include_directories(legged_match_eval PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_match_eval PUBLIC legged_sim_bridge legged_referee_core legged_teamcomm legged_common)
+legged_project_target(legged_match_eval)
+
+add_library(legged_match_eval_command STATIC match_eval_command.cpp)
+target_link_libraries(legged_match_eval_command PUBLIC legged_match_eval nlohmann_json::nlohmann_json)
+legged_project_target(legged_match_eval_command)
+
+# legged_vision_eval: the onboard vision on held-out rendered images
+# (vision_eval.h); legged_vision_eval_command: `legged vision-eval`.
+add_library(legged_vision_eval STATIC vision_eval.cpp)
+target_include_directories(legged_vision_eval PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_vision_eval PUBLIC legged_robot_core legged_frame_tools legged_common)
+legged_project_target(legged_vision_eval)
+
+add_library(legged_vision_eval_command STATIC vision_eval_command.cpp)
+target_link_libraries(legged_vision_eval_command PUBLIC legged_vision_eval nlohmann_json::nlohmann_json)
+legged_project_target(legged_vision_eval_command)

@@ -11,6 +11,7 @@
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
 #include "common/core/hash.h"
+#include "common/dds/bounded_pubsub.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/game_msg.h"
 #include "common/dds/shutdown.h"
@@ -187,7 +188,7 @@ int run_referee_node(const RefereeNodeOptions& o) {
   dds::TopicWriter<msg::GameState, msg::GameStatePubSubType> game_writer;
   dds::TopicWriter<msg::WorldControl, msg::WorldControlPubSubType> control_writer;
   dds::TopicWriter<msg::RefereeEvent, msg::RefereeEventPubSubType> event_writer;
-  dds::TopicReader<msg::WorldTruth, msg::WorldTruthPubSubType> truth_reader;
+  dds::TopicReader<msg::WorldTruth, dds::Bounded<msg::WorldTruthPubSubType>> truth_reader;
   dds::TopicReader<msg::RefereeCommand, msg::RefereeCommandPubSubType> command_reader;
   for (Status s : {command_reader.init(**ctx, dds::kRefereeCommand.name, dds::kRefereeCommand.reader_profile),
                    game_writer.init(**ctx, dds::kGameState.name, dds::kGameState.writer_profile),
@@ -201,15 +202,19 @@ int run_referee_node(const RefereeNodeOptions& o) {
   GameStatePublisher publisher(game_writer, control_writer);
   // The referee's hello: the first GameState (transient local) and a
   // TICK_DONE for tick -1, which the world waits for before tick 0 — sent
-  // once the truth reader has matched the world, so WorldTruth(0) is not lost.
+  // in answer to the world's start probe (a WorldTruth for tick -1), which
+  // proves the truth path carries samples, so WorldTruth(0) is not lost.
   const auto hello_deadline = Clock::now() + std::chrono::seconds(o.start_timeout_s);
-  while (truth_reader.matched() < 1 && !dds::shutdown_requested()) {
+  bool probed = false;
+  while (!probed && !dds::shutdown_requested()) {
+    truth_reader.take_all([&](const msg::WorldTruth& m) { probed = probed || m.tick() == -1; });
+    if (probed) break;
     if (Clock::now() >= hello_deadline) {
       return cli::fail("referee: no worldsim appeared on domain " + std::to_string(o.domain_id) + " within " +
                            std::to_string(o.start_timeout_s) + " s",
                        cli::kExitFailed);
     }
-    std::this_thread::sleep_for(milliseconds(20));
+    truth_reader.wait(milliseconds(20));
   }
   if (!publisher.publish_state(core.state(), -1) || !publisher.tick_done(-1)) {
     return cli::fail("referee: cannot publish GameState", cli::kExitFailed);

@@ -6,5 +6,8 @@ target_link_libraries(legged_robot_adapter PUBLIC legged_robot_core legged_idl)
 legged_project_target(legged_robot_adapter)
 
 add_executable(robot main.cpp robot_node.cpp)
-target_link_libraries(robot PRIVATE legged_robot_adapter legged_dds)
+target_link_libraries(robot PRIVATE legged_robot_adapter legged_frame_figure legged_dds legged_teamcomm_dds)
 legged_project_target(robot)
+# The robot loads the build's default colour table (image camera mode).
+# (tools/CMakeLists.txt defines that target; CMake resolves it at generate time.)
+add_dependencies(robot default_colour_table)

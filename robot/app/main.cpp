@@ -24,7 +24,25 @@ int main(int argc, char** argv) {
   app.add_option("--idle-timeout-s", o.idle_timeout_s, "stop after this long without a SensorFrame")
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
+  app.add_option("--colour-table", o.colour_table,
+                 "colour table (.lct) for image camera mode (default: the build's colour/default.lct, "
+                 "or $LEGGED_COLOUR_TABLE)");
+  app.add_option("--dump", o.dump_dir,
+                 "write what the robot sees as PNGs here: camera image, classified image and recognised\n"
+                 "objects side by side, <robot>-tick<NNNNNN>.png, every --dump-every frames");
+  app.add_option("--dump-every", o.dump_every, "with --dump: one frame in this many (25 = one per second)")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  std::string teamcomm = "on";
+  app.add_option("--teamcomm", teamcomm, "team messages: on (publish and read the team's topic) or off (neither)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  app.add_option("--teamcomm-wait-ms", o.teamcomm_wait_ms,
+                 "longest wait for a teammate's due report before that teammate counts as silent")
+      ->check(CLI::Range(1, 60000))
+      ->capture_default_str();
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
+  o.teamcomm = teamcomm == "on";
   if (auto s = legged::dds::resolve_process_options(o); !s.ok()) return legged::cli::fail(s);
   o.id = legged::RobotId{*legged::parse_team_colour(team), player};
   return legged::robot::run_robot_node(o);

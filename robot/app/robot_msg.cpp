@@ -4,10 +4,42 @@
 
 namespace legged::robot {
 
+namespace {
+
+// Image mode: the YUV bytes must fill exactly width x height pixels of a
+// size the camera can have (the IDL's bound is 176x120).
+bool camera_image_from(const legged::msg::CameraFrame& cam, CameraImage* out, std::string* why) {
+  const int w = cam.width_px(), h = cam.height_px();
+  if (w < 1 || h < 1 || w > kMaxImageWidthPx || h > kMaxImageHeightPx) {
+    *why = "image size " + std::to_string(w) + "x" + std::to_string(h) + " is outside 1x1.." +
+           std::to_string(kMaxImageWidthPx) + "x" + std::to_string(kMaxImageHeightPx);
+    return false;
+  }
+  const size_t expected = static_cast<size_t>(w) * static_cast<size_t>(h) * 3;
+  if (cam.yuv().size() != expected) {
+    *why = "image of " + std::to_string(w) + "x" + std::to_string(h) + " needs " + std::to_string(expected) +
+           " YUV bytes, the frame has " + std::to_string(cam.yuv().size());
+    return false;
+  }
+  out->width_px = w;
+  out->height_px = h;
+  out->yuv.assign(cam.yuv().begin(), cam.yuv().end());
+  return true;
+}
+
+}  // namespace
+
 bool from_sensor_frame(const legged::msg::SensorFrame& f, RobotInputs* in, std::string* why) {
   const auto& cam = f.camera();
   in->tick = f.tick();
   in->blobs.clear();
+  in->image = CameraImage{};
+  if (cam.mode() == legged::msg::CAMERA_MODE_IMAGE) {
+    if (!camera_image_from(cam, &in->image, why)) return false;
+  } else if (cam.mode() != legged::msg::CAMERA_MODE_BLOBS) {
+    *why = "camera mode " + std::to_string(static_cast<int>(cam.mode())) + " is not image or blobs";
+    return false;
+  }
   for (const auto& b : cam.blobs()) {
     const auto colour = colour_class_from_wire(b.colour());
     if (!colour) {

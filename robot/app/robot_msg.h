@@ -11,8 +11,13 @@
 
 namespace legged::robot {
 
-// Fills `in` (blobs, joints, switches) from the frame; false with a reason
-// when the frame is malformed (unknown colour, NaN joint, bad bounds).
+// The largest camera image a SensorFrame carries (idl/sensor.idl).
+constexpr int kMaxImageWidthPx = 176;
+constexpr int kMaxImageHeightPx = 120;
+
+// Fills `in` (blobs or image, joints, switches) from the frame; false with a
+// reason when the frame is malformed (unknown colour or camera mode, NaN
+// joint, bad bounds, an image whose bytes do not fill its size).
 bool from_sensor_frame(const legged::msg::SensorFrame& frame, RobotInputs* in, std::string* why);
 
 void to_actuator_command(RobotId id, int64_t tick, const RobotOutputs& out, legged::msg::ActuatorCommand* cmd);

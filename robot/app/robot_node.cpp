@@ -4,6 +4,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <cstdio>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include "common/config/config_paths.h"
 #include "common/config/robot_model.h"
 #include "common/config/team_config.h"
+#include "common/dds/bounded_pubsub.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/game_msg.h"
 #include "common/dds/shutdown.h"
@@ -22,8 +24,11 @@
 #include "gamePubSubTypes.h"
 #include "robot/app/robot_msg.h"
 #include "robot/core/robot_brain.h"
+#include "robot/perception/figure/frame_dumper.h"
+#include "robot/vision/default_colour_table.h"
 #include "sensorPubSubTypes.h"
 #include "statusPubSubTypes.h"
+#include "teamcomm/dds/team_channel.h"
 
 namespace legged::robot {
 
@@ -54,13 +59,13 @@ bool duplicate_running(const dds::DdsContext& ctx, RobotId id, int64_t start_ns)
 }
 
 struct Endpoints {
-  dds::TopicReader<msg::SensorFrame, msg::SensorFramePubSubType> sensor;
+  dds::TopicReader<msg::SensorFrame, dds::Bounded<msg::SensorFramePubSubType>> sensor;
   dds::TopicReader<msg::GameState, msg::GameStatePubSubType> game;
   dds::TopicWriter<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command;
   dds::TopicWriter<msg::RobotStatus, msg::RobotStatusPubSubType> status;
 
   Status init(dds::DdsContext& ctx, RobotId id) {
-    for (Status s : {sensor.init_for_robot(ctx, dds::kSensorFrame.name, dds::kSensorFrame.reader_profile, id.wire()),
+    for (Status s : {sensor.init(ctx, dds::sensor_frame_topic(id), dds::kSensorFrame.reader_profile),
                      game.init(ctx, dds::kGameState.name, dds::kGameState.reader_profile),
                      command.init(ctx, dds::kActuatorCommand.name, dds::kActuatorCommand.writer_profile),
                      status.init(ctx, dds::kRobotStatus.name, dds::kRobotStatus.writer_profile)}) {
@@ -76,17 +81,21 @@ struct Endpoints {
 // enforces the idle timeout.
 class RobotLoop {
  public:
-  RobotLoop(const RobotNodeOptions& o, RobotBrain& brain, Endpoints& ep) : o_(o), brain_(brain), ep_(ep) {}
+  // `team` is null with --teamcomm off.
+  RobotLoop(const RobotNodeOptions& o, RobotBrain& brain, Endpoints& ep, teamcomm::TeamChannel* team)
+      : o_(o), brain_(brain), ep_(ep), team_(team) {}
 
   int run(dds::DdsContext& ctx) {
     ep_.game.set_on_data(ctx, [this] { take_game_states(); });
     ep_.sensor.set_on_data(ctx, [this] { on_frames(); });
+    if (team_) team_->set_on_data(ctx, [this] { take_team_reports(); });
     const int code = loop();
     // No callback may run into this object once run() returns.
     stopping_ = true;
     cv_.notify_all();
     ep_.sensor.close_callbacks();
     ep_.game.close_callbacks();
+    if (team_) team_->close_callbacks();
     return code;
   }
 
@@ -95,7 +104,6 @@ class RobotLoop {
     take_game_states();
     on_frames();
     const auto start = Clock::now();
-    auto last_hello = Clock::time_point{};
     std::unique_lock<std::mutex> lock(mu_);
     while (!dds::shutdown_requested() && exit_code_ < 0) {
       if (game_.state == PlayState::kFinished) {
@@ -103,16 +111,6 @@ class RobotLoop {
                      static_cast<long long>(cycles_));
         exit_code_ = write_timing() ? cli::kExitOk : cli::fail("--timing-out: cannot write " + o_.timing_out, 1);
         break;
-      }
-      // Until the first frame, keep saying hello (tick -1) so the world
-      // knows this robot is ready even if it matched us late. Only once
-      // both directions are matched: then no frame of tick 0 is lost.
-      if (last_tick_ < 0 && Clock::now() - last_hello > milliseconds(200) && ep_.command.matched() > 0 &&
-          ep_.sensor.matched() > 0) {
-        msg::ActuatorCommand hello;
-        to_actuator_command(o_.id, -1, RobotOutputs{}, &hello);
-        ep_.command.write(hello);
-        last_hello = Clock::now();
       }
       if (frame_pending_ && Clock::now() - last_frame_ > milliseconds(o_.game_timeout_ms)) {
         exit_code_ = cli::fail("robot " + o_.id.name() + ": tick " + std::to_string(frame_.tick()) +
@@ -130,7 +128,14 @@ class RobotLoop {
                                cli::kExitFailed);
         break;
       }
-      cv_.wait_for(lock, milliseconds(50));
+      // A cycle waiting for a teammate's due report runs once it came, or
+      // once the wait bound passes (the teammate is then silent:
+      // docs/teamcomm.md).
+      if (frame_pending_ && team_ && team_->waiting()) {
+        team_->give_up_if_overdue(Clock::now());
+        try_cycle();
+      }
+      cv_.wait_for(lock, milliseconds(team_ && team_->waiting() ? 5 : 50));
     }
     return exit_code_ < 0 ? cli::kExitOk : exit_code_;
   }
@@ -155,19 +160,36 @@ class RobotLoop {
     cv_.notify_all();
   }
 
-  // DDS thread: runs one cycle for the newest new frame of this robot.
+  // DDS thread: teammates' reports into the mailbox. A cycle waiting for
+  // one of them runs from the main thread: a cycle publishes on the team
+  // topic, and DDS would hand that sample back into this callback.
+  void take_team_reports() {
+    team_->take_reports();
+    if (team_->waiting()) cv_.notify_all();
+  }
+
   // DDS thread: files the newest new frame of this robot and runs its cycle
   // as soon as the GameState revision it names is here. Never blocks: the
   // GameState may be delivered by this same DDS thread, so the cycle then
   // runs from take_game_states() instead.
   void on_frames() {
     bool got = false;
+    bool probed = false;
     msg::SensorFrame newest;
     ep_.sensor.take_all([&](const msg::SensorFrame& f) {
-      if (f.robot_id() != o_.id.wire() || f.tick() <= last_tick_) return;
+      if (f.robot_id() != o_.id.wire()) return;
+      if (f.tick() == -1 && last_tick_ < 0) probed = true;
+      if (f.tick() <= last_tick_) return;
       newest = f;
       got = true;
     });
+    // The world's start probe: answer with the hello (worldsim's start
+    // handshake), which proves both directions of this robot's data path.
+    if (probed && !stopping_) {
+      msg::ActuatorCommand hello;
+      to_actuator_command(o_.id, -1, RobotOutputs{}, &hello);
+      ep_.command.write(hello);
+    }
     if (!got || stopping_) return;
     std::lock_guard<std::mutex> lock(mu_);
     frame_ = std::move(newest);
@@ -183,8 +205,11 @@ class RobotLoop {
     const uint32_t revision = frame_.game_revision();
     const auto game = recent_games_.find(revision);
     if (game == recent_games_.end()) return;
-    frame_pending_ = false;
     const int64_t t = frame_.tick();
+    // Determinism: run tick t only with every active teammate's report due
+    // before t (or after the bounded wait for it).
+    if (team_ && !team_->ready_for(t, game->second.team(o_.id.team).active, Clock::now())) return;
+    frame_pending_ = false;
     RobotInputs in;
     std::string why;
     if (!from_sensor_frame(frame_, &in, &why)) {
@@ -194,11 +219,16 @@ class RobotLoop {
       in.tick = t;
     }
     in.game = game->second;
+    if (team_) in.teammates = team_->deliver(t);
     const auto t0 = Clock::now();
     const RobotOutputs out = brain_.step(in);
+    if (dumper_) dumper_->after_step(t, frame_.camera().width_px(), frame_.camera().height_px(), in.image, brain_);
     const auto cycle_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
     ++cycles_;
     brain_ns_ += cycle_ns;
+    // The report goes out before the command: the world sends frame t+1
+    // only after every command of t, so teammates normally hold it by then.
+    if (team_) team_->publish_if_due(last_tick_, t, out.team_report);
     to_actuator_command(o_.id, t, out, &command_);
     if (!ep_.command.write(command_)) {
       std::fprintf(stderr, "robot %s: tick %lld: cannot publish ActuatorCommand\n", o_.id.name().c_str(),
@@ -213,13 +243,16 @@ class RobotLoop {
     if (o_.timing_out.empty()) return true;
     std::ofstream out(o_.timing_out);
     out << "{\"cycles\": " << cycles_ << ", \"brain_us_per_cycle\": "
-        << (cycles_ > 0 ? brain_ns_ / 1e3 / static_cast<double>(cycles_) : 0.0) << "}\n";
+        << (cycles_ > 0 ? brain_ns_ / 1e3 / static_cast<double>(cycles_) : 0.0);
+    if (team_) out << ", \"teamcomm\": " << team_->stats_json();
+    out << "}\n";
     return static_cast<bool>(out);
   }
 
   const RobotNodeOptions& o_;
   RobotBrain& brain_;
   Endpoints& ep_;
+  teamcomm::TeamChannel* team_;
   std::mutex mu_;
   std::condition_variable cv_;
   std::atomic<bool> stopping_{false};
@@ -234,6 +267,9 @@ class RobotLoop {
   bool frame_pending_ = false;  // frame_ waits for its GameState revision
   msg::ActuatorCommand command_;
   msg::RobotStatus status_;
+  // --dump: every N-th frame as a PNG (robot/perception/figure/frame_dumper.h).
+  std::unique_ptr<figure::FrameDumper> dumper_ =
+      o_.dump_dir.empty() ? nullptr : std::make_unique<figure::FrameDumper>(o_.dump_dir, o_.dump_every, o_.id.name());
 };
 
 }  // namespace
@@ -248,6 +284,12 @@ int run_robot_node(const RobotNodeOptions& o) {
   if (!field) return cli::fail(field.status());
   auto model = RobotModel::load(o.config_dir + "/robot.yaml");
   if (!model) return cli::fail(model.status());
+  auto colour_table =
+      vision::load_colour_table(o.colour_table.empty() ? vision::default_colour_table_path() : o.colour_table);
+  if (!colour_table) return cli::fail("--colour-table: " + colour_table.status().message());
+  if (!o.dump_dir.empty()) {
+    if (Status s = figure::FrameDumper(o.dump_dir, o.dump_every, o.id.name()).open(); !s.ok()) return cli::fail(s);
+  }
 
   const int64_t start_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                std::chrono::system_clock::now().time_since_epoch())
@@ -265,7 +307,14 @@ int run_robot_node(const RobotNodeOptions& o) {
   Endpoints ep;
   if (Status s = ep.init(**ctx, o.id); !s.ok()) return cli::fail(s, cli::kExitFailed);
   RobotBrain brain(o.id, *team, *model, *field, o.seed);
-  RobotLoop loop(o, brain, ep);
+  brain.set_colour_table(*colour_table);
+  std::unique_ptr<teamcomm::TeamChannel> team_link;  // --teamcomm off: none, no topic at all
+  if (o.teamcomm) {
+    team_link = std::make_unique<teamcomm::TeamChannel>(
+        o.id, teamcomm::MailboxPolicy::from(team->teamcomm, *field), milliseconds(o.teamcomm_wait_ms));
+    if (Status s = team_link->init(**ctx); !s.ok()) return cli::fail(s, cli::kExitFailed);
+  }
+  RobotLoop loop(o, brain, ep, team_link.get());
   return loop.run(**ctx);
 }
 

@@ -10,26 +10,28 @@
 #include <deque>
 
 #include "common/core/rng.h"
-#include "robot/behaviour/simple_behaviour.h"
+#include "robot/behaviour/behaviour.h"
+#include "robot/behaviour/team/team_report_fill.h"
 #include "robot/localisation/localised_world_model.h"
 #include "robot/motion/motion.h"
 #include "robot/motion/pwalk_motion.h"
 #include "robot/perception/perceive.h"
+#include "robot/vision/frame_vision.h"
 
 namespace legged::robot {
 
 struct RobotBrain::Impl {
   Impl(RobotId id_in, const TeamConfig& team_in, const RobotModel& model_in, const FieldModel& field_in,
-       uint64_t seed, MotionStage motion)
+       uint64_t seed)
       : id(id_in),
         team(team_in),
         model(model_in),
         field(field_in),
         world(make_world_model(id_in, field_in, team_in.localisation, seed, kTickS)),
-        behaviour(id_in, team_in, model_in, field_in.def().ball_diameter_m / 2.0),
+        behaviour(make_behaviour(id_in, team_in, model_in, field_in)),
         rng(seed, RngEntity::kRobotBase, id_in.wire()),
         reaction_ticks(static_cast<size_t>(std::max(0.0, std::round(team_in.simple.reaction_ticks)))) {
-    if (motion == MotionStage::kPWalk) pwalk = std::make_unique<PWalkMotion>(model_in, team_in);
+    if (team_in.walk.motion == WalkMotion::kPWalk) pwalk = std::make_unique<PWalkMotion>(model_in, team_in);
   }
 
   RobotId id;
@@ -37,23 +39,47 @@ struct RobotBrain::Impl {
   RobotModel model;
   FieldModel field;
   std::unique_ptr<WorldModel> world;  // chosen by TeamConfig::localisation
-  SimpleBehaviour behaviour;
+  std::unique_ptr<Behaviour> behaviour;  // chosen by TeamConfig::behaviour.kind
   RngStream rng;  // reserved for stochastic behaviour; not drawn from yet
   size_t reaction_ticks;
   std::deque<Percepts> pending;  // percepts waiting out the reaction delay
   Odometry last_odometry;
   std::unique_ptr<PWalkMotion> pwalk;  // null: the thin stage
+  // Image mode: the table's vision, and the robot model at the image's
+  // resolution (same field of view) for perception.
+  std::unique_ptr<vision::FrameVision> vision;
+  RobotModel image_model;
+  BlobList last_blobs;
+  Percepts last_percepts;
+  bool have_labels = false;
+
+  // The blobs to perceive from, and the camera model they are measured in.
+  const BlobList& blobs_of(const RobotInputs& in, const RobotModel** camera_model) {
+    *camera_model = &model;
+    if (in.image.empty()) return in.blobs;
+    if (!vision) return last_blobs = BlobList{};
+    image_model = model;
+    image_model.camera.width_px = in.image.width_px;
+    image_model.camera.height_px = in.image.height_px;
+    *camera_model = &image_model;
+    have_labels = true;
+    return vision->process(vision::YuvImageView{in.image.yuv.data(), in.image.width_px, in.image.height_px});
+  }
 };
 
 RobotBrain::RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
-                       uint64_t seed, MotionStage motion)
-    : impl_(std::make_unique<Impl>(id, team, model, field, seed, motion)) {}
+                       uint64_t seed)
+    : impl_(std::make_unique<Impl>(id, team, model, field, seed)) {}
 
 RobotBrain::~RobotBrain() = default;
 
 RobotOutputs RobotBrain::step(const RobotInputs& in) {
   Impl& s = *impl_;
-  s.pending.push_back(perceive(in.blobs, in.joints, s.model, s.field));
+  const RobotModel* camera_model = nullptr;
+  const BlobList& blobs = s.blobs_of(in, &camera_model);
+  if (&blobs != &s.last_blobs) s.last_blobs = blobs;
+  s.last_percepts = perceive(blobs, in.joints, *camera_model, s.field);
+  s.pending.push_back(s.last_percepts);
   // Until the delay line has filled, the robot has seen nothing yet.
   Percepts percepts;
   if (s.pending.size() > s.reaction_ticks) {
@@ -61,7 +87,7 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
     s.pending.pop_front();
   }
   s.world->update(percepts, s.last_odometry, in.game, in.tick);
-  const BehaviourOutput decision = s.behaviour.decide(s.world->state(), in.game, in.tick);
+  const BehaviourOutput decision = s.behaviour->decide(s.world->state(), in);
   const MotionOutput motion =
       s.pwalk ? s.pwalk->step(decision.walk) : run_motion(decision.walk, in.joints, s.model, s.team);
   s.last_odometry = motion.odometry;
@@ -72,7 +98,22 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
   out.odometry = motion.odometry;
   out.belief = s.world->belief();
   out.skill = decision.skill;
+  out.team_report =
+      team::make_team_report(s.id, in.tick, s.world->state(), out.belief, decision.role, decision.intention);
   return out;
 }
+
+void RobotBrain::set_colour_table(std::shared_ptr<const vision::ColourTable> table) {
+  impl_->vision = table ? std::make_unique<vision::FrameVision>(std::move(table)) : nullptr;
+  impl_->have_labels = false;
+}
+
+vision::LabelImageView RobotBrain::last_labels() const {
+  return impl_->have_labels && impl_->vision ? impl_->vision->labels() : vision::LabelImageView{};
+}
+
+const BlobList& RobotBrain::last_blobs() const { return impl_->last_blobs; }
+
+const Percepts& RobotBrain::last_percepts() const { return impl_->last_percepts; }
 
 }  // namespace legged::robot

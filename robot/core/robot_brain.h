@@ -1,10 +1,12 @@
 // One robot's whole onboard cycle, as a pure function of its inputs and its
 // seeded state (DESIGN section 3):
 //
-//   perception (blobs -> percepts) -> world model -> behaviour -> motion
+//   [vision (image -> blobs)] -> perception (blobs -> percepts) -> world model
+//   -> behaviour -> motion
 //
-// REQUIRES: RobotInputs for tick t: the robot's own sensors (camera blobs,
-//           joint readings, IR, switches) and the GameState(t). Never truth.
+// REQUIRES: RobotInputs for tick t: the robot's own sensors (camera image or
+//           blobs, joint readings, IR, switches) and the GameState(t). Never
+//           truth.
 // PROVIDES: RobotOutputs for tick t: 5 effector frames of joint targets,
 //           the walk request, PWalk's odometry for the tick, and the belief
 //           (pose, ball) for RobotStatus.
@@ -26,6 +28,9 @@
 #include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
+#include "robot/perception/percepts.h"
+#include "robot/vision/colour_table.h"
+#include "robot/vision/image.h"
 #include "teamcomm/team_report.h"
 
 namespace legged::robot {
@@ -40,10 +45,20 @@ struct JointAngles {
   double mouth_rad = 0.0;
 };
 
+// The camera's YUV image in image camera mode (empty in blob mode):
+// width x height pixels, Y U V bytes each, row-major (robot/vision/image.h).
+struct CameraImage {
+  int width_px = 0;
+  int height_px = 0;
+  std::vector<uint8_t> yuv;
+  bool empty() const { return yuv.empty(); }
+};
+
 struct RobotInputs {
   int64_t tick = 0;
   GameState game;
-  BlobList blobs;               // the camera's blobs this tick (blob mode, or formed by vision)
+  BlobList blobs;               // the camera's blobs this tick (blob mode); ignored when image is set
+  CameraImage image;            // image mode: the brain classifies it and forms the blobs
   JointAngles joints;           // servo readings
   double ir_range_m = 1.501;
   bool chin_switch = false;
@@ -90,21 +105,32 @@ struct RobotOutputs {
   teamcomm::TeamReport team_report;   // what this robot would tell its teammates now
 };
 
-// Which motion stage turns the WalkCommand into effector frames: the
-// foundation's thin stage (standing legs, odometry = commanded speed,
-// robot/motion/motion.h) or PWalk (robot/motion/pwalk_motion.h). The thin
-// stage stays the default until worlds move bodies by their legs.
-enum class MotionStage { kThin, kPWalk };
-
+// The motion stage that turns the WalkCommand into effector frames follows
+// TeamConfig::walk.motion: PWalk (robot/motion/pwalk_motion.h, the default;
+// worlds move bodies by their legs) or the foundation's thin stage
+// (standing legs, odometry = commanded speed, robot/motion/motion.h; for a
+// world run with legs off).
 class RobotBrain {
  public:
   RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
-             uint64_t seed, MotionStage motion = MotionStage::kThin);
+             uint64_t seed);
   ~RobotBrain();
   RobotBrain(const RobotBrain&) = delete;
   RobotBrain& operator=(const RobotBrain&) = delete;
 
   RobotOutputs step(const RobotInputs& in);
+
+  // Image camera mode: the colour table the brain classifies images with
+  // (robot/vision/default_colour_table.h finds the default). Without one, an
+  // input image is not looked at (no blobs). The table is shared, read only.
+  void set_colour_table(std::shared_ptr<const vision::ColourTable> table);
+  // The classified image of the last step() that had an image (for --dump);
+  // empty (null data) before.
+  vision::LabelImageView last_labels() const;
+  // The blobs the last step() perceived from (given or formed), and what
+  // recognition made of them (before any reaction delay).
+  const BlobList& last_blobs() const;
+  const Percepts& last_percepts() const;
 
  private:
   struct Impl;

@@ -8,8 +8,11 @@ add_executable(integration_tests
   lifecycle_test.cpp
   bad_input_test.cpp
   ref_command_test.cpp
-  tournament_test.cpp)
-target_link_libraries(integration_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  tournament_test.cpp
+  teamcomm_test.cpp
+  vision_test.cpp)
+target_link_libraries(integration_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+  legged_dds)  # teamcomm_test injects TeamMessages itself
 target_include_directories(integration_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(integration_tests PRIVATE LEGGED_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 legged_project_target(integration_tests)
@@ -24,7 +27,7 @@ else()
   set(_wrap)
 endif()
 
-foreach(suite ShortMatch Determinism Lifecycle BadInput RefCommand Tournament)
+foreach(suite ShortMatch Determinism Lifecycle BadInput RefCommand Tournament Teamcomm Vision)
   add_test(NAME integration.${suite}
            COMMAND ${_wrap} $<TARGET_FILE:integration_tests> --gtest_filter=${suite}.*
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "tests/integration/process_runner.h"
 
@@ -48,6 +50,15 @@ TEST(ShortMatch, FinishesWithTheExpectedTicksEveryRobotAnsweringAndTheBallMoving
   EXPECT_EQ(goal_events, goals);
   EXPECT_EQ(kickoffs, 2 + goals);  // each half, and after each goal
   EXPECT_EQ(res["truth_hash"].get<std::string>().size(), 16u);
+  // The world never reported a robot missing, not even at the final
+  // whistle, when the robots stop: it ends as soon as the referee's END is
+  // in instead of waiting out --tick-timeout-ms for commands.
+  std::ifstream world_log(dir + "/result.logs/worldsim.log");
+  ASSERT_TRUE(world_log) << "no world log in " << dir << "/result.logs";
+  std::stringstream world_text;
+  world_text << world_log.rdbuf();
+  EXPECT_EQ(world_text.str().find("no command from"), std::string::npos) << world_text.str();
+  EXPECT_NE(world_text.str().find("match ended by the referee"), std::string::npos) << world_text.str();
 
   // The log has one truth per tick, and the ball left the centre spot.
   int truths = 0;

@@ -14,8 +14,16 @@ int main(int argc, char** argv) {
       "has answered, and obeys the referee's WorldControl. Usually started by `legged match`.",
       "worldsim"};
   legged::dds::add_process_options(app, o);
-  app.add_option("--camera", o.camera_mode, "camera mode: blobs (synthesised blobs)")
-      ->check(CLI::IsMember({"blobs"}))
+  app.add_option("--camera", o.camera_mode,
+                 "camera mode: image (each robot's YUV image; it runs the whole onboard vision) or\n"
+                 "blobs (synthesised blobs, the fast mode)")
+      ->check(CLI::IsMember({"image", "blobs"}))
+      ->capture_default_str();
+  app.add_option("--lighting", o.image_camera.lighting, "image mode: lighting level (1.0 = the colour table's training light)")
+      ->check(CLI::Range(0.05, 2.0))
+      ->capture_default_str();
+  app.add_option("--image-noise", o.image_camera.noise_sigma, "image mode: sensor noise sigma per Y/U/V channel")
+      ->check(CLI::Range(0.0, 50.0))
       ->capture_default_str();
   app.add_flag("--realtime", o.realtime, "pace ticks at 40 ms of wall time");
   app.add_option("--robots", o.robots, "robots taking part (wire ids 0..N-1)")
@@ -28,7 +36,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
   app.add_option("--timing-out", o.timing_out, "write per-tick timing (world, waiting) as JSON here");
+  std::string legs = "on";
+  app.add_option("--legs", legs,
+                 "on: bodies are moved by the robots' leg joint frames (PWalk); off: bodies follow the walk\n"
+                 "request's velocities directly (for teams with walk.motion: thin)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   if (auto s = legged::dds::resolve_process_options(o); !s.ok()) return legged::cli::fail(s);
+  o.legs = legs == "on";
   return legged::worldsim::run_world_node(o);
 }

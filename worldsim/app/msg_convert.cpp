@@ -81,10 +81,20 @@ void fill_sensor_frame(const World& world, int wire_id, uint32_t game_revision, 
   j.head_pan_rad(static_cast<float>(s.head_pan_rad));
   j.head_roll_rad(0.0f);
   j.mouth_rad(static_cast<float>(s.mouth_rad));
+  for (int k = 0; k < 12; ++k) j.leg_rad()[k] = static_cast<float>(s.leg_rad[k]);
   out->ir_range_m(static_cast<float>(s.ir_range_m));
   out->chin_switch(s.chin_switch);
   out->back_switch(false);
   out->mouth_load(static_cast<float>(s.mouth_load));
+}
+
+void set_camera_image(int width_px, int height_px, const std::vector<uint8_t>& yuv, legged::msg::SensorFrame* out) {
+  auto& cam = out->camera();
+  cam.mode(legged::msg::CAMERA_MODE_IMAGE);
+  cam.width_px(static_cast<uint16_t>(width_px));
+  cam.height_px(static_cast<uint16_t>(height_px));
+  cam.blobs().clear();
+  cam.yuv().assign(yuv.begin(), yuv.end());
 }
 
 void fill_world_truth(const World& world, const std::array<bool, kMaxRobots>& answered, uint32_t controls_applied,

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "actuator.h"
 #include "common/config/robot_model.h"
@@ -16,12 +17,18 @@
 
 namespace legged::worldsim {
 
-// The body command carried by an ActuatorCommand (the foundation world
-// follows the walk request directly), or the reason it is refused.
+// The body command carried by an ActuatorCommand: its leg frames (what a
+// world with legs on moves the body by), the walk request as velocities
+// (read only with legs off), head and mouth; or the reason it is refused.
 std::optional<RobotCommand> to_robot_command(const legged::msg::ActuatorCommand& cmd, std::string* why_refused);
 
 void fill_sensor_frame(const World& world, int wire_id, uint32_t game_revision, const BlobList& blobs, const SensorReadings& sensors,
                        legged::msg::SensorFrame* out);
+
+// Image camera mode: replaces the frame's camera part (filled by
+// fill_sensor_frame) with a width x height YUV image (Y, U, V bytes per
+// pixel, row-major) and no blobs.
+void set_camera_image(int width_px, int height_px, const std::vector<uint8_t>& yuv, legged::msg::SensorFrame* out);
 
 void fill_world_truth(const World& world, const std::array<bool, kMaxRobots>& answered,
                       uint32_t controls_applied, legged::msg::WorldTruth* out);

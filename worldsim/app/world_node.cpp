@@ -7,10 +7,12 @@
 #include <cstdio>
 #include <map>
 #include <thread>
+#include <vector>
 
 #include "actuatorPubSubTypes.h"
 #include "common/cli/cli_support.h"
 #include "common/config/robot_model.h"
+#include "common/dds/bounded_pubsub.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/shutdown.h"
 #include "common/dds/topics.h"
@@ -18,6 +20,7 @@
 #include "sensorPubSubTypes.h"
 #include "worldPubSubTypes.h"
 #include "worldsim/app/msg_convert.h"
+#include "worldsim/app/sensor_frames.h"
 #include "worldsim/app/tick_timing.h"
 #include "worldsim/camera/blob_camera.h"
 #include "worldsim/camera/world_scene.h"
@@ -38,14 +41,17 @@ constexpr auto kPollSlice = milliseconds(50);
 constexpr int kAbsentAfterMisses = 3;
 
 struct Endpoints {
-  dds::TopicWriter<msg::SensorFrame, msg::SensorFramePubSubType> sensor;
-  dds::TopicWriter<msg::WorldTruth, msg::WorldTruthPubSubType> truth;
+  std::array<dds::TopicWriter<msg::SensorFrame, dds::Bounded<msg::SensorFramePubSubType>>, kMaxRobots> sensor;
+  dds::TopicWriter<msg::WorldTruth, dds::Bounded<msg::WorldTruthPubSubType>> truth;
   dds::TopicReader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command;
   dds::TopicReader<msg::WorldControl, msg::WorldControlPubSubType> control;
 
-  Status init(dds::DdsContext& ctx) {
-    for (Status s : {sensor.init(ctx, dds::kSensorFrame.name, dds::kSensorFrame.writer_profile),
-                     truth.init(ctx, dds::kWorldTruth.name, dds::kWorldTruth.writer_profile),
+  Status init(dds::DdsContext& ctx, int robots) {
+    for (int id = 0; id < robots; ++id) {
+      Status s = sensor[id].init(ctx, dds::sensor_frame_topic(*RobotId::from_wire(id)), dds::kSensorFrame.writer_profile);
+      if (!s.ok()) return s;
+    }
+    for (Status s : {truth.init(ctx, dds::kWorldTruth.name, dds::kWorldTruth.writer_profile),
                      command.init(ctx, dds::kActuatorCommand.name, dds::kActuatorCommand.reader_profile),
                      control.init(ctx, dds::kWorldControl.name, dds::kWorldControl.reader_profile)}) {
       if (!s.ok()) return s;
@@ -57,12 +63,16 @@ struct Endpoints {
 
 class WorldLoop {
  public:
-  WorldLoop(const WorldNodeOptions& o, const WorldDef& def) : o_(o), world_(def), camera_(world_.def().field, world_.def().robot) {}
-  // The command callback uses members declared after ep_: stop it first.
-  ~WorldLoop() { ep_.command.close_callbacks(); }
+  WorldLoop(const WorldNodeOptions& o, const WorldDef& def, CameraMode camera)
+      : o_(o), world_(def), frames_(world_, camera, o.image_camera) {}
+  // The callbacks use members declared after ep_: stop them first.
+  ~WorldLoop() {
+    ep_.command.close_callbacks();
+    ep_.control.close_callbacks();
+  }
 
   int run(dds::DdsContext& ctx) {
-    if (Status s = ep_.init(ctx); !s.ok()) return cli::fail(s, cli::kExitFailed);
+    if (Status s = ep_.init(ctx, o_.robots); !s.ok()) return cli::fail(s, cli::kExitFailed);
     if (!wait_for_peers(ctx)) return cli::kExitFailed;
     const auto start = Clock::now();
     while (!dds::shutdown_requested()) {
@@ -103,13 +113,21 @@ class WorldLoop {
   }
 
  private:
-  // Waits until every robot has said hello (ActuatorCommand tick -1) and
-  // the referee has published its first GameState, and every writer has
-  // matched its readers, so no sample of tick 0 is lost.
+  // The start handshake. Until each peer has answered, the world sends it a
+  // probe (tick -1) every kPollSlice: a SensorFrame to each robot, which
+  // answers with its hello (ActuatorCommand tick -1), and a WorldTruth to
+  // the referee, which answers with its first GameState and TICK_DONE(-1).
+  // An answer proves that both directions of that peer's data path carry
+  // samples. A reader that has only just matched may miss the first sample
+  // its writer sends (Fast DDS sets a data-sharing reader up in its
+  // listener thread, after the match is reported), so "matched" alone is
+  // not enough: with probes no sample of tick 0 is lost.
   bool wait_for_peers(dds::DdsContext& ctx) {
     const auto deadline = Clock::now() + std::chrono::seconds(o_.start_timeout_s);
     ep_.command.set_on_data(ctx, [this] { on_commands(); });
+    ep_.control.set_on_data(ctx, [this] { on_controls(); });
     on_commands();
+    on_controls();
     std::array<bool, kMaxRobots> hello{};
     bool referee = false;
     while (Clock::now() < deadline && !dds::shutdown_requested()) {
@@ -117,13 +135,15 @@ class WorldLoop {
         std::lock_guard<std::mutex> lock(mu_);
         hello = hello_;
       }
-      referee = referee || take_controls_until_tick_done(-1);
+      referee = referee || apply_controls_through_tick_done(-1);
       const int hellos = static_cast<int>(std::count(hello.begin(), hello.begin() + o_.robots, true));
-      if (referee && hellos == o_.robots && ep_.sensor.matched() >= o_.robots && ep_.truth.matched() >= 1) {
+      if (referee && hellos == o_.robots) {
         std::fprintf(stderr, "worldsim: referee and %d robots ready on domain %d, kick-off\n", hellos, o_.domain_id);
         return true;
       }
-      ep_.control.wait(kPollSlice);
+      send_probes(hello, referee);
+      std::unique_lock<std::mutex> lock(mu_);
+      cv_.wait_for(lock, kPollSlice);
     }
     if (!dds::shutdown_requested()) {
       std::string missing;
@@ -137,33 +157,82 @@ class WorldLoop {
     return false;
   }
 
-  // Applies, in seq order, the controls that have arrived, up to and
-  // including the referee's TICK_DONE for `tick`. True once it is applied.
-  bool take_controls_until_tick_done(int64_t tick) {
+  // One probe (tick -1) to each peer that has not answered yet.
+  void send_probes(const std::array<bool, kMaxRobots>& hello, bool referee) {
+    if (!referee && ep_.truth.matched() > 0) {
+      msg::WorldTruth probe;
+      probe.tick(-1);
+      ep_.truth.write(probe);
+    }
+    for (int id = 0; id < o_.robots; ++id) {
+      if (hello[id] || ep_.sensor[id].matched() < 1) continue;
+      msg::SensorFrame probe;
+      probe.robot_id(static_cast<uint16_t>(id));
+      probe.tick(-1);
+      ep_.sensor[id].write(probe);
+    }
+  }
+
+  // DDS thread: files the referee's controls by seq number and wakes the
+  // main thread when the TICK_DONE it waits for (or the END) is among the
+  // controls that are next in order.
+  void on_controls() {
+    std::lock_guard<std::mutex> lock(mu_);
     ep_.control.take_all([&](const msg::WorldControl& c) {
       if (c.seq() > controls_applied_) pending_[c.seq()] = c;
     });
-    while (!pending_.empty() && pending_.begin()->first == controls_applied_ + 1) {
-      const msg::WorldControl c = pending_.begin()->second;
-      pending_.erase(pending_.begin());
-      controls_applied_ = c.seq();
-      if (c.type() == msg::CONTROL_TICK_DONE) {
-        game_revision_ = c.game_revision();
-        if (c.tick() == tick) return true;
-        continue;
-      }
-      apply(c);
+    if (controls_ready_locked(collecting_tick_)) cv_.notify_all();
+  }
+
+  // Under mu_: true when the controls next in seq order reach the referee's
+  // TICK_DONE for `tick`, or the END of the match.
+  bool controls_ready_locked(int64_t tick) const {
+    uint32_t next = controls_applied_ + 1;
+    for (auto it = pending_.find(next); it != pending_.end() && it->first == next; ++it, ++next) {
+      const msg::WorldControl& c = it->second;
+      if (c.type() == msg::CONTROL_END) return true;
+      if (c.type() == msg::CONTROL_TICK_DONE && c.tick() == tick) return true;
     }
     return false;
   }
 
-  bool apply_controls_until_tick_done(int64_t tick) {
-    const auto deadline = Clock::now() + milliseconds(o_.referee_timeout_ms);
-    while (!take_controls_until_tick_done(tick)) {
-      if (Clock::now() >= deadline || dds::shutdown_requested()) return false;
-      ep_.control.wait(std::min<Clock::duration>(kPollSlice, deadline - Clock::now()));
+  // Main thread: applies, in seq order, the controls that have arrived, up
+  // to and including the referee's TICK_DONE for `tick`. True once that
+  // TICK_DONE is applied (or the END is).
+  bool apply_controls_through_tick_done(int64_t tick) {
+    std::vector<msg::WorldControl> next;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      while (!pending_.empty() && pending_.begin()->first == controls_applied_ + 1) {
+        next.push_back(pending_.begin()->second);
+        pending_.erase(pending_.begin());
+        controls_applied_ = next.back().seq();
+        const auto& c = next.back();
+        if (c.type() == msg::CONTROL_END || (c.type() == msg::CONTROL_TICK_DONE && c.tick() == tick)) break;
+      }
     }
-    return true;
+    bool done = false;
+    for (const msg::WorldControl& c : next) {
+      if (c.type() == msg::CONTROL_TICK_DONE) {
+        game_revision_ = c.game_revision();
+        done = done || c.tick() == tick;
+        continue;
+      }
+      apply(c);
+      done = done || ended_;
+    }
+    return done;
+  }
+
+  // Waits (bounded by referee_timeout_ms) for the referee's TICK_DONE for
+  // `tick`, then applies the controls through it.
+  bool apply_controls_until_tick_done(int64_t tick) {
+    {
+      std::unique_lock<std::mutex> lock(mu_);
+      cv_.wait_for(lock, milliseconds(o_.referee_timeout_ms),
+                   [&] { return controls_ready_locked(tick) || dds::shutdown_requested(); });
+    }
+    return apply_controls_through_tick_done(tick);
   }
 
   void apply(const msg::WorldControl& c) {
@@ -196,9 +265,8 @@ class WorldLoop {
   void publish_sensor_frames() {
     const Scene scene = scene_of(world_);
     for (int id = 0; id < o_.robots; ++id) {
-      const BlobList blobs = camera_.render_blobs(scene, id);
-      fill_sensor_frame(world_, id, game_revision_, blobs, read_sensors(world_, id), &frame_);
-      if (!ep_.sensor.write(frame_)) {
+      frames_.fill(scene, id, game_revision_, &frame_);
+      if (!ep_.sensor[id].write(frame_)) {
         std::fprintf(stderr, "worldsim: tick %lld: cannot publish SensorFrame for %s\n",
                      static_cast<long long>(world_.tick()), RobotId::from_wire(id)->name().c_str());
       }
@@ -237,7 +305,12 @@ class WorldLoop {
   void collect_commands(int64_t t) {
     std::unique_lock<std::mutex> lock(mu_);
     cv_.wait_until(lock, Clock::now() + milliseconds(o_.tick_timeout_ms),
-                   [&] { return have_present_ >= present_ || dds::shutdown_requested(); });
+                   [&] {
+                     return have_present_ >= present_ || controls_ready_locked(-2) || dds::shutdown_requested();
+                   });
+    // The referee has ended the match: robots that stopped at the final
+    // whistle are not missing.
+    if (controls_ready_locked(-2)) return;
     for (int id = 0; id < o_.robots; ++id) {
       answered_[id] = got_[id];
       misses_[id] = got_[id] ? 0 : misses_[id] + 1;
@@ -271,7 +344,7 @@ class WorldLoop {
 
   const WorldNodeOptions& o_;
   World world_;
-  BlobCamera camera_;
+  SensorFrameRenderer frames_;  // blobs or image, per robot
   Endpoints ep_;
   std::array<RobotCommand, kMaxRobots> commands_{};
   std::array<bool, kMaxRobots> answered_{{true, true, true, true, true, true}};
@@ -302,11 +375,15 @@ int run_world_node(const WorldNodeOptions& o) {
   if (!field) return cli::fail(field.status());
   auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
   if (!robot) return cli::fail(robot.status());
-  WorldDef def{*field, *robot, PhysicsDef(), o.seed};
+  PhysicsDef physics;
+  physics.legs_move_bodies = o.legs;
+  WorldDef def{*field, *robot, physics, o.seed};
+  const auto camera = parse_camera_mode(o.camera_mode);
+  if (!camera) return cli::fail("--camera: unknown mode '" + o.camera_mode + "' (image or blobs)");
 
   auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, "legged worldsim");
   if (!ctx) return cli::fail(ctx.status(), cli::kExitFailed);
-  WorldLoop loop(o, def);
+  WorldLoop loop(o, def, *camera);
   return loop.run(**ctx);
 }
 

@@ -14,17 +14,20 @@
 #include <string>
 
 #include "common/dds/process_options.h"
+#include "worldsim/camera/image_camera.h"
 
 namespace legged::worldsim {
 
 struct WorldNodeOptions : dds::ProcessOptions {
-  std::string camera_mode = "blobs";
+  std::string camera_mode = "image";  // image (YUV per robot, the default) or blobs (fast)
+  ImageCameraDef image_camera;         // image mode: lighting, noise, blur (resolution: robot.yaml)
   bool realtime = false;
   int tick_timeout_ms = 2000;     // wait for one robot's command
   int referee_timeout_ms = 10000; // wait for GameState(t)
   int start_timeout_s = 60;       // wait for every process to be discovered
   int robots = 6;                 // robots expected (wire ids 0..robots-1)
   std::string timing_out;         // write per-tick timing JSON here at the end
+  bool legs = true;               // PhysicsDef::legs_move_bodies (--legs on|off)
 };
 
 // Runs the world until the match ends. Returns a process exit code:

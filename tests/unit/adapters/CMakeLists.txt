@@ -1,3 +1,7 @@
 legged_add_unit_test(adapter_tests
   SOURCES bad_samples_test.cpp
-  LIBS legged_worldsim_adapter legged_robot_adapter legged_dds)
+  LIBS legged_worldsim_adapter legged_robot_adapter legged_dds legged_teamcomm_dds)
+legged_add_unit_test(camera_image_tests
+  SOURCES camera_image_test.cpp
+  LIBS legged_worldsim_adapter legged_robot_adapter legged_sim_bridge)
+add_dependencies(camera_image_tests default_colour_table)

@@ -1,7 +1,8 @@
 // Bad samples arriving over DDS are refused with a reason, never passed on:
 // a robot's command with NaN or an absurd step period, a sensor frame with
 // an unknown colour or blob bounds outside the image, a malformed
-// GameState.
+// GameState, a TeamMessage with a bad robot id or team (the conversion) or
+// with NaN/absurd content (the mailbox).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,8 +10,9 @@
 
 #include "common/dds/game_msg.h"
 #include "sensorPubSubTypes.h"
-#include "common/dds/robot_id_filter.h"
 #include "robot/app/robot_msg.h"
+#include "teamcomm/dds/team_msg.h"
+#include "teamcomm/team_mailbox.h"
 #include "worldsim/app/msg_convert.h"
 
 namespace legged {
@@ -78,6 +80,7 @@ msg::SensorFrame frame_with_blob(uint8_t colour, uint16_t x_max) {
   msg::SensorFrame f;
   f.robot_id(0);
   f.tick(3);
+  f.camera().mode(msg::CAMERA_MODE_BLOBS);  // blobs only: no YUV bytes expected
   f.camera().width_px(88);
   f.camera().height_px(60);
   msg::Blob b;
@@ -122,24 +125,81 @@ TEST(BadSamples, MalformedGameStateIsRefused) {
   EXPECT_FALSE(from_msg(m, &back));
 }
 
-TEST(RobotIdFilter, ReadsTheIdFromEitherByteOrderAndRefusesJunk) {
-  const unsigned char le[] = {0x00, 0x01, 0x00, 0x00, 0x04, 0x00};
-  const unsigned char be[] = {0x00, 0x00, 0x00, 0x00, 0x00, 0x05};
-  const unsigned char junk[] = {0x07, 0x01, 0x00, 0x00, 0x04, 0x00};
-  EXPECT_EQ(dds::robot_id_of_payload(le, sizeof le), 4);
-  EXPECT_EQ(dds::robot_id_of_payload(be, sizeof be), 5);
-  EXPECT_EQ(dds::robot_id_of_payload(junk, sizeof junk), -1);
-  EXPECT_EQ(dds::robot_id_of_payload(le, 4), -1);
+msg::TeamMessage red2_team_message() {
+  teamcomm::TeamReport r;
+  r.sender = RobotId{TeamColour::kRed, 2};
+  r.tick = 13;
+  r.pose = {0.4, -0.2, 1.5};
+  r.pose_confidence = 700;
+  r.ball_known = true;
+  r.ball_m = {1.0, 0.5};
+  r.ball_confidence = 900;
+  r.ball_age_s = 0.25;
+  r.role = teamcomm::Role::kForward;
+  r.intention = teamcomm::Intention::kGoingForBall;
+  msg::TeamMessage m;
+  teamcomm::to_team_message(r, &m);
+  return m;
 }
 
-TEST(RobotIdFilter, MatchesTheSerialisedSensorFrame) {
-  // The filter relies on robot_id being the first member of SensorFrame.
-  msg::SensorFramePubSubType type;
-  msg::SensorFrame f;
-  f.robot_id(3);
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&f)());
-  ASSERT_TRUE(type.serialize(&f, &payload));
-  EXPECT_EQ(dds::robot_id_of_payload(payload.data, payload.length), 3);
+TEST(BadSamples, TeamMessageRoundTripsThroughTheWireForm) {
+  teamcomm::TeamReport back;
+  teamcomm::MessageFault fault;
+  ASSERT_TRUE(teamcomm::from_team_message(red2_team_message(), &back, &fault)) << fault.detail;
+  EXPECT_EQ(back.sender, (RobotId{TeamColour::kRed, 2}));
+  EXPECT_EQ(back.tick, 13);
+  EXPECT_DOUBLE_EQ(back.pose.heading_rad, 1.5);
+  EXPECT_DOUBLE_EQ(back.ball_m.y, 0.5);
+  EXPECT_FLOAT_EQ(static_cast<float>(back.ball_age_s), 0.25f);
+  EXPECT_EQ(back.intention, teamcomm::Intention::kGoingForBall);
+}
+
+TEST(BadSamples, TeamMessageWithBadIdOrTeamIsRefusedWithItsCause) {
+  teamcomm::TeamReport back;
+  teamcomm::MessageFault fault;
+  auto m = red2_team_message();
+  m.robot_id(6);
+  EXPECT_FALSE(teamcomm::from_team_message(m, &back, &fault));
+  EXPECT_EQ(fault.cause, "robot id out of range");
+  EXPECT_NE(fault.detail.find("robot id 6 is not 0..5"), std::string::npos) << fault.detail;
+  m = red2_team_message();
+  m.team(1);  // robot id 1 is red-2
+  EXPECT_FALSE(teamcomm::from_team_message(m, &back, &fault));
+  EXPECT_EQ(fault.cause, "team mismatch");
+  m = red2_team_message();
+  m.team(9);
+  EXPECT_FALSE(teamcomm::from_team_message(m, &back, &fault));
+  EXPECT_EQ(fault.cause, "unknown team");
+}
+
+TEST(BadSamples, TeamMessageWithNanOrAbsurdContentConvertsButTheMailboxRefusesIt) {
+  const teamcomm::MailboxPolicy policy = teamcomm::MailboxPolicy::from(TeamcommDef{}, FieldModel());
+  teamcomm::TeamMailbox red1(RobotId{TeamColour::kRed, 1}, policy);
+  auto refused = [&](const msg::TeamMessage& m) {
+    teamcomm::TeamReport r;
+    teamcomm::MessageFault fault;
+    EXPECT_TRUE(teamcomm::from_team_message(m, &r, &fault)) << fault.detail;
+    teamcomm::Refusal why = teamcomm::Refusal::kNone;
+    EXPECT_FALSE(red1.accept(r, &why));
+    return why;
+  };
+  auto m = red2_team_message();
+  m.pose().x_m(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(refused(m), teamcomm::Refusal::kNotFinite);
+  m = red2_team_message();
+  m.ball_age_s(std::numeric_limits<float>::infinity());
+  EXPECT_EQ(refused(m), teamcomm::Refusal::kNotFinite);
+  m = red2_team_message();
+  m.pose_confidence(5000);
+  EXPECT_EQ(refused(m), teamcomm::Refusal::kOutOfRange);
+  m = red2_team_message();
+  m.role(9);
+  EXPECT_EQ(refused(m), teamcomm::Refusal::kOutOfRange);
+  m = red2_team_message();
+  m.robot_id(4);  // blue-2, well formed, but not our team
+  m.team(1);
+  EXPECT_EQ(refused(m), teamcomm::Refusal::kOtherTeam);
+  EXPECT_TRUE(red1.deliver(100).empty());
 }
 
 }  // namespace

@@ -5,4 +5,14 @@ legged_add_unit_test(tournament_launch_tests
 # The walk-eval harness test, once launch/eval defines legged_walk_eval.
 if(TARGET legged_walk_eval)
   legged_add_unit_test(launch_walk_eval_test SOURCES walk_eval_test.cpp LIBS legged_walk_eval)
+  legged_add_unit_test(launch_walk_optimise_test SOURCES walk_optimise_test.cpp LIBS legged_walk_optimise)
+endif()
+# The match-eval harness (whole matches in one process).
+if(TARGET legged_match_eval)
+  legged_add_unit_test(launch_match_eval_test SOURCES match_eval_test.cpp LIBS legged_match_eval)
+endif()
+# The vision-eval harness (onboard vision on held-out rendered images).
+if(TARGET legged_vision_eval)
+  legged_add_unit_test(launch_vision_eval_test SOURCES vision_eval_test.cpp LIBS legged_vision_eval)
+  add_dependencies(launch_vision_eval_test default_colour_table)
 endif()

@@ -5,13 +5,14 @@ legged_project_target(legged_robot_test_support)
 
 legged_add_unit_test(robot_perceive_test SOURCES perceive_test.cpp
   LIBS legged_robot_core legged_robot_test_support)
+legged_add_unit_test(robot_perception_sanity_test SOURCES perception_sanity_test.cpp LIBS legged_robot_core)
 legged_add_unit_test(robot_world_model_test SOURCES world_model_test.cpp LIBS legged_robot_core)
 legged_add_unit_test(robot_simple_behaviour_test SOURCES simple_behaviour_test.cpp LIBS legged_robot_core)
 legged_add_unit_test(robot_motion_test SOURCES motion_test.cpp LIBS legged_robot_core)
 legged_add_unit_test(robot_brain_test SOURCES robot_brain_test.cpp
   LIBS legged_robot_core legged_robot_test_support)
 
-foreach(stage localisation pwalk vision)
+foreach(stage localisation pwalk vision behaviour figure)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

@@ -75,6 +75,68 @@ TEST(PWalkMotion, WalkingMovesTheLegsAndReportsPWalksOdometry) {
   EXPECT_NEAR(dx, 0.1 * 32 * 0.04, 0.005);
 }
 
+TEST(PWalkMotion, WalkProfileGivesTheStanceOfItsWalkTypeOnly) {
+  TeamWalkDef walk;
+  walk.walk_type = 0;
+  walk.pg = 55;
+  WalkProfile profile;
+  profile.walk_type = 0;
+  profile.pg = 55;
+  profile.hf_mm = 77;
+  profile.hb_mm = 91;
+  profile.hdf_mm = 12;
+  profile.hdb_mm = 14;
+  profile.ffo_mm = 40;
+  profile.fso_mm = 15;
+  profile.bfo_mm = -30;
+  profile.bso_mm = 25;
+  walk.profile = profile;
+  WalkCommand cmd;
+  cmd.walk_type = 0;
+  const pwalk::ParaWalkParams p = to_para_walk(cmd, walk);
+  EXPECT_EQ(p.pg, 55);
+  EXPECT_EQ(p.hf_mm, 77);
+  EXPECT_EQ(p.bso_mm, 25);
+  cmd.walk_type = 1;  // the trot keeps its table stance
+  const pwalk::ParaWalkParams trot = to_para_walk(cmd, walk);
+  EXPECT_EQ(trot.hf_mm, pwalk::default_params(pwalk::kTrot).hf_mm);
+}
+
+TEST(PWalkMotion, OdometryUsesTheRobotModelsCalibrationAndTheProfilesForItsType) {
+  RobotModel model;
+  model.odometry_calibration[1].forward_gain = 0.5;
+  TeamConfig team;  // trot, PG 80
+  WalkCommand cmd;
+  cmd.walk_type = 1;
+  cmd.forward_m_per_step = 0.04;
+  cmd.step_period_s = 0.64;
+  auto forward_after = [&](const TeamConfig& t) {
+    PWalkMotion m(model, t);
+    double x = 0.0;
+    for (int tick = 0; tick < 64; ++tick) x += m.step(cmd).odometry.dx_m;
+    return x;
+  };
+  const double half = forward_after(team);
+  WalkProfile profile = WalkProfile();
+  profile.walk_type = 1;
+  profile.pg = 80;
+  profile.hf_mm = 100;
+  profile.hb_mm = 120;
+  profile.hdf_mm = 15;
+  profile.hdb_mm = 18;
+  profile.ffo_mm = 25;
+  profile.fso_mm = 20;
+  profile.bfo_mm = -25;
+  profile.bso_mm = 20;
+  OdometryCalibration own;
+  own.forward_gain = 0.25;
+  profile.odometry = own;
+  team.walk.profile = profile;
+  const double quarter = forward_after(team);
+  EXPECT_GT(half, 0.0);
+  EXPECT_NEAR(quarter, 0.5 * half, 1e-9);
+}
+
 TEST(PWalkMotion, StandingCommandGivesNoOdometryAndTheHeadFollows) {
   RobotModel model;
   TeamConfig team;

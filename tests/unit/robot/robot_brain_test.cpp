@@ -62,7 +62,8 @@ std::vector<RobotInputs> scripted_inputs(const RobotModel& model, const FieldMod
 TEST(RobotBrain, TwoBrainsFedTheSame200InputsGiveIdenticalOutputs) {
   const RobotModel model;
   const FieldModel field;
-  const TeamConfig team;
+  TeamConfig team;
+  team.walk.motion = WalkMotion::kThin;  // the PWalk stage has its own test below
   const std::vector<RobotInputs> inputs = scripted_inputs(model, field, 200);
   RobotBrain a({TeamColour::kBlue, 2}, team, model, field, 42);
   RobotBrain b({TeamColour::kBlue, 2}, team, model, field, 42);
@@ -84,9 +85,10 @@ TEST(RobotBrain, PWalkStageWalksOnItsLegsAndIsDeterministic) {
   const RobotModel model;
   const FieldModel field;
   const TeamConfig team;
+  ASSERT_EQ(team.walk.motion, WalkMotion::kPWalk);  // the default stage
   const std::vector<RobotInputs> inputs = scripted_inputs(model, field, 200);
-  RobotBrain a({TeamColour::kBlue, 2}, team, model, field, 42, MotionStage::kPWalk);
-  RobotBrain b({TeamColour::kBlue, 2}, team, model, field, 42, MotionStage::kPWalk);
+  RobotBrain a({TeamColour::kBlue, 2}, team, model, field, 42);
+  RobotBrain b({TeamColour::kBlue, 2}, team, model, field, 42);
   int differing = 0, moving = 0, legs_moving = 0;
   std::array<double, 12> last_legs{};
   for (const RobotInputs& in : inputs) {
@@ -104,7 +106,8 @@ TEST(RobotBrain, PWalkStageWalksOnItsLegsAndIsDeterministic) {
 TEST(RobotBrain, BallAheadWhilePlayingWalksAtItAndReportsItsOdometry) {
   const RobotModel model;
   const FieldModel field;
-  const TeamConfig team;  // red attacks yellow; kick-off pose faces +x
+  TeamConfig team;  // red attacks yellow; kick-off pose faces +x
+  team.walk.motion = WalkMotion::kThin;  // its odometry is the commanded speed, checked below
   RobotBrain brain({TeamColour::kRed, 2}, team, model, field, 1);
   const double r = field.def().ball_diameter_m / 2;
   RobotInputs in;
