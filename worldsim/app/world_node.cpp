@@ -186,12 +186,16 @@ class WorldLoop {
 
   // Under mu_: true when the controls next in seq order reach the referee's
   // TICK_DONE for `tick`, or the END of the match.
-  bool controls_ready_locked(int64_t tick) const {
+  bool controls_ready_locked(int64_t tick) const { return next_controls_reach_locked(tick, true); }
+  // Under mu_: true when the controls next in seq order reach the END.
+  bool end_ready_locked() const { return next_controls_reach_locked(0, false); }
+
+  bool next_controls_reach_locked(int64_t tick, bool or_tick_done) const {
     uint32_t next = controls_applied_ + 1;
     for (auto it = pending_.find(next); it != pending_.end() && it->first == next; ++it, ++next) {
       const msg::WorldControl& c = it->second;
       if (c.type() == msg::CONTROL_END) return true;
-      if (c.type() == msg::CONTROL_TICK_DONE && c.tick() == tick) return true;
+      if (or_tick_done && c.type() == msg::CONTROL_TICK_DONE && c.tick() == tick) return true;
     }
     return false;
   }
@@ -283,7 +287,6 @@ class WorldLoop {
       if (c.tick() == -1) hello_[id] = true;
       if (c.tick() != collecting_tick_ || got_[id]) return;
       got_[id] = true;
-      ++have_;
       if (!absent_[id]) ++have_present_;
       std::string why;
       if (auto rc = to_robot_command(c, &why)) {
@@ -306,11 +309,11 @@ class WorldLoop {
     std::unique_lock<std::mutex> lock(mu_);
     cv_.wait_until(lock, Clock::now() + milliseconds(o_.tick_timeout_ms),
                    [&] {
-                     return have_present_ >= present_ || controls_ready_locked(-2) || dds::shutdown_requested();
+                     return have_present_ >= present_ || end_ready_locked() || dds::shutdown_requested();
                    });
     // The referee has ended the match: robots that stopped at the final
     // whistle are not missing.
-    if (controls_ready_locked(-2)) return;
+    if (end_ready_locked()) return;
     for (int id = 0; id < o_.robots; ++id) {
       answered_[id] = got_[id];
       misses_[id] = got_[id] ? 0 : misses_[id] + 1;
@@ -335,7 +338,6 @@ class WorldLoop {
     std::lock_guard<std::mutex> lock(mu_);
     collecting_tick_ = t;
     got_ = {};
-    have_ = 0;
     have_present_ = 0;
     present_ = 0;
     for (int id = 0; id < o_.robots; ++id) present_ += absent_[id] ? 0 : 1;
@@ -359,7 +361,6 @@ class WorldLoop {
   int present_ = 0;       // robots waited for this tick
   int have_present_ = 0;  // of them, answered
   std::array<bool, kMaxRobots> hello_{};
-  int have_ = 0;
   uint32_t controls_applied_ = 0;
   uint32_t game_revision_ = 0;
   bool ended_ = false;
