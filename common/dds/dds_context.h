@@ -174,18 +174,34 @@ class TopicReader {
   }
   // Takes every available sample and calls on_sample(const T&) for each one
   // that carries data. Returns how many were delivered.
+  //
+  // Lock order: Fast DDS calls a listener's on_data_available with its
+  // reader's lock held, so a callback that then takes a lock of ours orders
+  // "reader, then ours". A take made while holding a lock of ours orders
+  // them the other way, and the two deadlock the first time they meet (a
+  // robot hung this way at its start). So: never call take_all or
+  // take_samples while holding a lock that a data callback also takes;
+  // take first (take_samples), then lock. take_all holds no lock of its
+  // own for the same reason (a sample per call, not a shared scratch).
   template <typename F>
   int take_all(F&& on_sample) {
-    std::lock_guard<std::mutex> lock(take_mu_);
     int n = 0;
+    T sample;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&scratch_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (reader_->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) {
-        on_sample(static_cast<const T&>(scratch_));
+        on_sample(static_cast<const T&>(sample));
         ++n;
       }
     }
     return n;
+  }
+  // Every available sample that carries data, oldest first (see take_all's
+  // lock order: call this before taking the lock that guards them).
+  std::vector<T> take_samples() {
+    std::vector<T> samples;
+    take_all([&](const T& s) { samples.push_back(s); });
+    return samples;
   }
   // Blocks until a sample is unread or the timeout passes.
   bool wait(std::chrono::nanoseconds timeout) {
@@ -203,8 +219,6 @@ class TopicReader {
  private:
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   DataCallbackListener* listener_ = nullptr;  // owned by the DdsContext
-  std::mutex take_mu_;                        // scratch_ is shared by take_all callers
-  T scratch_;
 };
 
 }  // namespace legged::dds

@@ -140,14 +140,17 @@ class RobotLoop {
     return exit_code_ < 0 ? cli::kExitOk : exit_code_;
   }
 
-  // DDS thread: newest GameState revision wins.
+  // DDS thread (and once from the main thread at the start): newest
+  // GameState revision wins. Takes before locking mu_ (take_all's lock
+  // order).
   void take_game_states() {
+    const std::vector<msg::GameState> samples = ep_.game.take_samples();
     std::lock_guard<std::mutex> lock(mu_);
-    ep_.game.take_all([&](const msg::GameState& m) {
+    for (const msg::GameState& m : samples) {
       GameState g;
       if (!from_msg(m, &g)) {
         std::fprintf(stderr, "error: GameState at tick %d: malformed sample ignored\n", m.tick());
-        return;
+        continue;
       }
       if (g.revision >= game_.revision) game_ = g;
       // The referee works on tick t while robots act on tick t with the
@@ -155,7 +158,7 @@ class RobotLoop {
       // keep the recent ones and act on exactly the frame's.
       recent_games_[g.revision] = g;
       while (recent_games_.size() > 8) recent_games_.erase(recent_games_.begin());
-    });
+    }
     try_cycle();
     cv_.notify_all();
   }

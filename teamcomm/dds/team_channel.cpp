@@ -18,9 +18,10 @@ Status TeamChannel::init(dds::DdsContext& ctx) {
 }
 
 void TeamChannel::take_reports() {
+  const std::vector<legged::msg::TeamMessage> samples = reader_.take_samples();  // before mu_: take_all's lock order
   std::lock_guard<std::mutex> lock(mu_);
-  reader_.take_all([&](const legged::msg::TeamMessage& m) {
-    if (m.robot_id() == owner_.wire()) return;  // our own sample, looped back by DDS
+  for (const legged::msg::TeamMessage& m : samples) {
+    if (m.robot_id() == owner_.wire()) continue;  // our own sample, looped back by DDS
     TeamReport r;
     MessageFault fault;
     Refusal refusal = Refusal::kNone;
@@ -28,7 +29,7 @@ void TeamChannel::take_reports() {
     if (from_team_message(m, &r, &fault)) {
       if (mailbox_.accept(r, &refusal, &field)) {
         ++stats_.accepted;
-        return;
+        continue;
       }
       fault = MessageFault{refusal_name(refusal), "robot " + r.sender.name() + " at tick " + std::to_string(r.tick) +
                                                       (field ? std::string(", field ") + field : std::string())};
@@ -38,7 +39,7 @@ void TeamChannel::take_reports() {
                    dds::team_message_topic(owner_.team).c_str(), owner_.name().c_str(), fault.cause.c_str(),
                    fault.detail.c_str(), static_cast<long long>(refused_.count(fault.cause)));
     }
-  });
+  }
 }
 
 bool TeamChannel::ready_for(int64_t tick, const std::array<bool, kPlayersPerTeam>& active, Clock::time_point now) {

@@ -177,10 +177,11 @@ class WorldLoop {
   // main thread when the TICK_DONE it waits for (or the END) is among the
   // controls that are next in order.
   void on_controls() {
+    const std::vector<msg::WorldControl> controls = ep_.control.take_samples();  // before mu_: take_all's lock order
     std::lock_guard<std::mutex> lock(mu_);
-    ep_.control.take_all([&](const msg::WorldControl& c) {
+    for (const msg::WorldControl& c : controls) {
       if (c.seq() > controls_applied_) pending_[c.seq()] = c;
-    });
+    }
     if (controls_ready_locked(collecting_tick_)) cv_.notify_all();
   }
 
@@ -280,12 +281,13 @@ class WorldLoop {
   // DDS thread: files each robot's command for the tick being collected;
   // wakes the main thread once, when the last one arrives.
   void on_commands() {
+    const std::vector<msg::ActuatorCommand> commands = ep_.command.take_samples();  // before mu_: take_all's lock order
     std::lock_guard<std::mutex> lock(mu_);
-    ep_.command.take_all([&](const msg::ActuatorCommand& c) {
+    for (const msg::ActuatorCommand& c : commands) {
       const int id = c.robot_id();
-      if (id >= o_.robots) return;
+      if (id >= o_.robots) continue;
       if (c.tick() == -1) hello_[id] = true;
-      if (c.tick() != collecting_tick_ || got_[id]) return;
+      if (c.tick() != collecting_tick_ || got_[id]) continue;
       got_[id] = true;
       if (!absent_[id]) ++have_present_;
       std::string why;
@@ -295,7 +297,7 @@ class WorldLoop {
         std::fprintf(stderr, "error: ActuatorCommand from %s at tick %d: %s; standing still\n",
                      RobotId::from_wire(id)->name().c_str(), c.tick(), why.c_str());
       }
-    });
+    }
     if (have_present_ >= present_) cv_.notify_all();
   }
 
