@@ -259,6 +259,7 @@ Expected<tour::MatchResult> read_result(const Context& c, const tour::Tournament
                      {"score", {shootout->home_goals(), shootout->away_goals()}},
                      {"kick_s", c.o.kick_s},
                      {"wall_s", std::chrono::duration<double>(Clock::now() - start).count()}};
+    if (shootout->by_lot) r["shootout"]["by_lot"] = *shootout->by_lot == tour::Side::kHome ? "home" : "away";
   }
   if (Status s = write_file(path, r.dump(2) + "\n"); !s.ok()) return s;
   return result;

@@ -25,12 +25,14 @@ constexpr double kJitterLateralM = 0.02;
 constexpr double kJitterHeadingRad = 0.03;
 // The goalie's guess: anywhere in this fraction of the half mouth.
 constexpr double kGoalieGuessFraction = 0.8;
+// The ball has left the spot: the striker touched it, the goalie may move.
+constexpr double kBallTouchedM = 0.02;
 
 
 
 
 // The game as one robot is told it: SET for the first set_ticks ticks, then
-// PLAYING; the goalie (held) is told SET throughout, so it keeps its line.
+// PLAYING; a held goalie is told SET throughout, so it keeps its line.
 GameState game_at(int64_t tick, const KickSetup& setup, bool held) {
   GameState g;
   g.tick = tick;
@@ -105,10 +107,15 @@ KickOutcome simulate_kick(const KickSetup& setup) {
   const int64_t total = setup.set_ticks + static_cast<int64_t>(setup.duration_s / kTickS + 0.5);
   std::array<worldsim::RobotCommand, kMaxRobots> commands{};
   KickOutcome outcome;
+  // The goalie keeps its line until the striker has touched the ball (as
+  // in football), then plays its role.
+  bool ball_touched = false;
   for (int64_t tick = 0; tick < total; ++tick) {
     const worldsim::Scene scene = worldsim::scene_of(world);
+    ball_touched = ball_touched || (world.ball().position_m - spot).norm() > kBallTouchedM;
     for (Player& p : players) {
-      const GameState game = game_at(tick, setup, p.id == goalie);
+      const bool held = p.id == goalie && (!setup.goalie_plays || !ball_touched);
+      const GameState game = game_at(tick, setup, held);
       const robot::RobotOutputs out = p.brain->step(sim::robot_inputs(world, camera, scene, p.id.wire(), game));
       commands[p.id.wire()] = sim::body_command(out);
     }
@@ -136,7 +143,13 @@ Expected<referee::tournament::Shootout> simulate_shootout(const ShootoutSetup& s
                  setup.kick_duration_s};
     return simulate_kick(ks).goal;
   };
-  return referee::tournament::run_shootout(kick, setup.max_sudden_death_rounds);
+  // Still level after the cap: a lot from the match seed (a stream of its
+  // own, above every kick's).
+  auto lot = [&setup] {
+    RngStream rng(setup.match_seed, 999);
+    return rng.uniform(0.0, 1.0) < 0.5 ? Side::kHome : Side::kAway;
+  };
+  return referee::tournament::run_shootout(kick, setup.max_sudden_death_rounds, lot);
 }
 
 }  // namespace legged::launch

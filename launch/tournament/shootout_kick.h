@@ -21,20 +21,23 @@
 //   - the goalie, when there is one, is blue player 1 (blue defends yellow)
 //     kGoalieFromLineM in front of its goal line facing the striker, at a
 //     seeded point across the mouth (its guess, within 0.8 of the half
-//     mouth). It keeps its line: its brain is stepped with the game in SET
-//     throughout, so it stands, tracking nothing, and saves what its body
-//     covers. Why: today's simple behaviour has no goalie role, and a
-//     released goalie walks at the ball; since the striker dribbles (there
-//     is no kick motion yet) the goalie then wins every duel (measured: no
-//     goal in 40 kicks for 4 strikers), which would leave shoot-outs
-//     undecided. Its team config matters only for its body today;
+//     mouth). It keeps its line until the striker has touched the ball
+//     (the ball 2 cm off the spot, as in football), then plays its Goalie
+//     role (seed 8.2) with the game in PLAYING. KickSetup::goalie_plays =
+//     false holds it in SET throughout: it stands, tracking nothing, and
+//     saves what its body covers (the behaviour before the Goalie role);
 //   - every other body is off the field;
 //   - set_ticks SET ticks, then PLAYING for duration_s; a goal is
 //     World::ball_in_goal() == yellow at any tick; the kick ends there, at
 //     the time limit, or when the ball is in the other goal.
-// Measured (10 kicks each, seeds kick_seed(7, 0, 1..10), 15 s, cmu goalie):
-// unsw 7, cmu 6, humboldt 9, lrp 10, essex 6, mcgill 0 goals (McGill's
-// 3.5 s reaction delay and slow walk use up the time).
+// Measured (10 kicks each, seeds kick_seed(7, 0, 1..10), 15 s), goals:
+//   striker       unsw cmu humboldt lrp essex mcgill
+//   cmu goalie     6    7     7      0    7     0
+//   unsw goalie    1    7     7      0    6     0
+//   held cmu       8    8     7      2    7     0
+// The seed's goalie stops the dribbled shots of its own forwards but not
+// the hard kickers; McGill's 3.5 s reaction delay and slow walk use up the
+// time, and LRP's dribble never beats a goalie that plays.
 // Pure and deterministic: the same setup (seed included) gives the same
 // outcome. The world's walk slip and the placements come from the seed.
 #pragma once
@@ -71,6 +74,7 @@ struct KickSetup {
   double duration_s = kKickDurationS;  // PLAYING time
   int set_ticks = 5;
   double run_up_m = kStrikerRunUpM;  // ball centre to striker body centre
+  bool goalie_plays = true;  // false: the goalie is held in SET on its line
 };
 
 struct KickOutcome {

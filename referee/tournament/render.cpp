@@ -30,7 +30,9 @@ std::string side(const Fixture& f, bool home) {
 std::string score_text(const MatchResult& r) {
   std::string s = std::to_string(r.home_goals) + "-" + std::to_string(r.away_goals);
   if (r.shootout) {
-    s += " (" + std::to_string(r.shootout->home_goals()) + "-" + std::to_string(r.shootout->away_goals()) + " pens)";
+    s += " (" + std::to_string(r.shootout->home_goals()) + "-" + std::to_string(r.shootout->away_goals()) + " pens" +
+         (r.shootout->by_lot ? std::string(*r.shootout->by_lot == Side::kHome ? ", home" : ", away") + " by lot" : "") +
+         ")";
   }
   if (r.forfeit != ForfeitBy::kNone) s += " (forfeit)";
   return s;

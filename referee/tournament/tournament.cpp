@@ -68,7 +68,9 @@ std::string score(const MatchResult& r) {
   std::string s = std::to_string(r.home_goals) + "-" + std::to_string(r.away_goals);
   if (r.shootout) {
     s += " (" + std::to_string(r.shootout->home_goals()) + "-" + std::to_string(r.shootout->away_goals()) +
-         " on penalties)";
+         " on penalties" +
+         (r.shootout->by_lot ? std::string(*r.shootout->by_lot == Side::kHome ? ", home" : ", away") + " by lot" : "") +
+         ")";
   }
   if (r.forfeit != ForfeitBy::kNone) s += " (forfeit)";
   return s;

@@ -76,8 +76,10 @@ Expected<TournamentDef> def_from_json(const json& j) {
 
 json result_to_json(const MatchResult& r) {
   json j = {{"home_goals", r.home_goals}, {"away_goals", r.away_goals}};
-  if (r.shootout)
+  if (r.shootout) {
     j["shootout"] = {{"home", kicks_json(r.shootout->home_kicks)}, {"away", kicks_json(r.shootout->away_kicks)}};
+    if (r.shootout->by_lot) j["shootout"]["by_lot"] = *r.shootout->by_lot == Side::kHome ? "home" : "away";
+  }
   if (r.forfeit != ForfeitBy::kNone) j["forfeit"] = forfeit_name(r.forfeit);
   return j;
 }
@@ -88,7 +90,14 @@ Expected<MatchResult> result_from_json(const json& j) {
     r.home_goals = j.at("home_goals").get<int>();
     r.away_goals = j.at("away_goals").get<int>();
     if (j.contains("shootout")) {
-      r.shootout = Shootout{kicks_from(j.at("shootout").at("home")), kicks_from(j.at("shootout").at("away"))};
+      std::optional<Side> by_lot;
+      if (j.at("shootout").contains("by_lot")) {
+        const std::string lot = j.at("shootout").at("by_lot").get<std::string>();
+        if (lot != "home" && lot != "away")
+          return Status::Error("resume: result: shoot-out lot '" + lot + "' is not home or away");
+        by_lot = lot == "home" ? Side::kHome : Side::kAway;
+      }
+      r.shootout.emplace(kicks_from(j.at("shootout").at("home")), kicks_from(j.at("shootout").at("away")), by_lot);
     }
     if (j.contains("forfeit")) {
       const std::string f = j.at("forfeit").get<std::string>();

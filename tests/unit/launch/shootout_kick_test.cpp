@@ -45,7 +45,7 @@ TEST(ShootoutKick, StrikerWithNoGoalieScoresMostKicks) {
   EXPECT_GE(goals, 6) << goals << " of " << kicks;
 }
 
-TEST(ShootoutKick, GoalieOnTheLineSavesSomeKicks) {
+TEST(ShootoutKick, AGoalieSavesSomeKicks) {
   int with_goalie = 0, without = 0;
   for (int k = 1; k <= 10; ++k) {
     with_goalie += simulate_kick(setup_for("unsw", "cmu", kick_seed(7, 0, k))).goal ? 1 : 0;
@@ -53,6 +53,17 @@ TEST(ShootoutKick, GoalieOnTheLineSavesSomeKicks) {
   }
   EXPECT_LT(with_goalie, without);
   EXPECT_GT(with_goalie, 0);
+}
+
+TEST(ShootoutKick, AGoalieThatPlaysItsRoleSavesMoreThanOneHeldOnItsLine) {
+  int playing = 0, held = 0;
+  for (int k = 1; k <= 10; ++k) {
+    KickSetup s = setup_for("unsw", "unsw", kick_seed(7, 0, k));
+    playing += simulate_kick(s).goal ? 1 : 0;
+    s.goalie_plays = false;
+    held += simulate_kick(s).goal ? 1 : 0;
+  }
+  EXPECT_LT(playing, held) << playing << " goals against a playing goalie, " << held << " against a held one";
 }
 
 TEST(ShootoutKick, KickSeedsDifferBySideAndNumber) {

@@ -86,6 +86,37 @@ TEST(Shootout, EndlessSuddenDeathIsAnError) {
   EXPECT_EQ(s.status().message(), "shoot-out: still level after 10 sudden-death rounds");
 }
 
+TEST(Shootout, StillLevelAfterTheCapIsDecidedByTheLot) {
+  int lots = 0;
+  auto s = run_shootout([](const Kick&) { return false; }, 3, [&] {
+    ++lots;
+    return Side::kAway;
+  });
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_EQ(lots, 1);
+  EXPECT_EQ(s->home_kicks.size(), 8u);  // five each and three sudden-death rounds
+  EXPECT_EQ(s->away_kicks.size(), 8u);
+  ASSERT_TRUE(s->by_lot.has_value());
+  EXPECT_FALSE(s->home_won());
+  EXPECT_TRUE(validate_shootout(*s, 3).ok());
+  // The lot is drawn only at the cap, never when the kicks decide.
+  auto decided = run_shootout(script("GGG", "MMM"), 3, [&] {
+    ++lots;
+    return Side::kAway;
+  });
+  ASSERT_TRUE(decided.ok());
+  EXPECT_FALSE(decided->by_lot.has_value());
+  EXPECT_EQ(lots, 1);
+}
+
+TEST(Shootout, ValidateRefusesALotTheKicksDidNotNeed) {
+  Shootout s{{true, true, true}, {false, false, false}};
+  s.by_lot = Side::kAway;
+  Status st = validate_shootout(s);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("a lot is recorded but the kicks decided it"), std::string::npos) << st.message();
+}
+
 TEST(Shootout, StoppingRule) {
   EXPECT_FALSE(shootout_decided(0, 0, 0, 0));
   EXPECT_FALSE(shootout_decided(3, 3, 0, 2));  // away has three left
