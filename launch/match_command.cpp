@@ -183,6 +183,11 @@ int run_match(MatchOptions o) {
   const std::string referee_result = logs_dir + "/referee-result.json";
   std::filesystem::remove(referee_result, ec);
 
+  if (o.manual) {
+    // The operator needs the domain to drive the match.
+    std::fprintf(stderr, "match: manual, on DDS domain %d: drive it with `legged ref --domain %d state ready` ...\n",
+                 o.domain_id, o.domain_id);
+  }
   const auto wall_start = Clock::now();
   ChildProcesses procs;
   if (Status s = start_processes(o, referee_result, logs_dir, &procs); !s.ok()) return cli::fail(s, cli::kExitFailed);
