@@ -11,6 +11,7 @@
 #include "launch/sim/brain_world_bridge.h"
 #include "robot/core/robot_brain.h"
 #include "robot/localisation/localised_world_model.h"
+#include "robot/localisation/mcl/mcl_localiser.h"
 #include "robot/localisation/seed/seed_localiser.h"
 #include "robot/motion/motion.h"
 #include "robot/motion/pwalk_motion.h"
@@ -284,6 +285,9 @@ ScenarioResult run_scripted(const LocEvalSetup& setup, LocalisationMethod method
         const auto* seed_loc =
             localised ? dynamic_cast<const robot::localisation::SeedLocaliser*>(&localised->localiser()) : nullptr;
         if (seed_loc) trace.back().update = update_name(seed_loc->last_update());
+        const auto* mcl_loc =
+            localised ? dynamic_cast<const robot::localisation::MclLocaliser*>(&localised->localiser()) : nullptr;
+        if (mcl_loc) trace.back().update = mcl_loc->last_reset_fraction() > 0.0 ? "reset" : "none";
       }
     }
 

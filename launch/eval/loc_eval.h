@@ -42,8 +42,8 @@
 // The scripted scenarios use the brain's world model class directly
 // (make_world_model) fed by perceive().
 // Trace (ScenarioSpec::trace): one TraceRow per evaluated robot and PLAYING
-// tick: truth, belief, what was seen, and (seed method, scripted runs) which
-// update the localiser made.
+// tick: truth, belief, what was seen, and (scripted runs) which update the
+// localiser made (seed method) or whether it reset particles (MCL).
 // Pure and deterministic: the same setup, method and spec give the same
 // result.
 #pragma once
@@ -118,7 +118,9 @@ struct TraceRow {
   // (measured - true; 0 when none seen): how good the percepts were.
   double beacon_distance_error_m = 0.0;
   double beacon_bearing_error_rad = 0.0;
-  std::string update;  // seed method, scripted: none|triangulation|single_beacon|goal_heading; else ""
+  // Scripted runs: seed method none|triangulation|single_beacon|goal_heading;
+  // MCL reset (sensor resetting replaced particles this frame)|none; else "".
+  std::string update;
 };
 
 struct ScenarioResult {

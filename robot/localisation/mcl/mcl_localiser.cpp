@@ -31,6 +31,7 @@ void MclLocaliser::reset_uniform() {
   particles_.assign(params_.num_particles, Particle());
   for (Particle& p : particles_) p = uniform_particle();
   w_slow_ = w_fast_ = -1.0;
+  tracking_ = false;
   estimate_dirty_ = true;
 }
 
@@ -44,6 +45,8 @@ void MclLocaliser::reset(const Pose2D& pose_team) {
     clamp_to_field(&p);
   }
   w_slow_ = w_fast_ = -1.0;
+  tracking_ = true;
+  tracked_ = pose_team;
   estimate_dirty_ = true;
 }
 
@@ -65,6 +68,11 @@ void MclLocaliser::odometry(double dx_m, double dy_m, double dheading_rad) {
     p.y_m += s * dx + c * dy;
     p.heading_rad = normalize_angle_rad(p.heading_rad + dh);
     clamp_to_field(&p);
+  }
+  if (tracking_) {
+    tracked_ = tracked_.moved_by(dx_m, dy_m, dheading_rad);
+    tracked_.x_m = std::clamp(tracked_.x_m, -landmarks_.half_length_m, landmarks_.half_length_m);
+    tracked_.y_m = std::clamp(tracked_.y_m, -landmarks_.half_width_m, landmarks_.half_width_m);
   }
   estimate_dirty_ = true;
 }
@@ -116,7 +124,16 @@ void MclLocaliser::observe(const LandmarkObservations& observations) {
   bool any = false;
   for (const BeaconObservation& b : observations.beacons) any = any || usable_beacon(b);
   for (const GoalObservation& g : observations.goals) any = any || g.confidence > 0.0;
-  if (!any) return;
+  if (any) weigh_and_reset(observations);
+  // Once per frame the followed mode moves to this frame's estimate.
+  const ClusterEstimate c = cluster();
+  tracked_ = c.pose;
+  tracking_ = true;
+  cached_estimate_ = {c.pose.x_m, c.pose.y_m, c.pose.heading_rad, c.confidence};
+  estimate_dirty_ = false;
+}
+
+void MclLocaliser::weigh_and_reset(const LandmarkObservations& observations) {
   const double avg = weigh(observations);
   if (w_slow_ < 0) {
     w_slow_ = w_fast_ = avg;
@@ -126,7 +143,7 @@ void MclLocaliser::observe(const LandmarkObservations& observations) {
   }
   double fraction = 0.0;
   if (params_.sensor_resetting) {
-    const double kidnap = w_slow_ > 0 ? 1.0 - w_fast_ / w_slow_ : 0.0;
+    const double kidnap = w_slow_ > 0 ? 1.0 - w_fast_ / (params_.kidnap_ratio * w_slow_) : 0.0;
     const double threshold = params_.reset_threshold > 0 ? 1.0 - w_fast_ / params_.reset_threshold : 0.0;
     fraction = std::clamp(std::max(kidnap, threshold), 0.0, params_.max_reset_fraction);
   }
@@ -185,10 +202,14 @@ bool MclLocaliser::draw_from_observation(const LandmarkObservations& observation
   return false;
 }
 
+ClusterEstimate MclLocaliser::cluster() const {
+  return best_cluster(particles_, landmarks_.half_length_m, landmarks_.half_width_m, params_.cluster,
+                      tracking_ ? &tracked_ : nullptr);
+}
+
 RobotPoseEstimate MclLocaliser::estimate() const {
   if (estimate_dirty_) {
-    const ClusterEstimate c =
-        best_cluster(particles_, landmarks_.half_length_m, landmarks_.half_width_m, params_.cluster);
+    const ClusterEstimate c = cluster();
     cached_estimate_ = {c.pose.x_m, c.pose.y_m, c.pose.heading_rad, c.confidence};
     estimate_dirty_ = false;
   }

@@ -9,7 +9,10 @@
 //           odometry() and observe() (localiser.h).
 // PROVIDES: estimate(): the weighted mean (circular mean for the heading) of
 //           the best particle cluster (particle_set.h) with a confidence
-//           from its weight share and spread.
+//           from its weight share and spread. The estimate follows one
+//           mode: each observe() passes the last estimate, moved by the
+//           odometry since, as best_cluster's tracked pose, so it changes
+//           mode only when a rival cluster clearly outweighs it.
 // Model:
 //   - Start: particles uniform over the field and all headings.
 //   - Motion: each particle moves by the odometry plus Gaussian noise of
@@ -24,16 +27,21 @@
 //   - Sensor resetting: with avg the weighted mean over particles of the
 //     per-observation (geometric mean) likelihood, w_fast and w_slow its
 //     exponential running averages, a fraction
-//       clamp(max(1 - w_fast / w_slow, 1 - w_fast / reset_threshold),
-//             0, max_reset_fraction)
+//       clamp(max(1 - w_fast / (kidnap_ratio * w_slow),
+//                 1 - w_fast / reset_threshold), 0, max_reset_fraction)
 //     of the particles is replaced by poses drawn from the observation: a
 //     point at the (noisy) measured distance around a seen beacon, facing
 //     so the beacon lies at its (noisy) bearing; with only a goal seen and
 //     reset_from_goals, a uniform position facing so the goal lies at its
 //     bearing (without it, no reset: a goal's bearing alone does not say
 //     where the robot is). The first
-//     term is Augmented MCL's kidnap test, the second Lenser & Veloso's
-//     likelihood threshold. sensor_resetting = false disables it.
+//     term is Augmented MCL's kidnap test with a dead band: it fires only
+//     once the recent likelihood has sunk below kidnap_ratio of the long-
+//     run one (the plain ratio 1 - w_fast / w_slow replaced a particle or
+//     more in every frame where w_fast dipped below w_slow by noise: 620 of
+//     1500 figure-eight frames, each draw a stray on a beacon's circle). The
+//     second is Lenser & Veloso's absolute likelihood threshold.
+//     sensor_resetting = false disables both.
 // Deterministic for a given RngStream state.
 #pragma once
 
@@ -63,7 +71,8 @@ struct MclParams {
   bool sensor_resetting = true;
   double alpha_slow = 0.02;
   double alpha_fast = 0.1;
-  double reset_threshold = 0.1;
+  double kidnap_ratio = 0.5;     // reset once w_fast < kidnap_ratio * w_slow
+  double reset_threshold = 0.1;  // ...or w_fast < reset_threshold
   double max_reset_fraction = 0.2;
   // Sensor resetting from a goal alone (a uniform position facing the goal)
   // carries no position information: near the own goal, where the goalie
@@ -94,9 +103,12 @@ class MclLocaliser : public Localiser {
   // The likelihood of the observations at each particle into weights;
   // returns the weighted mean per-observation likelihood.
   double weigh(const LandmarkObservations& observations);
+  // weigh(), the running likelihood averages, resampling and sensor resetting.
+  void weigh_and_reset(const LandmarkObservations& observations);
   bool draw_from_observation(const LandmarkObservations& observations, Particle* out);
   Particle uniform_particle();
   void clamp_to_field(Particle* p) const;
+  ClusterEstimate cluster() const;
 
   TeamLandmarks landmarks_;
   MclParams params_;
@@ -106,6 +118,11 @@ class MclLocaliser : public Localiser {
   double w_slow_ = -1.0;  // < 0: no observation yet
   double w_fast_ = -1.0;
   double last_reset_fraction_ = 0.0;
+  // The mode the estimate follows (particle_set.h best_cluster's tracked
+  // pose): the last observe()'s estimate, moved by odometry since; none
+  // after reset_uniform() until the first observe().
+  bool tracking_ = false;
+  Pose2D tracked_;
   mutable bool estimate_dirty_ = true;
   mutable RobotPoseEstimate cached_estimate_;
 };

@@ -57,8 +57,46 @@ double effective_sample_size(const std::vector<Particle>& particles) {
   return 1.0 / sq;
 }
 
+namespace {
+
+// Headings in (-pi, pi]: their difference folds into [0, pi] without fmod
+// (this runs for every particle and candidate, each frame).
+double heading_gap_rad(double a_rad, double b_rad) {
+  const double d = std::abs(a_rad - b_rad);
+  return d > kPi ? 2.0 * kPi - d : d;
+}
+
+bool within(const Particle& p, const Pose2D& centre, const ClusterParams& params) {
+  const double dx = p.x_m - centre.x_m, dy = p.y_m - centre.y_m;
+  return dx * dx + dy * dy <= params.radius_m * params.radius_m &&
+         heading_gap_rad(p.heading_rad, centre.heading_rad) <= params.heading_window_rad;
+}
+
+WeightedMean cluster_around(const std::vector<Particle>& particles, const Pose2D& centre, const ClusterParams& params) {
+  WeightedMean m;
+  for (const Particle& p : particles) {
+    if (within(p, centre, params)) m.add(p);
+  }
+  return m;
+}
+
+struct Cluster {
+  Pose2D centre;      // the particles within the window of centre...
+  WeightedMean mean;  // ...and their weighted mean
+};
+
+// The cluster around a candidate, re-centred once on its own mean.
+Cluster refined_cluster(const std::vector<Particle>& particles, const Pose2D& candidate, const ClusterParams& params) {
+  const Cluster first{candidate, cluster_around(particles, candidate, params)};
+  if (first.mean.w <= 0) return first;
+  const Cluster second{first.mean.pose(), cluster_around(particles, first.mean.pose(), params)};
+  return second.mean.w > 0 ? second : first;
+}
+
+}  // namespace
+
 ClusterEstimate best_cluster(const std::vector<Particle>& particles, double half_length_m, double half_width_m,
-                             const ClusterParams& params) {
+                             const ClusterParams& params, const Pose2D* tracked) {
   ClusterEstimate out;
   if (particles.empty()) return out;
   const int nx = std::max(1, static_cast<int>(std::ceil(2 * half_length_m / params.cell_m)));
@@ -77,26 +115,30 @@ ClusterEstimate best_cluster(const std::vector<Particle>& particles, double half
     total += p.weight;
   }
   if (total <= 0) return out;
-  const auto best = std::max_element(cells.begin(), cells.end(),
-                                     [](const WeightedMean& a, const WeightedMean& b) { return a.w < b.w; });
-  const Pose2D seed = best->pose();
-
-  auto in_cluster = [&](const Particle& p) {
-    return std::hypot(p.x_m - seed.x_m, p.y_m - seed.y_m) <= params.radius_m &&
-           std::abs(normalize_angle_rad(p.heading_rad - seed.heading_rad)) <= params.heading_window_rad;
-  };
-  WeightedMean cluster;
-  for (const Particle& p : particles) {
-    if (in_cluster(p)) cluster.add(p);
+  // The heaviest cells, heaviest first (ties: lower index, deterministic).
+  std::vector<size_t> order(cells.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const size_t k = std::min(order.size(), static_cast<size_t>(std::max(1, params.candidate_cells)));
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k), order.end(),
+                    [&](size_t a, size_t b) { return cells[a].w > cells[b].w || (cells[a].w == cells[b].w && a < b); });
+  Cluster best = refined_cluster(particles, cells[order[0]].pose(), params);
+  for (size_t c = 1; c < k && cells[order[c]].w > 0; ++c) {
+    const Cluster candidate = refined_cluster(particles, cells[order[c]].pose(), params);
+    if (candidate.mean.w > best.mean.w) best = candidate;
   }
-  if (cluster.w <= 0) cluster = *best;  // guard: fall back to the densest cell alone
-  out.pose = cluster.pose();
+  if (tracked) {
+    const Cluster kept = refined_cluster(particles, *tracked, params);
+    if (kept.mean.w > 0 && kept.mean.w * std::max(1.0, params.switch_ratio) >= best.mean.w) best = kept;
+  }
+  if (best.mean.w <= 0) best = {cells[order[0]].pose(), cells[order[0]]};  // guard: the heaviest cell alone
+  out.pose = best.mean.pose();
   double sq = 0;
   for (const Particle& p : particles) {
-    if (in_cluster(p)) sq += p.weight * (std::pow(p.x_m - out.pose.x_m, 2) + std::pow(p.y_m - out.pose.y_m, 2));
+    if (within(p, best.centre, params))
+      sq += p.weight * (std::pow(p.x_m - out.pose.x_m, 2) + std::pow(p.y_m - out.pose.y_m, 2));
   }
-  out.weight_fraction = cluster.w / total;
-  out.spread_m = std::sqrt(sq / cluster.w);
+  out.weight_fraction = best.mean.w / total;
+  out.spread_m = std::sqrt(sq / best.mean.w);
   out.confidence =
       std::clamp(1000.0 * out.weight_fraction * std::exp(-out.spread_m / params.confidence_spread_m), 0.0, 1000.0);
   return out;

@@ -137,6 +137,69 @@ TEST(ParticleSet, LowVarianceResamplingKeepsProportionsAndBestClusterPicksTheHea
   EXPECT_NEAR(c.spread_m, 0.0, 1e-12);
 }
 
+// n particles of weight 1 around (x, y) on a +-0.1 m square grid, heading h.
+void add_mode(std::vector<Particle>* set, double x, double y, double h, int n) {
+  for (int i = 0; i < n; ++i) {
+    const double fx = (i % 2 == 0 ? -0.1 : 0.1) * (1 + i % 3) / 3.0;
+    const double fy = ((i / 2) % 2 == 0 ? -0.1 : 0.1) * (1 + i % 5) / 5.0;
+    set->push_back({x + fx, y + fy, h, 1.0});
+  }
+}
+
+TEST(ParticleSet, BestClusterWeighsClustersNotGridCells) {
+  // A 60-particle cloud centred on a grid corner (cells of 0.5 m from
+  // (-1.5, -1.0)) is split over four cells of ~15; a compact stray of 25
+  // sits inside one cell. The heaviest cell is the stray's, the heaviest
+  // cluster the cloud's.
+  std::vector<Particle> set;
+  add_mode(&set, -0.5, -0.5, 0.2, 60);
+  add_mode(&set, 0.75, 0.25, 0.2, 25);
+  const ClusterEstimate c = best_cluster(set, 1.5, 1.0, ClusterParams());
+  EXPECT_NEAR(c.pose.x_m, -0.5, 0.02);
+  EXPECT_NEAR(c.pose.y_m, -0.5, 0.02);
+  EXPECT_NEAR(c.weight_fraction, 60.0 / 85.0, 1e-9);
+  ClusterParams one_cell;
+  one_cell.candidate_cells = 1;  // the heaviest cell alone: the stray wins
+  EXPECT_NEAR(best_cluster(set, 1.5, 1.0, one_cell).pose.x_m, 0.75, 0.02);
+}
+
+TEST(ParticleSet, BestClusterKeepsTheTrackedModeUnlessARivalOutweighsItSwitchRatioTimes) {
+  const Pose2D tracked{-0.75, -0.25, 0.2};
+  auto chosen_x = [&](int rival_n, const Pose2D* track) {
+    std::vector<Particle> set;
+    add_mode(&set, tracked.x_m, tracked.y_m, tracked.heading_rad, 40);
+    add_mode(&set, 0.75, 0.25, 0.2, rival_n);
+    return best_cluster(set, 1.5, 1.0, ClusterParams(), track).pose.x_m;
+  };
+  EXPECT_NEAR(chosen_x(60, nullptr), 0.75, 0.02);    // untracked: the heavier
+  EXPECT_NEAR(chosen_x(60, &tracked), -0.75, 0.02);  // 60 < 2 x 40: kept
+  EXPECT_NEAR(chosen_x(90, &tracked), 0.75, 0.02);   // 90 > 2 x 40: switched
+}
+
+TEST(MclLocaliser, ALikelihoodDipWithinTheKidnapDeadBandResetsNothing) {
+  const TeamLandmarks lm = make_team_landmarks(FieldModel(), true);
+  const Vec2 rel = lm.beacons_m[0];  // from a robot at the origin facing +x
+  auto replaced_after_dip = [&](double kidnap_ratio) {
+    MclParams p;
+    p.kidnap_ratio = kidnap_ratio;
+    MclLocaliser mcl(lm, p, RngStream(5, RngEntity::kRobotBase, 1));
+    mcl.reset({0.0, 0.0, 0.0});
+    LandmarkObservations obs;
+    obs.beacons.push_back({0, rel.norm(), rel.angle_rad(), 900.0});
+    for (int f = 0; f < 50; ++f) {
+      mcl.odometry(0, 0, 0);
+      mcl.observe(obs);
+    }
+    // One sighting 1.5 sigma long: worse than usual, no sign of a kidnap.
+    obs.beacons[0].distance_m += 1.5 * (p.beacon_distance_frac * rel.norm() + p.beacon_distance_min_m);
+    mcl.odometry(0, 0, 0);
+    mcl.observe(obs);
+    return mcl.last_reset_fraction();
+  };
+  EXPECT_EQ(replaced_after_dip(0.5), 0.0);
+  EXPECT_GT(replaced_after_dip(1.0), 0.0);  // the plain ratio test resets on it
+}
+
 TEST(MclLocaliser, AGoalAloneNeverResetsParticlesUnlessAskedToAndABeaconDoes) {
   const TeamLandmarks lm = make_team_landmarks(FieldModel(), true);
   // A goal bearing the cloud cannot explain (the robot faces away from it):
