@@ -35,3 +35,9 @@ add_executable(legs_bench legs_bench.cpp)
 target_link_libraries(legs_bench PRIVATE legged_worldsim_core legged_pwalk benchmark::benchmark)
 target_include_directories(legs_bench PRIVATE ${CMAKE_SOURCE_DIR})
 legged_project_target(legs_bench)
+
+# Object recognition (robots included) on rendered, classified frames.
+add_executable(recognition_bench recognition_bench.cpp)
+target_link_libraries(recognition_bench PRIVATE legged_robot_core legged_frame_tools benchmark::benchmark)
+legged_project_target(recognition_bench)
+add_dependencies(recognition_bench default_colour_table)

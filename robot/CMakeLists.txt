@@ -29,7 +29,7 @@ target_link_libraries(legged_robot_core PUBLIC legged_common legged_pwalk legged
 legged_project_target(legged_robot_core)
 
 # Stage libraries that grow beside the foundation's thin stages.
-foreach(stage localisation/seed motion/pwalk vision perception/figure)
+foreach(stage localisation/seed motion/pwalk vision perception/figure perception/robots)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

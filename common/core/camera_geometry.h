@@ -10,7 +10,9 @@
 // body frame. The head turns by pan about +z (positive = left), then by
 // tilt about its own lateral axis (positive = up); the camera sits
 // snout_length_m along the head's forward axis from the neck joint and looks
-// along it. Roll is zero (the seed never used it).
+// along it. Last, roll turns the head about that forward axis (positive =
+// right-handed about forward: the head's left side goes up);
+// it moves no point of the camera, only its orientation.
 // Pinhole: f_x = (W/2)/tan(hfov/2), f_y = (H/2)/tan(vfov/2); a camera-frame
 // point (X, Y, Z>0) lands at u = W/2 + f_x X/Z, v = H/2 + f_y Y/Z, and the
 // pixel (i, j) covers u in [i, i+1), v in [j, j+1).
@@ -49,13 +51,18 @@ struct HeadCameraPose {
   Mat3 camera_to_body;    // columns: camera x, y, z axes in body coordinates
 };
 
-inline HeadCameraPose head_camera_pose(const HeadDef& head, double tilt_rad, double pan_rad) {
+inline HeadCameraPose head_camera_pose(const HeadDef& head, double tilt_rad, double pan_rad,
+                                       double roll_rad = 0.0) {
   const double cp = std::cos(pan_rad), sp = std::sin(pan_rad);
   const double ct = std::cos(tilt_rad), st = std::sin(tilt_rad);
-  // Head forward, left and up axes in the body frame.
+  const double cr = std::cos(roll_rad), sr = std::sin(roll_rad);
+  // Head forward, left and up axes in the body frame (before roll).
   const Vec3 fwd{cp * ct, sp * ct, st};
-  const Vec3 left{-sp, cp, 0.0};
-  const Vec3 up{-cp * st, -sp * st, ct};
+  const Vec3 left0{-sp, cp, 0.0};
+  const Vec3 up0{-cp * st, -sp * st, ct};
+  // Roll about fwd: left turns toward up.
+  const Vec3 left = left0 * cr + up0 * sr;
+  const Vec3 up = up0 * cr - left0 * sr;
   HeadCameraPose p;
   p.position_m = Vec3{head.neck_forward_m, 0.0, head.neck_height_m} + fwd * head.snout_length_m;
   // camera x = right = -left, camera y = down = -up, camera z = forward.

@@ -20,6 +20,8 @@ namespace {
 constexpr uint64_t kViewStreamBase = 0x0F7A3E00ULL;
 constexpr double kBallMatchMinM = 0.15;
 constexpr double kBallMatchFraction = 0.25;
+constexpr double kRobotMatchMinM = 0.10;
+constexpr double kRobotMatchFraction = 0.35;
 
 // Ground position of the viewer's neck joint in the field frame.
 Vec2 neck_ground_m(const worldsim::SceneRobot& me, const RobotModel& model) {
@@ -39,6 +41,52 @@ int visible_pixels(const std::vector<worldsim::VisibleObject>& objects, uint8_t 
   int n = 0;
   for (const auto& o : objects) n += o.object == object ? o.pixel_count : 0;
   return n;
+}
+
+int uniform_pixels(const std::vector<worldsim::VisibleObject>& objects, int wire) {
+  const uint8_t object = static_cast<uint8_t>(worldsim::object_id::kFirstRobot + wire);
+  int n = 0;
+  for (const auto& o : objects) {
+    const bool uniform = o.colour == ColourClass::kRobotRed || o.colour == ColourClass::kRobotBlue;
+    n += o.object == object && uniform ? o.pixel_count : 0;
+  }
+  return n;
+}
+
+void score_robots(const worldsim::SceneRobot& me, int viewer, const worldsim::Scene& scene,
+                  const std::vector<worldsim::VisibleObject>& objects, const robot::Percepts& p,
+                  const RobotModel& model, LevelResult* r) {
+  const Vec3 cam = worldsim::camera_pose_for(me, model).position_m;
+  for (TeamColour team : {TeamColour::kRed, TeamColour::kBlue}) {
+    bool positive = false;
+    for (int i = 0; i < kMaxRobots; ++i) {
+      const worldsim::SceneRobot& o = scene.robots[i];
+      if (i == viewer || !o.on_field || o.id.team != team) continue;
+      positive = positive || (uniform_pixels(objects, i) >= kMinRobotPixels &&
+                              worldsim::robot_depth_m(model.body, o.pose, cam) <= kRobotRangeM);
+    }
+    bool correct = false;
+    for (const robot::RobotPercept& rp : p.robots) {
+      if (rp.team != team) continue;
+      ++r->robot_reports;
+      const Vec2 seen = to_field(me, rp.object.position_m);
+      for (int i = 0; i < kMaxRobots && !correct; ++i) {
+        const worldsim::SceneRobot& o = scene.robots[i];
+        if (i == viewer || !o.on_field || o.id.team != team || uniform_pixels(objects, i) == 0) continue;
+        const double truth_m = worldsim::robot_depth_m(model.body, o.pose, cam);
+        const double off_m = worldsim::robot_depth_m(model.body, o.pose, Vec3{seen.x, seen.y, 0.0});
+        if (off_m <= std::max(kRobotMatchMinM, kRobotMatchFraction * truth_m)) {
+          correct = true;
+          r->robot_rel_errors.push_back(std::abs(rp.camera_distance_m - truth_m) / std::max(truth_m, 1e-3));
+        }
+      }
+      r->robot_correct += correct ? 1 : 0;
+    }
+    if (positive) {
+      ++r->robot_positive;
+      r->robot_recalled += correct ? 1 : 0;
+    }
+  }
 }
 
 void score_pixels(const worldsim::LabelImage& truth, robot::vision::LabelImageView labels, LevelResult* r) {
@@ -86,6 +134,7 @@ void score_frame(const worldsim::SceneRobot& me, const worldsim::Scene& scene,
     ++r->beacons_recognised;
     const double d = dist(neck, field.beacons()[b.beacon_index].position_m);
     r->beacon_rel_errors.push_back(std::abs(b.object.distance_m - d) / d);
+    r->beacon_signed_rel_errors.push_back((b.object.distance_m - d) / d);
   }
   // Goals.
   for (auto [percept, colour, object] :
@@ -146,6 +195,7 @@ std::vector<LevelResult> run_vision_eval(const FieldModel& field, const RobotMod
       head.head_pan_rad = me.head_pan_rad;
       const robot::Percepts percepts = robot::perceive(blobs, head, model, field);
       score_frame(me, view.scene, objects, percepts, field, model, &r);
+      score_robots(me, view.viewer, view.scene, objects, percepts, model, &r);
       ++r.frames;
       if (progress && (i + 1) % 50 == 0) progress(static_cast<int>(level), i + 1);
     }

@@ -22,7 +22,20 @@
 //     its true axis; one named for a beacon not in view is counted as
 //     misidentified instead) and the goals (the goal mouth centre; the
 //     percept's reference point, the goal's nearest visible bottom edge,
-//     is near it).
+//     is near it). For the beacons also the median signed error (its sign
+//     tells a bias long or short).
+//   - robots (seed 4.3, per team colour): a frame is positive for a team
+//     when a robot of that team shows at least kMinRobotPixels of its
+//     uniform and stands within kRobotRangeM of the viewer's camera
+//     (horizontal distance to its nearest body point: what the RRA
+//     measures; inside the seed's 0.6 m cut so that distance noise does
+//     not decide). A reported robot is correct when its ground point is
+//     within max(0.10 m, 35 % of that robot's distance) of the body of a
+//     robot of its team with some uniform in view. Recall = positive
+//     frame-teams with a correct report / positive ones; precision =
+//     correct reports / reports; median relative error of the correct
+//     reports' camera_distance_m against the true camera distance. The
+//     views carry no IR reading (the RRA's visual path alone).
 // Frames are those of tools/frames/render_set.h's sampler (random robots,
 // ball and head directions), view i of seed S depending only on (S, i); the
 // lighting level only changes the light. Deterministic.
@@ -42,6 +55,8 @@ namespace legged::eval {
 
 constexpr int kMinBallPixels = 4;
 constexpr double kBallRangeM = 1.5;
+constexpr int kMinRobotPixels = 20;
+constexpr double kRobotRangeM = 0.5;
 
 struct VisionEvalParams {
   uint64_t seed = 77;            // held out: the default table is trained on seed 2000
@@ -62,8 +77,13 @@ struct LevelResult {
   int no_ball_frames = 0, false_ball_frames = 0;    // false balls per frame
 
   std::vector<double> ball_rel_errors, beacon_rel_errors, goal_rel_errors;
+  std::vector<double> beacon_signed_rel_errors;  // (measured - true) / true: + = long
   int beacons_recognised = 0, beacons_misidentified = 0;
   int goals_recognised = 0, goals_wrong_colour = 0;
+
+  int robot_positive = 0, robot_recalled = 0;  // frame-teams
+  int robot_reports = 0, robot_correct = 0;
+  std::vector<double> robot_rel_errors;
 
   double pixel_accuracy() const { return pixels ? static_cast<double>(pixels_correct) / pixels : 0.0; }
   // -1 when the class has no pixels at this level.
@@ -71,6 +91,8 @@ struct LevelResult {
   double ball_recall() const { return ball_positive_frames ? double(ball_recalled) / ball_positive_frames : 0.0; }
   double ball_precision() const { return ball_detections ? double(ball_correct) / ball_detections : 1.0; }
   double false_balls_per_frame() const { return no_ball_frames ? double(false_ball_frames) / no_ball_frames : 0.0; }
+  double robot_recall() const { return robot_positive ? double(robot_recalled) / robot_positive : 0.0; }
+  double robot_precision() const { return robot_reports ? double(robot_correct) / robot_reports : 1.0; }
 };
 
 // The median of `v` (its middle element, the mean of the two middle ones

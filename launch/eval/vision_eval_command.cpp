@@ -107,6 +107,15 @@ int run_vision_eval(VisionEvalOptions o) {
                 "goals %s (n=%zu, %d not in view)\n",
                 pct(ball_err).c_str(), r.ball_rel_errors.size(), pct(beacon_err).c_str(), r.beacon_rel_errors.size(),
                 r.beacons_misidentified, pct(goal_err).c_str(), r.goal_rel_errors.size(), r.goals_wrong_colour);
+    const double robot_err = eval::median_of(r.robot_rel_errors);
+    if (!r.beacon_signed_rel_errors.empty()) {
+      std::printf("  beacon distance bias (median signed error, + = long): %+.2f%%\n",
+                  100 * eval::median_of(r.beacon_signed_rel_errors));
+    }
+    std::printf("  robots: recall %s of %d team views within %.1f m, precision %s of %d reports, median relative "
+                "distance error %s (n=%zu)\n",
+                pct(r.robot_recall()).c_str(), r.robot_positive, eval::kRobotRangeM, pct(r.robot_precision()).c_str(),
+                r.robot_reports, pct(robot_err).c_str(), r.robot_rel_errors.size());
     levels.push_back({{"lighting", r.lighting},
                       {"frames", r.frames},
                       {"pixel_accuracy", r.pixel_accuracy()},
@@ -117,7 +126,14 @@ int run_vision_eval(VisionEvalOptions o) {
                       {"ball_detections", r.ball_detections},
                       {"false_balls_per_frame", r.false_balls_per_frame()},
                       {"no_ball_frames", r.no_ball_frames},
-                      {"median_rel_error", {{"ball", ball_err}, {"beacon", beacon_err}, {"goal", goal_err}}},
+                      {"median_rel_error",
+                       {{"ball", ball_err}, {"beacon", beacon_err}, {"goal", goal_err}, {"robot", robot_err}}},
+                      {"beacon_median_signed_rel_error",
+                       r.beacon_signed_rel_errors.empty() ? nlohmann::json() : nlohmann::json(eval::median_of(r.beacon_signed_rel_errors))},
+                      {"robot_recall", r.robot_recall()},
+                      {"robot_positive", r.robot_positive},
+                      {"robot_precision", r.robot_precision()},
+                      {"robot_reports", r.robot_reports},
                       {"beacons_misidentified", r.beacons_misidentified},
                       {"goals_wrong_colour", r.goals_wrong_colour}});
   }

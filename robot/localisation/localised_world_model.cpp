@@ -89,7 +89,13 @@ void LocalisedWorldModel::update(const Percepts& percepts, const Odometry& last_
     ball.confidence = 0.0;
   }
 
-  // Obstacles: as the model holds them (observe_obstacle feeds it).
+  // Obstacles: this tick's recognised robots (seed 9.2.4), then as the
+  // model holds them (observe_obstacle feeds it too).
+  if (!placing) {
+    for (const loc::ObstacleSighting& o : loc::obstacles_from_percepts(percepts)) {
+      obstacle_model_.observe(o, estimate.pose());
+    }
+  }
   for (int i = 0; i < 2; ++i) {
     const loc::ObstacleEstimate& o = obstacle_model_.obstacle(static_cast<loc::ObstacleId>(i));
     ObstacleBelief& b = state_.obstacles[i];

@@ -19,8 +19,8 @@
 //     behaviour steers on it), else the stored point through the pose.
 //     confidence is the BallModel's. last_sighting/age_s as the dead-
 //     reckoning model. Forgotten on entering READY.
-//   - obstacles: ObstacleModel via observe_obstacle() (percepts carry no
-//     robot sightings yet, so nothing feeds it in the brain today).
+//   - obstacles: ObstacleModel, fed outside READY/SET with every robot the
+//     percepts report (seed/percepts_adapter.h) and by observe_obstacle().
 //   - goals and beacons: derive_from_pose (world_model.h).
 // The team frame depends on which goal the team attacks; when that changes
 // (half time) a fresh localiser is made for the new frame.

@@ -5,14 +5,19 @@
 
 namespace legged::robot {
 
-CameraView::CameraView(const RobotModel& model, double head_tilt_rad, double head_pan_rad)
+CameraView::CameraView(const RobotModel& model, double head_tilt_rad, double head_pan_rad, double head_roll_rad)
     : head_(model.head),
-      pose_(head_camera_pose(model.head, head_tilt_rad, head_pan_rad)),
+      pose_(head_camera_pose(model.head, head_tilt_rad, head_pan_rad, head_roll_rad)),
       pinhole_(model.camera) {}
 
 Vec3 CameraView::ray(double u_px, double v_px) const {
   const Vec3 d = pose_.camera_to_body * pinhole_.ray(u_px, v_px);
   return d * (1.0 / d.norm());
+}
+
+double CameraView::azimuth_rad(double u_px, double v_px) const {
+  const Vec3 d = ray(u_px, v_px);
+  return std::atan2(d.y, d.x);
 }
 
 double CameraView::camera_axis_cos(double u_px, double v_px) const {

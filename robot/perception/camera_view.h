@@ -2,8 +2,9 @@
 // for the head angles at which the image was taken, and the small solvers
 // that turn apparent sizes into distances.
 //
-// REQUIRES: the robot model (camera and head geometry) and the head tilt and
-//           pan readings for the image.
+// REQUIRES: the robot model (camera and head geometry) and the head tilt,
+//           pan and roll readings for the image (the camera-to-neck 3D
+//           transform of seed 4.2 uses all three).
 // PROVIDES: body-frame rays through image coordinates (continuous pixels,
 //           the pixel (i, j) covering u in [i, i+1), v in [j, j+1), as in
 //           common/core/camera_geometry.h), ray elevations, the neck-relative
@@ -19,7 +20,7 @@ namespace legged::robot {
 
 class CameraView {
  public:
-  CameraView(const RobotModel& model, double head_tilt_rad, double head_pan_rad);
+  CameraView(const RobotModel& model, double head_tilt_rad, double head_pan_rad, double head_roll_rad = 0.0);
 
   // Camera centre in the body frame.
   const Vec3& position_m() const { return pose_.position_m; }
@@ -30,6 +31,8 @@ class CameraView {
 
   // Unit body-frame direction of the ray through image point (u, v).
   Vec3 ray(double u_px, double v_px) const;
+  // Azimuth of that ray in the body frame (counter-clockwise from forward).
+  double azimuth_rad(double u_px, double v_px) const;
 
   // Cosine of the angle between the ray through (u, v) and the optical axis.
   double camera_axis_cos(double u_px, double v_px) const;

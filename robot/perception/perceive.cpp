@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "robot/perception/camera_view.h"
+#include "robot/perception/robots/recognise_robots.h"
 #include "robot/perception/sanity_checks.h"
 
 namespace legged::robot {
@@ -256,11 +257,17 @@ std::optional<ObjectPercept> measure_goal(const Blob& b, const CameraView& view,
 
 Percepts perceive(const BlobList& blobs, const JointAngles& head, const RobotModel& model,
                   const FieldModel& field) {
-  const CameraView view(model, head.head_tilt_rad, head.head_pan_rad);
+  return perceive(blobs, head, model.ir.no_target_m, model, field);
+}
+
+Percepts perceive(const BlobList& blobs, const JointAngles& head, double ir_range_m, const RobotModel& model,
+                  const FieldModel& field) {
+  const CameraView view(model, head.head_tilt_rad, head.head_pan_rad, head.head_roll_rad);
   const FieldDef& def = field.def();
   Percepts out;
   std::vector<bool> used(blobs.size(), false);
   std::vector<double> landmark_ray_elevations;
+  std::vector<SeenBeaconAzimuth> beacon_azimuths;
 
   // Beacons: each pink blob with its closest fitting band.
   for (int pink : indices_by_size(blobs, ColourClass::kPink)) {
@@ -296,6 +303,7 @@ Percepts perceive(const BlobList& blobs, const JointAngles& head, const RobotMod
     const double u = (centre_u(upper) * upper.pixel_count + centre_u(lower) * lower.pixel_count) / mass;
     const double v = (centre_v(upper) * upper.pixel_count + centre_v(lower) * lower.pixel_count) / mass;
     landmark_ray_elevations.push_back(elevation_of(view.ray(u, v)));
+    beacon_azimuths.push_back({beacon, view.azimuth_rad(u, v)});
   }
 
   // Goals: the largest remaining blob of each goal colour that is shaped
@@ -304,6 +312,11 @@ Percepts perceive(const BlobList& blobs, const JointAngles& head, const RobotMod
     for (int i : indices_by_size(blobs, c)) {
       if (used[i] || !goal_shape_plausible(blobs[i], view.width_px(), view.height_px()) ||
           !sits_on_green(blobs, i, view.height_px())) {
+        continue;
+      }
+      const GoalColour goal_colour = c == ColourClass::kYellow ? GoalColour::kYellow : GoalColour::kBlue;
+      if (!within_side_beacons(view.azimuth_rad(centre_u(blobs[i]), centre_v(blobs[i])), goal_colour, field,
+                               beacon_azimuths)) {
         continue;
       }
       return i;
@@ -338,6 +351,12 @@ Percepts perceive(const BlobList& blobs, const JointAngles& head, const RobotMod
     out.ball = m->percept;
     out.ball.blob_index = i;
     break;
+  }
+
+  // Robots: one of each team at most (seed 4.3).
+  const RobotRecognitionParams robot_params = default_robot_recognition_params();
+  for (TeamColour team : {TeamColour::kRed, TeamColour::kBlue}) {
+    if (auto r = recognise_robot(blobs, team, ir_range_m, view, model, robot_params)) out.robots.push_back(*r);
   }
   return out;
 }

@@ -1,11 +1,14 @@
 // Object recognition from colour blobs (seed section 4.2): beacons first,
-// then goals, then the ball, whose sanity checks use the landmarks.
+// then goals, then the ball, whose sanity checks use the landmarks, and
+// last the robots.
 //
 // REQUIRES: the blobs of one camera image (common/core/blob.h; centroids in
 //           continuous image coordinates, the mean of pixel centres), the
-//           head tilt/pan readings at which
-//           the image was taken, the robot model (camera, head geometry) and
-//           the field model (object sizes, beacon colours).
+//           head tilt, pan and roll readings and the IR range at which the
+//           image was taken, the robot model (camera, head geometry, body,
+//           IR) and the field model (object sizes, beacon colours). Every
+//           measurement goes through the camera-to-neck 3D transform of the
+//           three head angles (CameraView) before the sanity checks.
 // PROVIDES: Percepts (robot/perception/percepts.h), neck-relative, in the
 //           body frame:
 //   - beacons: each pink blob paired with the closest unused yellow, blue or
@@ -19,7 +22,10 @@
 //     a goal and sits on the carpet (sanity_checks.h); when both are seen
 //     only the bigger is kept. Distance from the ground intersection of the
 //     ray through the blob's bottom edge, or, when the bottom is cut by the
-//     image edge, from the top edge against goal_height_m. GoalCF =
+//     image edge, from the top edge against goal_height_m. A goal is also
+//     refused when its centre's bearing lies outside the side beacons seen
+//     in the same image (left of a beacon on the goal's left side of the
+//     field, or right of one on its right: sanity_checks.h). GoalCF =
 //     1000*mass/(w*h) with the seed's guess for an obstructed goal (extend
 //     the height to w/2 or the width to 2h), capped at 1000.
 //   - ball: the orange blobs in decreasing bounding-box size; the first whose
@@ -33,6 +39,8 @@
 //     the ray through the blob centre meeting the plane of the ball centre
 //     (with a cut blob: the tangent ray through its uncut top or bottom
 //     edge). BallCF = 1000*mass/(pi*w/2*h/2), capped at 1000.
+//   - robots: recognise_robot (robot/perception/robots/recognise_robots.h,
+//     the seed's RRA with IR fusion) for red, then blue.
 // Pure; never fails: objects that cannot be measured are left unseen.
 #pragma once
 
@@ -47,6 +55,10 @@ namespace legged::robot {
 // The ball's elevation limit from the neck (seed 4.2.3).
 constexpr double kMaxBallElevationRad = 20.0 * kPi / 180.0;
 
+Percepts perceive(const BlobList& blobs, const JointAngles& head, double ir_range_m, const RobotModel& model,
+                  const FieldModel& field);
+
+// The same without an IR reading (the IR reads no target).
 Percepts perceive(const BlobList& blobs, const JointAngles& head, const RobotModel& model,
                   const FieldModel& field);
 

@@ -51,4 +51,17 @@ bool near_yellow_goal(const BlobList& blobs, int index) {
   });
 }
 
+bool within_side_beacons(double goal_azimuth_rad, GoalColour goal, const FieldModel& field,
+                         const std::vector<SeenBeaconAzimuth>& beacons) {
+  const Vec2 facing = field.goal_centre_m(goal);
+  const Vec2 left_of_facing{-facing.y, facing.x};
+  for (const SeenBeaconAzimuth& b : beacons) {
+    if (b.beacon_index < 0 || b.beacon_index >= static_cast<int>(field.beacons().size())) continue;
+    const double side = field.beacons()[b.beacon_index].position_m.dot(left_of_facing);
+    if (side > 0.0 && goal_azimuth_rad > b.azimuth_rad) return false;
+    if (side < 0.0 && goal_azimuth_rad < b.azimuth_rad) return false;
+  }
+  return true;
+}
+
 }  // namespace legged::robot

@@ -19,9 +19,20 @@
 //     pixels: a red uniform whose edge blurred into orange, not the ball.
 //   - near_yellow_goal(blobs, i): a yellow blob's bounding box, grown by
 //     kNearGoalPx, overlaps the orange blob's.
+//   - within_side_beacons(azimuth, goal, field, beacons): the seed's "the
+//     goal cannot be to the left of left side beacons nor to the right of
+//     right side beacons" (4.2.2). A beacon is on a goal's left side when,
+//     facing that goal from the centre spot, it stands left of the field's
+//     long axis. The goal candidate's azimuth (body frame, + left) must not
+//     exceed that of any left-side beacon seen in the image, nor fall below
+//     that of any right-side one. Bearings come from the same image, so
+//     they are at most a field of view apart and never wrap.
 #pragma once
 
+#include <vector>
+
 #include "common/core/blob.h"
+#include "common/field/field_model.h"
 
 namespace legged::robot {
 
@@ -33,5 +44,13 @@ bool sits_on_green(const BlobList& blobs, int index, int image_height_px);
 bool goal_shape_plausible(const Blob& b, int image_width_px, int image_height_px);
 bool more_red_than_orange(const BlobList& blobs, int index);
 bool near_yellow_goal(const BlobList& blobs, int index);
+
+struct SeenBeaconAzimuth {
+  int beacon_index = -1;  // FieldModel::beacons()
+  double azimuth_rad = 0.0;
+};
+
+bool within_side_beacons(double goal_azimuth_rad, GoalColour goal, const FieldModel& field,
+                         const std::vector<SeenBeaconAzimuth>& beacons);
 
 }  // namespace legged::robot

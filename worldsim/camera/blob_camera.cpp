@@ -46,7 +46,7 @@ bool ball_in_goal_of(const FieldModel& field, const Vec2& ball, uint8_t goal_obj
 }  // namespace
 
 CameraPose camera_pose_for(const SceneRobot& robot, const RobotModel& model) {
-  const HeadCameraPose head = head_camera_pose(model.head, robot.head_tilt_rad, robot.head_pan_rad);
+  const HeadCameraPose head = head_camera_pose(model.head, robot.head_tilt_rad, robot.head_pan_rad, robot.head_roll_rad);
   const double c = std::cos(robot.pose.heading_rad), s = std::sin(robot.pose.heading_rad);
   Mat3 body_to_field;
   body_to_field.m = {c, -s, 0, s, c, 0, 0, 0, 1};

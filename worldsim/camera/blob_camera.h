@@ -42,6 +42,7 @@ struct SceneRobot {
   double head_tilt_rad = 0.0;
   double head_pan_rad = 0.0;
   bool on_field = true;
+  double head_roll_rad = 0.0;  // the simulated head has no roll joint; views may set one
 };
 
 struct Scene {

@@ -22,6 +22,13 @@ namespace legged::robot::localisation {
 
 enum class ObstacleId { kRed = 0, kBlue = 1 };
 
+// One sighting, body frame, from the body centre.
+struct ObstacleSighting {
+  ObstacleId id = ObstacleId::kRed;
+  double distance_m = 0.0;
+  double bearing_rad = 0.0;
+};
+
 struct ObstacleEstimate {
   bool known = false;
   Vec2 position_m;  // team frame
@@ -34,6 +41,9 @@ class ObstacleModel {
   static double learning_rate(int n);
 
   void observe(ObstacleId id, double distance_m, double bearing_rad, const Pose2D& robot_team);
+  void observe(const ObstacleSighting& s, const Pose2D& robot_team) {
+    observe(s.id, s.distance_m, s.bearing_rad, robot_team);
+  }
   const ObstacleEstimate& obstacle(ObstacleId id) const { return obstacles_[static_cast<int>(id)]; }
   void clear() { obstacles_ = {}; }
 

@@ -29,4 +29,14 @@ std::optional<BallObservation> ball_from_percepts(const Percepts& percepts) {
                          percepts.ball.confidence};
 }
 
+std::vector<ObstacleSighting> obstacles_from_percepts(const Percepts& percepts) {
+  std::vector<ObstacleSighting> out;
+  for (const RobotPercept& r : percepts.robots) {
+    if (!r.object.seen) continue;
+    out.push_back({r.team == TeamColour::kRed ? ObstacleId::kRed : ObstacleId::kBlue, r.object.position_m.norm(),
+                   r.object.position_m.angle_rad()});
+  }
+  return out;
+}
+
 }  // namespace legged::robot::localisation

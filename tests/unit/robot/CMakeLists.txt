@@ -18,3 +18,8 @@ foreach(stage localisation pwalk vision behaviour figure)
   endif()
 endforeach()
 legged_add_unit_test(robot_pwalk_motion_test SOURCES pwalk_motion_test.cpp LIBS legged_robot_core)
+legged_add_unit_test(robot_recognition_test SOURCES perception/robot_recognition_test.cpp LIBS legged_robot_core)
+legged_add_unit_test(robot_recognition_image_test SOURCES perception/robot_recognition_image_test.cpp
+  LIBS legged_robot_core legged_worldsim_core)
+add_dependencies(robot_recognition_image_test default_colour_table)
+legged_add_unit_test(robot_goal_side_beacons_test SOURCES perception/goal_side_beacons_test.cpp LIBS legged_robot_core)

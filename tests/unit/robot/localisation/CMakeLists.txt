@@ -14,3 +14,6 @@ legged_add_unit_test(localised_world_model_test SOURCES localised_world_model_te
 
 # The loc-eval harness (launch/eval/loc_eval.h) on short scenarios.
 legged_add_unit_test(loc_eval_test SOURCES loc_eval_test.cpp LIBS legged_loc_eval)
+
+# Recognised robots into the obstacle model (seed 9.2.4).
+legged_add_unit_test(obstacle_feed_test SOURCES obstacle_feed_test.cpp LIBS legged_robot_core legged_localisers)
