@@ -36,6 +36,10 @@ target_link_libraries(legs_bench PRIVATE legged_worldsim_core legged_pwalk bench
 target_include_directories(legs_bench PRIVATE ${CMAKE_SOURCE_DIR})
 legged_project_target(legs_bench)
 
+add_executable(planner_bench planner_bench.cpp)
+target_link_libraries(planner_bench PRIVATE legged_robot_core benchmark::benchmark)
+legged_project_target(planner_bench)
+
 # Object recognition (robots included) on rendered, classified frames.
 add_executable(recognition_bench recognition_bench.cpp)
 target_link_libraries(recognition_bench PRIVATE legged_robot_core legged_frame_tools benchmark::benchmark)

@@ -23,6 +23,14 @@ add_library(legged_robot_core STATIC
   behaviour/roles/goalie.cpp
   behaviour/team/ball_call.cpp
   behaviour/team/team_report_fill.cpp
+  behaviour/planning/convex_polygon.cpp
+  behaviour/planning/field_margin.cpp
+  behaviour/planning/obstacle_clusters.cpp
+  behaviour/planning/path_wrap.cpp
+  behaviour/planning/path_planner.cpp
+  behaviour/planning/path_step.cpp
+  behaviour/planning/ir_step_away.cpp
+  behaviour/planning/world_obstacles.cpp
   motion/motion.cpp
   motion/pwalk_motion.cpp)
 target_link_libraries(legged_robot_core PUBLIC legged_common legged_pwalk legged_vision)

@@ -2,3 +2,6 @@
 legged_add_unit_test(robot_behaviour_skills_test SOURCES skills_test.cpp LIBS legged_robot_core)
 legged_add_unit_test(robot_behaviour_roles_test SOURCES roles_test.cpp LIBS legged_robot_core)
 legged_add_unit_test(robot_behaviour_config_test SOURCES behaviour_config_test.cpp LIBS legged_robot_core)
+legged_add_unit_test(robot_behaviour_planning_test
+  SOURCES planning_geometry_test.cpp planning_planner_test.cpp planning_property_test.cpp planning_step_test.cpp
+  LIBS legged_robot_core)
