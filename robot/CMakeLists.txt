@@ -20,6 +20,7 @@ add_library(legged_robot_core STATIC
   behaviour/roles/field_regions.cpp
   behaviour/roles/role_common.cpp
   behaviour/roles/forward.cpp
+  behaviour/roles/penalty_fence.cpp
   behaviour/roles/goalie.cpp
   behaviour/team/ball_call.cpp
   behaviour/team/team_report_fill.cpp

@@ -146,6 +146,8 @@ Expected<TeamConfig> TeamConfig::load(const std::string& path) {
       .optional("find_turn_deg", &b.find_turn_deg, Range{5.0, 180.0})
       .optional("find_turns", &b.find_turns, Range{0, 50})
       .optional("charge_line_up_deg", &b.charge_line_up_deg, Range{1.0, 180.0})
+      .optional("penalty_fence", &b.penalty_fence)
+      .optional("penalty_fence_margin_m", &b.penalty_fence_margin_m, Range{0.0, 1.0})
       .optional("goalie_defend_radius_m", &b.goalie_defend_radius_m, Range{0.1, 1.5})
       .optional("goalie_clear_start_m", &b.goalie_clear_start_m, Range{0.1, 3.0})
       .optional("goalie_clear_end_m", &b.goalie_clear_end_m, Range{0.1, 3.5})

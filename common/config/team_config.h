@@ -84,6 +84,10 @@ struct BehaviourDef {
   double find_turn_deg = 45.0;            // findBall's body turns
   int find_turns = 6;                     // turns before going to the defensive position
   double charge_line_up_deg = 30.0;       // in region 6: line up this well before charging
+  // With teammates' reports: keep out of the own penalty region (grown by
+  // the margin) while a teammate holds it (roles/penalty_fence.h).
+  bool penalty_fence = true;
+  double penalty_fence_margin_m = 0.15;
   // Goalie (seed 8.2).
   double goalie_defend_radius_m = 0.45;   // on the ball-goal line this far from the goal
   double goalie_clear_start_m = 0.80;     // ball this close to the own goal: clear

@@ -31,3 +31,7 @@ behaviour:
   # without teamcomm (3 won, 11 lost over 20 matches); with it off (teamcomm
   # still gives backup and the shared ball) 10 won, 7 lost.
   call_ball: false
+  # Measured (docs/behaviour.md): backing up from teammates' reports (the
+  # seed saw its teammates; teamcomm off never backs up) cost teamcomm on
+  # possession; 0 keeps only the backup from a teammate overlapping it.
+  teammate_backoff_m: 0.0

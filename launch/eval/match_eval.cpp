@@ -70,7 +70,7 @@ uint64_t match_seed(uint64_t base, int index) {
   return rng.next_u64();
 }
 
-MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progress) {
+MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progress, const MatchEvents& events) {
   worldsim::WorldDef def;
   def.field = setup.field;
   def.robot = setup.robot;
@@ -102,6 +102,11 @@ MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progre
   while (!ref.finished()) {
     const referee::RefereeStep step = ref.step(truth_of(world));
     apply(step.controls, &world);
+    for (const referee::GameEvent& e : step.events) {
+      if (events) events(e);
+      if (e.type != "penalized" || !e.team) continue;
+      ++(*e.team == TeamColour::kRed ? out.home_penalties : out.away_penalties);
+    }
     const GameState& game = step.state;
     const int64_t tick = world.tick();
     const worldsim::Scene scene = worldsim::scene_of(world);
@@ -121,7 +126,8 @@ MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progre
       const TeamConfig& team = id.team == TeamColour::kRed ? setup.home : setup.away;
       if (!teamcomm::is_send_tick(tick, id.player, team.teamcomm.send_every_ticks)) continue;
       for (int m = 0; m < kMaxRobots; ++m) {
-        if (m != w && comm[m] && m / kPlayersPerTeam == w / kPlayersPerTeam) mailboxes[m]->accept(reports[w]);
+        if (m == w || !comm[m] || m / kPlayersPerTeam != w / kPlayersPerTeam) continue;
+        if (!mailboxes[m]->accept(reports[w])) ++(m < kPlayersPerTeam ? out.home_refused_reports : out.away_refused_reports);
       }
     }
     world.step(commands);

@@ -23,7 +23,9 @@
 // PROVIDES: MatchOutcome: goals per side, ticks played, possession (the
 //           share of clock-running ticks in which the robot nearest the
 //           ball, within kPossessionRangeM, was of that side; ticks with
-//           nobody that close count for neither).
+//           nobody that close count for neither), kicks, penalties and
+//           refused teammates' reports per side, the ticks of each skill;
+//           every referee event to the `events` callback when given.
 // Deterministic: the same setup (seed included) gives the same outcome.
 #pragma once
 
@@ -60,6 +62,12 @@ struct MatchOutcome {
   double away_possession = 0.0;
   int home_kicks = 0;  // kicks that launched the ball (worldsim RobotState::kicks)
   int away_kicks = 0;
+  // Robots of a side penalised by the referee ("penalized" events), and
+  // teammates' reports the side's mailboxes refused (teamcomm on only).
+  int home_penalties = 0;
+  int away_penalties = 0;
+  int home_refused_reports = 0;
+  int away_refused_reports = 0;
   // Ticks each skill name (RobotOutputs::skill) ran, summed over a side's robots.
   std::map<std::string, int64_t> home_skills;
   std::map<std::string, int64_t> away_skills;
@@ -69,7 +77,11 @@ struct MatchOutcome {
 constexpr int64_t kProgressTicks = 2500;
 using MatchProgress = std::function<void(int64_t ticks)>;
 
-MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progress = {});
+// Called with every referee event (goals, penalties, drop balls, ...) as it is decided.
+using MatchEvents = std::function<void(const referee::GameEvent& event)>;
+
+MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progress = {},
+                        const MatchEvents& events = {});
 
 // The seed of match `index` (0-based) of a series started from `base`.
 uint64_t match_seed(uint64_t base, int index);

@@ -43,6 +43,7 @@ void add_match_eval_options(CLI::App& sub, MatchEvalOptions& o) {
       ->capture_default_str();
   sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub.add_flag("--skills", o.skills, "print the robot-ticks each skill ran, per side, over all matches");
+  sub.add_flag("--events", o.events, "print every referee event (goals, penalties and their reasons, ...) to stderr");
   sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
 }
 
@@ -83,6 +84,10 @@ int run_match_eval(MatchEvalOptions o) {
     setup.seed = eval::match_seed(o.seed, i);
     const eval::MatchOutcome r = eval::play_match(setup, [&](int64_t ticks) {
       std::fprintf(stderr, "match-eval: match %d/%d: %lld ticks\n", i + 1, o.matches, static_cast<long long>(ticks));
+    }, [&](const referee::GameEvent& e) {
+      if (!o.events) return;
+      std::fprintf(stderr, "match-eval: match %d/%d: tick %lld: %s: %s\n", i + 1, o.matches,
+                   static_cast<long long>(e.tick), e.type.c_str(), e.detail.c_str());
     });
     for (const auto& [k, v] : r.home_skills) home_skills[k] += v;
     for (const auto& [k, v] : r.away_skills) away_skills[k] += v;
@@ -96,9 +101,11 @@ int run_match_eval(MatchEvalOptions o) {
     std::fprintf(stderr, "match-eval: [%d/%d] %s %d - %d %s (possession %.0f%% / %.0f%%)\n", i + 1, o.matches,
                  o.home.c_str(), r.home_goals, r.away_goals, o.away.c_str(), 100 * r.home_possession,
                  100 * r.away_possession);
-    std::printf("%3d  seed %20llu  %s %2d - %2d %s  possession %3.0f%% / %3.0f%%  kicks %d / %d\n", i + 1,
-                static_cast<unsigned long long>(setup.seed), o.home.c_str(), r.home_goals, r.away_goals,
-                o.away.c_str(), 100 * r.home_possession, 100 * r.away_possession, r.home_kicks, r.away_kicks);
+    std::printf("%3d  seed %20llu  %s %2d - %2d %s  possession %3.0f%% / %3.0f%%  kicks %d / %d  penalties %d / %d"
+                "  refused reports %d / %d\n",
+                i + 1, static_cast<unsigned long long>(setup.seed), o.home.c_str(), r.home_goals, r.away_goals,
+                o.away.c_str(), 100 * r.home_possession, 100 * r.away_possession, r.home_kicks, r.away_kicks,
+                r.home_penalties, r.away_penalties, r.home_refused_reports, r.away_refused_reports);
     list.push_back({{"index", i},
                     {"seed", setup.seed},
                     {"home_goals", r.home_goals},
@@ -107,6 +114,10 @@ int run_match_eval(MatchEvalOptions o) {
                     {"away_possession", r.away_possession},
                     {"home_kicks", r.home_kicks},
                     {"away_kicks", r.away_kicks},
+                    {"home_penalties", r.home_penalties},
+                    {"away_penalties", r.away_penalties},
+                    {"home_refused_reports", r.home_refused_reports},
+                    {"away_refused_reports", r.away_refused_reports},
                     {"ticks", r.ticks}});
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

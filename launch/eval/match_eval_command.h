@@ -34,6 +34,7 @@ struct MatchEvalOptions {
   std::string teamcomm_away = "on";
   std::string config_dir;
   bool skills = false;  // print the ticks per skill of each side
+  bool events = false;  // print every referee event to stderr
   bool json = false;
 };
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <utility>
 
 #include "common/core/rng.h"
 #include "robot/behaviour/behaviour.h"
@@ -22,13 +23,13 @@ namespace legged::robot {
 
 struct RobotBrain::Impl {
   Impl(RobotId id_in, const TeamConfig& team_in, const RobotModel& model_in, const FieldModel& field_in,
-       uint64_t seed)
+       uint64_t seed, std::unique_ptr<Behaviour> behaviour_in)
       : id(id_in),
         team(team_in),
         model(model_in),
         field(field_in),
         world(make_world_model(id_in, field_in, team_in.localisation, seed, kTickS)),
-        behaviour(make_behaviour(id_in, team_in, model_in, field_in)),
+        behaviour(behaviour_in ? std::move(behaviour_in) : make_behaviour(id_in, team_in, model_in, field_in)),
         rng(seed, RngEntity::kRobotBase, id_in.wire()),
         reaction_ticks(static_cast<size_t>(std::max(0.0, std::round(team_in.simple.reaction_ticks)))) {
     if (team_in.walk.motion == WalkMotion::kPWalk) pwalk = std::make_unique<PWalkMotion>(model_in, team_in);
@@ -69,7 +70,11 @@ struct RobotBrain::Impl {
 
 RobotBrain::RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
                        uint64_t seed)
-    : impl_(std::make_unique<Impl>(id, team, model, field, seed)) {}
+    : impl_(std::make_unique<Impl>(id, team, model, field, seed, nullptr)) {}
+
+RobotBrain::RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
+                       uint64_t seed, std::unique_ptr<Behaviour> behaviour)
+    : impl_(std::make_unique<Impl>(id, team, model, field, seed, std::move(behaviour))) {}
 
 RobotBrain::~RobotBrain() = default;
 
@@ -78,7 +83,7 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
   const RobotModel* camera_model = nullptr;
   const BlobList& blobs = s.blobs_of(in, &camera_model);
   if (&blobs != &s.last_blobs) s.last_blobs = blobs;
-  s.last_percepts = perceive(blobs, in.joints, *camera_model, s.field);
+  s.last_percepts = perceive(blobs, in.joints, in.ir_range_m, *camera_model, s.field);
   s.pending.push_back(s.last_percepts);
   // Until the delay line has filled, the robot has seen nothing yet.
   Percepts percepts;
@@ -99,7 +104,7 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
   out.belief = s.world->belief();
   out.skill = decision.skill;
   out.team_report =
-      team::make_team_report(s.id, in.tick, s.world->state(), out.belief, decision.role, decision.intention);
+      team::make_team_report(s.id, in.tick, s.world->state(), out.belief, decision.role, decision.intention, s.field);
   return out;
 }
 

@@ -35,6 +35,8 @@
 
 namespace legged::robot {
 
+class Behaviour;  // robot/behaviour/behaviour.h
+
 // Joint values (radians), leg order front-left, front-right, rear-left,
 // rear-right; per leg rotator, shoulder, knee.
 struct JointAngles {
@@ -114,6 +116,10 @@ class RobotBrain {
  public:
   RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
              uint64_t seed);
+  // As above, with this behaviour instead of the one TeamConfig::behaviour
+  // names (the challenges' behaviour, robot/behaviour/challenge/). Not null.
+  RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
+             uint64_t seed, std::unique_ptr<Behaviour> behaviour);
   ~RobotBrain();
   RobotBrain(const RobotBrain&) = delete;
   RobotBrain& operator=(const RobotBrain&) = delete;

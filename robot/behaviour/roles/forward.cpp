@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "robot/behaviour/roles/field_regions.h"
+#include "robot/behaviour/roles/penalty_fence.h"
 #include "robot/behaviour/roles/role_common.h"
 #include "robot/behaviour/skills/bunt_ball.h"
 #include "robot/behaviour/skills/get_behind_ball.h"
@@ -195,6 +196,21 @@ BehaviourOutput Forward::charge_or_behind(const WorldState& world, const RobotIn
 }
 
 BehaviourOutput Forward::decide(const WorldState& world, const RobotInputs& in, const team::BallCall& call) {
+  BehaviourOutput out = choose(world, in, call);
+  if (out.skill != "stand" && ctx_.params.penalty_fence &&
+      teammate_holds_own_penalty_region(id_, in, field_, world.attacks_yellow)) {
+    const WalkCommand fenced =
+        fence_walk(world.pose_team, own_penalty_fence_box(field_, ctx_.params.penalty_fence_margin_m), out.walk, ctx_);
+    if (fenced.forward_m_per_step != out.walk.forward_m_per_step ||
+        fenced.left_m_per_step != out.walk.left_m_per_step) {
+      out.walk = fenced;
+      out.skill += "+fenced";
+    }
+  }
+  return out;
+}
+
+BehaviourOutput Forward::choose(const WorldState& world, const RobotInputs& in, const team::BallCall& call) {
   if (!may_play(id_, in.game)) {
     reset_find();
     kick_ = skills::KickBall();

@@ -34,6 +34,10 @@
 //      ball in region 1, 4 or 6: circle the shorter way (figure 12); in
 //      2, 3 or 5: the way that keeps the robot off the wall (figure 13).
 //   The head tracks the ball (TrackBall) except while scanning or kicking.
+//   Last, with penalty_fence on and a teammate holding the own penalty
+//   region (from its report, roles/penalty_fence.h), the walk is fenced out
+//   of that region grown by penalty_fence_margin_m; a changed walk appends
+//   "+fenced" to the skill name.
 #pragma once
 
 #include <string>
@@ -70,6 +74,8 @@ class Forward {
   BehaviourOutput decide(const WorldState& world, const RobotInputs& in, const team::BallCall& call);
 
  private:
+  // The decision list (0-7 above), before the penalty fence.
+  BehaviourOutput choose(const WorldState& world, const RobotInputs& in, const team::BallCall& call);
   BehaviourOutput find_ball(const WorldState& world, const RobotInputs& in);
   bool backup(const WorldState& world, const RobotInputs& in, WalkCommand* cmd) const;
   bool shared_ball(const WorldState& world, const RobotInputs& in, Vec2* ball_body_m) const;
