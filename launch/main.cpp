@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/cli/cli_support.h"
+#include "launch/eval/challenge_command.h"
 #include "launch/eval/loc_eval_command.h"
 #include "launch/eval/match_eval_command.h"
 #include "launch/eval/vision_eval_command.h"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
       "  legged ref [--domain N] <command> [args]   (pause, resume, goal red, penalize blue 2, status, ...)\n"
       "  legged loc-eval [--localiser seed|mcl|all] [--seed N] [--camera blobs] [--json]\n"
       "  legged match-eval [--home unsw --away simple] [--matches N] [--half S] [--teamcomm-home on|off] [--json]\n"
+      "  legged challenge striker|collaboration|obstacles [--trials N] [--seed S] [--json]\n"
       "  legged vision-eval [--seed 77] [--frames 1000] [--lighting 1.0,0.7,0.4] [--json]\n"
       "  legged view-frame [--seed 77] [--frame I] [--lighting L] [--out DIR]\n"
       "  legged walk-eval [--seed N] [--seconds S] [--motor-dps D] [--slip F] [--fit-calibration] [--json]\n"
@@ -46,6 +48,10 @@ int main(int argc, char** argv) {
   CLI::App* match_eval_cmd =
       app.add_subcommand("match-eval", "play N seeded matches between two team configs in one process and score them");
   legged::launch::add_match_eval_options(*match_eval_cmd, match_eval);
+  legged::launch::ChallengeOptions challenge;
+  CLI::App* challenge_cmd =
+      app.add_subcommand("challenge", "run seeded trials of a RoboCup 2000 challenge in one process and score them");
+  legged::launch::add_challenge_options(*challenge_cmd, challenge);
   legged::launch::VisionEvalOptions vision_eval;
   CLI::App* vision_eval_cmd = app.add_subcommand(
       "vision-eval", "evaluate the onboard vision on held-out rendered images against their ground truth");
@@ -65,6 +71,7 @@ int main(int argc, char** argv) {
   if (walk_eval_cmd->parsed()) return legged::launch::run_walk_eval(walk_eval);
   if (walk_optimise_cmd->parsed()) return legged::launch::run_walk_optimise(walk_optimise);
   if (match_eval_cmd->parsed()) return legged::launch::run_match_eval(match_eval);
+  if (challenge_cmd->parsed()) return legged::launch::run_challenge_command(challenge);
   if (vision_eval_cmd->parsed()) return legged::launch::run_vision_eval(vision_eval);
   if (view_frame_cmd->parsed()) return legged::launch::run_view_frame(view_frame);
   if (tournament_cmd->parsed()) return legged::launch::run_tournament(tournament);

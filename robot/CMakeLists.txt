@@ -32,6 +32,15 @@ add_library(legged_robot_core STATIC
   behaviour/planning/path_step.cpp
   behaviour/planning/ir_step_away.cpp
   behaviour/planning/world_obstacles.cpp
+  behaviour/challenge/challenge_skill.cpp
+  behaviour/challenge/striker_tree.cpp
+  behaviour/challenge/challenge_params.cpp
+  behaviour/challenge/challenge_skills.cpp
+  behaviour/challenge/search_skills.cpp
+  behaviour/challenge/ball_skills.cpp
+  behaviour/challenge/approach_skills.cpp
+  behaviour/challenge/challenge_behaviour.cpp
+  behaviour/challenge/obstacle_avoidance.cpp
   motion/motion.cpp
   motion/pwalk_motion.cpp)
 target_link_libraries(legged_robot_core PUBLIC legged_common legged_pwalk legged_vision)

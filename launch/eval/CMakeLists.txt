@@ -52,3 +52,14 @@ legged_project_target(legged_vision_eval)
 add_library(legged_vision_eval_command STATIC vision_eval_command.cpp)
 target_link_libraries(legged_vision_eval_command PUBLIC legged_vision_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_vision_eval_command)
+
+# legged_challenge_eval: the RoboCup 2000 challenges in one process
+# (challenge_setup.h, challenge_eval.h); legged_challenge_command: `legged challenge`.
+add_library(legged_challenge_eval STATIC challenge_setup.cpp challenge_eval.cpp)
+target_include_directories(legged_challenge_eval PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_challenge_eval PUBLIC legged_sim_bridge legged_common)
+legged_project_target(legged_challenge_eval)
+
+add_library(legged_challenge_command STATIC challenge_command.cpp)
+target_link_libraries(legged_challenge_command PUBLIC legged_challenge_eval nlohmann_json::nlohmann_json)
+legged_project_target(legged_challenge_command)

@@ -16,3 +16,7 @@ if(TARGET legged_vision_eval)
   legged_add_unit_test(launch_vision_eval_test SOURCES vision_eval_test.cpp LIBS legged_vision_eval)
   add_dependencies(launch_vision_eval_test default_colour_table)
 endif()
+# The challenge harness and command (`legged challenge`).
+if(TARGET legged_challenge_command)
+  legged_add_unit_test(launch_challenge_test SOURCES challenge_test.cpp LIBS legged_challenge_command)
+endif()

@@ -6,3 +6,6 @@ legged_add_unit_test(robot_behaviour_config_test SOURCES behaviour_config_test.c
 legged_add_unit_test(robot_behaviour_planning_test
   SOURCES planning_geometry_test.cpp planning_planner_test.cpp planning_property_test.cpp planning_step_test.cpp
   LIBS legged_robot_core)
+# The challenge behaviour (robot/behaviour/challenge/): Program 2's tree and its skills.
+legged_add_unit_test(robot_behaviour_challenge_test SOURCES challenge_tree_test.cpp challenge_skills_test.cpp
+  LIBS legged_robot_core)

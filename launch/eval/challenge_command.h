@@ -1,0 +1,47 @@
+// `legged challenge striker|collaboration|obstacles`: runs seeded trials of
+// a RoboCup 2000 challenge with the in-process harness (challenge_eval.h)
+// and reports each trial (scored and when, or the ball's distance to the
+// goal at the limit), the success rate, the median time of the successes
+// and whether the target is met (striker >= 90 % within 3 minutes,
+// collaboration >= 70 % within 4, obstacles >= 70 % scored with no
+// contact). With --json one JSON object is the last line of stdout:
+//   {"challenge","team","trials","seed","time_limit_s",
+//    "results":[{"index","seed","scored","own_goal","time_s",
+//                "ball_to_goal_m","kicks","contacts","outside_half_ticks"}],
+//    "summary":{"successes","success_rate","median_time_s",
+//               "median_ball_to_goal_m","target_rate","target_met"},
+//    "wall_s"}
+// Trial i uses seed trial_seed(--seed, i). Errors: "error: <where>: <what>"
+// on stderr, exit 2 (unknown challenge, unknown team, bad value). Progress
+// on stderr: a line per trial. --skills prints the robot-ticks per skill;
+// --trace N prints every Nth tick's truth, belief and skill to stderr;
+// --trial I runs only trial I of the series (to study one).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace legged::launch {
+
+struct ChallengeOptions {
+  std::string challenge;  // striker | collaboration | obstacles
+  std::string team = "unsw";
+  int trials = 1;
+  uint64_t seed = 1;
+  double time_limit_s = 0.0;  // 0: the rules'
+  std::string config_dir;
+  bool skills = false;
+  std::string avoid = "on";   // obstacles: on | off (off: the striker without planner and IR step-away)
+  int trace_every_ticks = 0;  // > 0: print truth and belief every so many ticks (stderr)
+  int only_trial = -1;        // >= 0: run just this trial index of the series
+  bool json = false;
+};
+
+void add_challenge_options(CLI::App& sub, ChallengeOptions& o);
+int run_challenge_command(ChallengeOptions o);
+
+}  // namespace legged::launch

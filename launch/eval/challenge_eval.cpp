@@ -1,0 +1,148 @@
+#include "launch/eval/challenge_eval.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "common/core/rng.h"
+#include "launch/sim/brain_world_bridge.h"
+#include "robot/behaviour/challenge/challenge_behaviour.h"
+#include "robot/core/robot_brain.h"
+#include "worldsim/camera/blob_camera.h"
+#include "worldsim/camera/world_scene.h"
+#include "worldsim/physics/world.h"
+
+namespace legged::launch::eval {
+namespace {
+
+robot::challenge::ChallengeParams params_for(ChallengeKind kind, size_t player_index, const FieldModel& field,
+                                             bool avoid_obstacles) {
+  if (kind == ChallengeKind::kObstacles && avoid_obstacles) return robot::challenge::obstacle_striker_params(field);
+  if (kind != ChallengeKind::kCollaboration) return robot::challenge::striker_params(field);
+  return player_index == 0 ? robot::challenge::passer_params(field) : robot::challenge::shooter_params(field);
+}
+
+GameState playing_state(const TeamConfig& team, double limit_s) {
+  GameState g;
+  g.state = PlayState::kPlaying;
+  g.half_remaining_s = limit_s;
+  g.team(TeamColour::kRed).name = team.name;
+  g.team(TeamColour::kRed).attacks_yellow = true;
+  g.team(TeamColour::kBlue).name = "obstacles";
+  g.team(TeamColour::kBlue).attacks_yellow = false;
+  return g;
+}
+
+// Distance from a body's centre to its rectangle's edge along dir (unit).
+double body_extent_along(const Pose2D& pose, const Vec2& dir, const BodyDef& body) {
+  const Vec2 local = dir.rotated(-pose.heading_rad);
+  const double hx = body.length_m / 2.0, hy = body.width_m / 2.0;
+  const double tx = std::abs(local.x) > 1e-9 ? hx / std::abs(local.x) : 1e18;
+  const double ty = std::abs(local.y) > 1e-9 ? hy / std::abs(local.y) : 1e18;
+  return std::min(tx, ty);
+}
+
+}  // namespace
+
+double body_gap_m(const Pose2D& a, const Pose2D& b, const BodyDef& body) {
+  const Vec2 d = b.position() - a.position();
+  const double dist = d.norm();
+  if (dist < 1e-9) return -body.width_m;
+  const Vec2 u = d * (1.0 / dist);
+  return dist - body_extent_along(a, u, body) - body_extent_along(b, u * -1.0, body);
+}
+
+bool bodies_in_contact(const Pose2D& a, const Pose2D& b, const BodyDef& body) {
+  return body_gap_m(a, b, body) <= kContactGapM;
+}
+
+double rules_time_limit_s(ChallengeKind kind) { return kind == ChallengeKind::kStriker ? 180.0 : 240.0; }
+
+uint64_t trial_seed(uint64_t base, int index) {
+  RngStream rng(base, 6000 + static_cast<uint64_t>(index));
+  return rng.next_u64();
+}
+
+ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgress& progress,
+                               const ChallengeTrace& trace) {
+  worldsim::WorldDef def;
+  def.field = setup.field;
+  def.robot = setup.robot;
+  def.seed = setup.seed;
+  def.physics.legs_move_bodies = true;
+  worldsim::World world(def);
+  const worldsim::BlobCamera camera(setup.field, setup.robot);
+
+  ChallengeOutcome out;
+  out.layout = draw_challenge_setup(setup.kind, setup.field, setup.seed);
+  std::array<bool, kMaxRobots> placed{};
+  for (const PlacedRobot& r : out.layout.players) placed[r.wire_id] = true;
+  for (const PlacedRobot& r : out.layout.obstacles) placed[r.wire_id] = true;
+  for (int w = 0; w < kMaxRobots; ++w) {
+    if (!placed[w]) world.set_active(w, false);
+  }
+  for (const PlacedRobot& r : out.layout.players) world.place_robot(r.wire_id, r.pose);
+  for (const PlacedRobot& r : out.layout.obstacles) world.place_robot(r.wire_id, r.pose);
+  world.place_ball(out.layout.ball_m);
+
+  TeamConfig team = setup.team;
+  team.walk.motion = WalkMotion::kPWalk;
+  std::vector<std::unique_ptr<robot::RobotBrain>> brains;
+  for (size_t i = 0; i < out.layout.players.size(); ++i) {
+    const RobotId id = *RobotId::from_wire(out.layout.players[i].wire_id);
+    auto behaviour = std::make_unique<robot::challenge::ChallengeBehaviour>(
+        id, team, setup.robot, setup.field, params_for(setup.kind, i, setup.field, setup.avoid_obstacles));
+    brains.push_back(
+        std::make_unique<robot::RobotBrain>(id, team, setup.robot, setup.field, setup.seed, std::move(behaviour)));
+  }
+
+  const double limit_s = setup.time_limit_s > 0.0 ? setup.time_limit_s : rules_time_limit_s(setup.kind);
+  const int64_t limit_ticks = static_cast<int64_t>(std::llround(limit_s / robot::kTickS));
+  GameState game = playing_state(team, limit_s);
+  std::array<worldsim::RobotCommand, kMaxRobots> commands{};
+  for (const PlacedRobot& r : out.layout.obstacles) commands[r.wire_id].present = true;  // they stand
+  std::vector<bool> touching(out.layout.players.size() * out.layout.obstacles.size(), false);
+  const Vec2 target = setup.field.goal_centre_m(GoalColour::kYellow);
+
+  while (out.ticks < limit_ticks) {
+    game.tick = world.tick();
+    game.half_remaining_s = limit_s - out.ticks * robot::kTickS;
+    const worldsim::Scene scene = worldsim::scene_of(world);
+    for (size_t i = 0; i < brains.size(); ++i) {
+      const int w = out.layout.players[i].wire_id;
+      const robot::RobotOutputs o = brains[i]->step(sim::robot_inputs(world, camera, scene, w, game));
+      commands[w] = sim::body_command(o);
+      ++out.skills[o.skill];
+      if (trace) trace({world.tick(), w, world.robot(w).pose, world.ball().position_m, o.belief, o.skill});
+    }
+    world.step(commands);
+    ++out.ticks;
+
+    for (size_t i = 0; i < out.layout.players.size(); ++i) {
+      const Pose2D p = world.robot(out.layout.players[i].wire_id).pose;
+      if (setup.kind == ChallengeKind::kCollaboration && (i == 0 ? p.x_m > 0.0 : p.x_m < 0.0)) ++out.outside_half_ticks;
+      for (size_t k = 0; k < out.layout.obstacles.size(); ++k) {
+        const double gap = body_gap_m(p, world.robot(out.layout.obstacles[k].wire_id).pose, setup.robot.body);
+        out.closest_gap_m = std::min(out.closest_gap_m, gap);
+        const bool now = gap <= kContactGapM;
+        const size_t slot = i * out.layout.obstacles.size() + k;
+        if (now && !touching[slot]) ++out.contacts;
+        touching[slot] = now;
+      }
+    }
+    if (const auto goal = world.ball_in_goal()) {
+      out.scored = *goal == GoalColour::kYellow;
+      out.own_goal = !out.scored;
+      break;
+    }
+    if (progress && out.ticks % kChallengeProgressTicks == 0) progress(out.ticks);
+  }
+  out.time_s = out.ticks * robot::kTickS;
+  out.ball_to_goal_m = out.scored ? 0.0 : (world.ball().position_m - target).norm();
+  for (const PlacedRobot& r : out.layout.players) out.kicks += world.robot(r.wire_id).kicks;
+  return out;
+}
+
+}  // namespace legged::launch::eval

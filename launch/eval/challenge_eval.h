@@ -1,0 +1,103 @@
+// The challenge harness behind `legged challenge` (seed 9.1): one trial of
+// a RoboCup 2000 challenge played in ONE process with the real cores, as
+// match_eval.h does for matches: a worldsim::World with bodies moved by
+// their legs, a robot::RobotBrain per challenge robot running the
+// challenge behaviour (robot/behaviour/challenge/), the blob camera. No
+// referee core: the harness is the referee (the game is PLAYING from tick
+// 0; it watches the ball and the clock).
+//
+// REQUIRES: ChallengeSetup: field, robot model, the team config the robots
+//           run (walk, head, behaviour parameters, localisation), the
+//           challenge, the trial's seed, the time limit (0: the rules' 3
+//           minutes for the striker, 4 for the others).
+// PROVIDES: ChallengeOutcome, scored as the rules say: a goal in the target
+//           (yellow) goal within the limit scores, with its time; else the
+//           ball's distance to the target goal-mouth centre when the time
+//           ran out (or when it went into the own goal, which ends the
+//           trial unscored). Also: the kicks, the robot-ticks per skill, the
+//           ticks a collaboration robot's body was outside its half (from
+//           world truth; the rules forbid it), and for the obstacles
+//           challenge the contacts (from world truth: each time a
+//           challenge robot's body comes within kContactGapM of an
+//           obstacle's body, counted once per approach).
+// The robots are NOT told where they start: their world models begin at
+// the kick-off placement, as after any reset, and must localise (the tree's
+// GAINCONFIDENCE) as the seed's did.
+// Deterministic: the same setup (seed included) gives the same outcome.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+
+#include "common/config/robot_model.h"
+#include "common/config/team_config.h"
+#include "common/field/field_model.h"
+#include "launch/eval/challenge_setup.h"
+#include "robot/core/robot_brain.h"
+
+namespace legged::launch::eval {
+
+// Touching bodies' rectangles stay 2 cm apart in the world (Box2D's 1 cm
+// polygon skin on each, as worldsim/sensors/robot_sensors.h notes), so a
+// contact is a gap up to that plus half a centimetre.
+constexpr double kContactGapM = 0.025;
+
+struct ChallengeSetup {
+  FieldModel field;
+  RobotModel robot;
+  TeamConfig team;
+  ChallengeKind kind = ChallengeKind::kStriker;
+  uint64_t seed = 1;
+  double time_limit_s = 0.0;    // 0: the rules' limit for the kind
+  bool avoid_obstacles = true;  // obstacles challenge: planner and IR step-away (false: the plain striker)
+};
+
+// Whether two robot bodies (rectangles of `body` at the poses) are within
+// kContactGapM of touching, measured along the line between their centres
+// (each body's extent to its edge in that direction): exact for bodies
+// side by side or nose to tail, an underestimate of contact corner to
+// corner (a corner that reaches past that line is not seen).
+bool bodies_in_contact(const Pose2D& a, const Pose2D& b, const BodyDef& body);
+// The gap between the two bodies along that line (negative: overlapping).
+double body_gap_m(const Pose2D& a, const Pose2D& b, const BodyDef& body);
+
+// The rules' limit: 180 s for the striker, 240 s for the others.
+double rules_time_limit_s(ChallengeKind kind);
+
+struct ChallengeOutcome {
+  ChallengeLayout layout;
+  bool scored = false;
+  bool own_goal = false;
+  double time_s = 0.0;          // scored: when; else the time played
+  double ball_to_goal_m = 0.0;  // at the end (0 when scored)
+  int64_t ticks = 0;
+  int kicks = 0;
+  int contacts = 0;                       // obstacles challenge
+  double closest_gap_m = 1e9;             // obstacles challenge: the least body_gap_m to an obstacle
+  int64_t outside_half_ticks = 0;         // collaboration
+  std::map<std::string, int64_t> skills;  // robot-ticks per RobotOutputs::skill
+};
+
+using ChallengeProgress = std::function<void(int64_t ticks)>;
+
+// One challenge robot's tick for --trace: world truth beside the belief.
+struct ChallengeTraceRow {
+  int64_t tick = 0;
+  int wire_id = 0;
+  Pose2D truth;
+  Vec2 ball_truth_m;
+  robot::Belief belief;
+  std::string skill;
+};
+using ChallengeTrace = std::function<void(const ChallengeTraceRow&)>;
+constexpr int64_t kChallengeProgressTicks = 1500;
+
+ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgress& progress = {},
+                               const ChallengeTrace& trace = {});
+
+// The seed of trial `index` (0-based) of a series started from `base`.
+uint64_t trial_seed(uint64_t base, int index);
+
+}  // namespace legged::launch::eval

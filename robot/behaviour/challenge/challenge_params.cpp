@@ -1,0 +1,34 @@
+#include "robot/behaviour/challenge/challenge_params.h"
+
+namespace legged::robot::challenge {
+
+ChallengeParams striker_params(const FieldModel& field) {
+  ChallengeParams p;
+  p.defence_team_m = {field.half_length_m() / 2.0, 0.0};
+  return p;
+}
+
+ChallengeParams passer_params(const FieldModel& field) {
+  ChallengeParams p;
+  p.half = HalfConfinement::kBack;
+  p.defence_team_m = {-field.half_length_m() / 2.0, 0.0};
+  p.aim = AimKind::kGoalBeacon;
+  p.shoot_from_x_m = -0.25;  // "just before it reaches the halfway line"
+  p.shoot_range_m = 0.0;     // never by range: the beacon is beyond the goal line
+  p.shoot_aim_deg = 20.0;
+  return p;
+}
+
+ChallengeParams shooter_params(const FieldModel& field) {
+  ChallengeParams p = striker_params(field);
+  p.half = HalfConfinement::kFront;
+  return p;
+}
+
+ChallengeParams obstacle_striker_params(const FieldModel& field) {
+  ChallengeParams p = striker_params(field);
+  p.avoid_obstacles = true;
+  return p;
+}
+
+}  // namespace legged::robot::challenge
