@@ -96,6 +96,8 @@ ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgr
         id, team, setup.robot, setup.field, params_for(setup.kind, i, setup.field, setup.avoid_obstacles));
     brains.push_back(
         std::make_unique<robot::RobotBrain>(id, team, setup.robot, setup.field, setup.seed, std::move(behaviour)));
+    // Put down by hand at a random spot it is not told (the rules).
+    brains.back()->start_unplaced();
   }
 
   const double limit_s = setup.time_limit_s > 0.0 ? setup.time_limit_s : rules_time_limit_s(setup.kind);

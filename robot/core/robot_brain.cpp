@@ -108,6 +108,8 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
   return out;
 }
 
+void RobotBrain::start_unplaced() { impl_->world->start_unplaced(); }
+
 void RobotBrain::set_colour_table(std::shared_ptr<const vision::ColourTable> table) {
   impl_->vision = table ? std::make_unique<vision::FrameVision>(std::move(table)) : nullptr;
   impl_->have_labels = false;

@@ -130,6 +130,9 @@ class RobotBrain {
   // (robot/vision/default_colour_table.h finds the default). Without one, an
   // input image is not looked at (no blobs). The table is shared, read only.
   void set_colour_table(std::shared_ptr<const vision::ColourTable> table);
+  // Before the first step: the robot is put down by hand at a spot it is
+  // not told (WorldModel::start_unplaced), as in the seed's challenges.
+  void start_unplaced();
   // The classified image of the last step() that had an image (for --dump);
   // empty (null data) before.
   vision::LabelImageView last_labels() const;

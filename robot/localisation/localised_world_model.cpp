@@ -48,7 +48,10 @@ void LocalisedWorldModel::update(const Percepts& percepts, const Odometry& last_
 
   // Pose: placed at kick-off, localised otherwise.
   const bool placing = game.state == PlayState::kReady || game.state == PlayState::kSet;
-  if (placing || !initialised_) {
+  if (!initialised_ && !placing && start_unplaced_) {
+    localiser_->reset_unknown();
+    initialised_ = true;
+  } else if (placing || !initialised_) {
     const Pose2D kickoff = kickoff_pose(field_, id_, attacks_yellow, game.kickoff_team == id_.team);
     localiser_->reset(loc::convert_field_team(kickoff, attacks_yellow));
     initialised_ = true;

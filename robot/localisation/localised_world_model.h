@@ -52,6 +52,7 @@ class LocalisedWorldModel : public WorldModel {
   void update(const Percepts& percepts, const Odometry& last_tick_odometry, const GameState& game,
               int64_t tick) override;
   const WorldState& state() const override { return state_; }
+  void start_unplaced() override { start_unplaced_ = true; }
 
   // An obstacle sighting (body frame, from the body centre) this tick.
   void observe_obstacle(localisation::ObstacleId obstacle, double distance_m, double bearing_rad);
@@ -71,6 +72,7 @@ class LocalisedWorldModel : public WorldModel {
   localisation::ObstacleModel obstacle_model_;
   WorldState state_;
   bool initialised_ = false;
+  bool start_unplaced_ = false;  // start_unplaced(): no pose information at the first update
   PlayState last_play_state_ = PlayState::kInitial;
 };
 

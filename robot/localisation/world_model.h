@@ -104,6 +104,12 @@ class WorldModel {
   virtual void update(const Percepts& percepts, const Odometry& last_tick_odometry,
                       const GameState& game, int64_t tick) = 0;
   virtual const WorldState& state() const = 0;
+  // The robot is put down by hand at a spot it is not told (the seed's
+  // challenges): if the first update is not a kick-off placement (READY or
+  // SET), the model starts with no pose information instead of assuming
+  // the kick-off spot. Dead reckoning has nothing to start from and keeps
+  // the kick-off spot.
+  virtual void start_unplaced() {}
   // The belief for RobotOutputs (field frame).
   Belief belief() const;
 };

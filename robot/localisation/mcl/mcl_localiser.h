@@ -92,6 +92,7 @@ class MclLocaliser : public Localiser {
   void observe(const LandmarkObservations& observations) override;
   RobotPoseEstimate estimate() const override;
   void reset(const Pose2D& pose_team) override;
+  void reset_unknown() override { reset_uniform(); }
 
   // Spreads the particles uniformly (no prior).
   void reset_uniform();

@@ -21,6 +21,9 @@
 //     (confidence decay) hang on it.
 // PROVIDES: estimate(): the team-frame pose and a confidence 0..1000.
 // reset(pose) places the robot (kick-off placement, a referee's re-place).
+// reset_unknown() puts it down with no pose information at all (a robot
+// placed by hand at a spot it is not told, as in the seed's challenges):
+// the estimate then has confidence 0 until landmarks say where it is.
 // Implementations are pure and deterministic (randomness from a seeded
 // RngStream passed in as a seed), own no I/O and never throw.
 #pragma once
@@ -78,6 +81,7 @@ class Localiser {
   virtual void observe(const LandmarkObservations& observations) = 0;
   virtual RobotPoseEstimate estimate() const = 0;
   virtual void reset(const Pose2D& pose_team) = 0;
+  virtual void reset_unknown() = 0;
 };
 
 // The one field<->team conversion. Attacking yellow, the frames coincide;

@@ -39,6 +39,11 @@ void SeedLocaliser::reset(const Pose2D& pose_team) {
   last_update_ = SeedUpdate::kNone;
 }
 
+void SeedLocaliser::reset_unknown() {
+  reset(Pose2D{});
+  confidence_ = 0.0;
+}
+
 void SeedLocaliser::odometry(double dx_m, double dy_m, double dheading_rad) {
   if (dx_m == 0.0 && dy_m == 0.0 && dheading_rad == 0.0) return;
   // Moving invalidates the stationary landmarks (seed 5.1: moving them with

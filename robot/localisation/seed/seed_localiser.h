@@ -97,6 +97,9 @@ class SeedLocaliser : public Localiser {
   void observe(const LandmarkObservations& observations) override;
   RobotPoseEstimate estimate() const override;
   void reset(const Pose2D& pose_team) override;
+  // The field centre facing the target goal, confidence 0: the first
+  // landmarks move it at the full rate (seed 5.1: rate 1 below 600).
+  void reset_unknown() override;
 
   struct StationaryLandmark {
     int beacon_index = -1;

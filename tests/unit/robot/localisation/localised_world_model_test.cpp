@@ -94,6 +94,34 @@ TEST(LocalisedWorldModel, SetPlacesTheRobotAtKickOffInBothFramesForEitherMethod)
   }
 }
 
+TEST(LocalisedWorldModel, StartUnplacedInPlayHasNoPoseInformationForEitherMethod) {
+  const FieldModel field;
+  const RobotId id{TeamColour::kRed, 2};
+  for (LocalisationMethod m : {LocalisationMethod::kSeed, LocalisationMethod::kMcl}) {
+    LocalisedWorldModel placed(id, field, def_of(m), 5);
+    placed.update(Percepts(), Odometry{}, game_in(PlayState::kPlaying), 0);
+    LocalisedWorldModel unplaced(id, field, def_of(m), 5);
+    unplaced.start_unplaced();
+    unplaced.update(Percepts(), Odometry{}, game_in(PlayState::kPlaying), 0);
+    // Without start_unplaced the model assumes the kick-off spot and trusts it.
+    EXPECT_GT(placed.state().pose_confidence, 500.0) << static_cast<int>(m);
+    EXPECT_LT(unplaced.state().pose_confidence, 100.0) << static_cast<int>(m);
+  }
+}
+
+TEST(LocalisedWorldModel, StartUnplacedStillTakesAKickOffPlacement) {
+  const FieldModel field;
+  const RobotId id{TeamColour::kRed, 2};
+  LocalisedWorldModel wm(id, field, def_of(LocalisationMethod::kSeed), 5);
+  wm.start_unplaced();
+  const GameState set = game_in(PlayState::kSet);
+  wm.update(Percepts(), Odometry{}, set, 0);
+  const Pose2D expected = kickoff_pose(field, id, true, set.kickoff_team == id.team);
+  EXPECT_NEAR(wm.state().pose.x_m, expected.x_m, 0.05);
+  EXPECT_NEAR(wm.state().pose.y_m, expected.y_m, 0.05);
+  EXPECT_GT(wm.state().pose_confidence, 500.0);
+}
+
 TEST(LocalisedWorldModel, UnseenBallStaysAtItsFieldPointAndLandmarksFollowThePose) {
   const FieldModel field;
   const RobotId id{TeamColour::kRed, 2};
