@@ -67,12 +67,7 @@ uint64_t trial_seed(uint64_t base, int index) {
 
 ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgress& progress,
                                const ChallengeTrace& trace) {
-  worldsim::WorldDef def;
-  def.field = setup.field;
-  def.robot = setup.robot;
-  def.seed = setup.seed;
-  def.physics.legs_move_bodies = true;
-  worldsim::World world(def);
+  worldsim::World world(sim::evaluation_world(setup.field, setup.robot, setup.seed));
   const worldsim::BlobCamera camera(setup.field, setup.robot);
 
   ChallengeOutcome out;

@@ -71,12 +71,7 @@ uint64_t match_seed(uint64_t base, int index) {
 }
 
 MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progress, const MatchEvents& events) {
-  worldsim::WorldDef def;
-  def.field = setup.field;
-  def.robot = setup.robot;
-  def.seed = setup.seed;
-  def.physics.legs_move_bodies = true;
-  worldsim::World world(def);
+  worldsim::World world(sim::evaluation_world(setup.field, setup.robot, setup.seed));
   const worldsim::BlobCamera camera(setup.field, setup.robot);
   referee::RefereeCore ref(setup.rules, setup.field, setup.home.name, setup.away.name);
 

@@ -26,6 +26,18 @@
 
 namespace legged::sim {
 
+// The world an evaluation harness plays in: the field, the robot model, the
+// seed, and bodies moved by their legs (the real thing, whatever the
+// physics default).
+inline worldsim::WorldDef evaluation_world(const FieldModel& field, const RobotModel& robot, uint64_t seed) {
+  worldsim::WorldDef def;
+  def.field = field;
+  def.robot = robot;
+  def.seed = seed;
+  def.physics.legs_move_bodies = true;
+  return def;
+}
+
 robot::RobotInputs robot_inputs(const worldsim::World& world, const worldsim::BlobCamera& camera,
                                 const worldsim::Scene& scene, int wire_id, const GameState& game);
 
