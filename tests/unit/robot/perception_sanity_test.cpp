@@ -9,15 +9,14 @@
 #include "common/field/field_model.h"
 #include "robot/perception/perceive.h"
 #include "robot/perception/sanity_checks.h"
+#include "tests/unit/robot/box_blob.h"
 
 namespace legged::robot {
 namespace {
 
 constexpr int kW = 88, kH = 60;
 
-Blob box(ColourClass c, int x0, int y0, int x1, int y1, uint32_t pixels) {
-  return Blob{c, x0, y0, x1, y1, pixels, 0.5 * (x0 + x1 + 1), 0.5 * (y0 + y1 + 1)};
-}
+constexpr auto box = testing::box_blob;
 
 TEST(PerceptionSanity, SitsOnGreen) {
   const Blob goal = box(ColourClass::kYellow, 30, 20, 50, 30, 200);

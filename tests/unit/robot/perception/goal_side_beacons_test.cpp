@@ -6,6 +6,7 @@
 #include "common/config/config_paths.h"
 #include "robot/perception/perceive.h"
 #include "robot/perception/sanity_checks.h"
+#include "tests/unit/robot/box_blob.h"
 
 namespace legged::robot {
 namespace {
@@ -43,18 +44,7 @@ TEST(GoalSideBeacons, GoalMustLieBetweenTheSideBeacons) {
   EXPECT_TRUE(within_side_beacons(0.4, GoalColour::kBlue, f.field, {{yellow_left, 0.3}}));
 }
 
-Blob blob(ColourClass c, int x0, int y0, int x1, int y1) {
-  Blob b;
-  b.colour = c;
-  b.x_min_px = x0;
-  b.y_min_px = y0;
-  b.x_max_px = x1;
-  b.y_max_px = y1;
-  b.pixel_count = static_cast<uint32_t>((x1 - x0 + 1) * (y1 - y0 + 1));
-  b.centroid_x_px = (x0 + x1 + 1) / 2.0;
-  b.centroid_y_px = (y0 + y1 + 1) / 2.0;
-  return b;
-}
+constexpr auto blob = testing::full_box_blob;
 
 TEST(GoalSideBeacons, PerceiveRefusesAGoalOutsideABeacon) {
   Fixture f;

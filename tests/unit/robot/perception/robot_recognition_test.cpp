@@ -12,22 +12,12 @@
 #include "robot/perception/robots/robot_distance.h"
 #include "robot/perception/robots/robot_sanity_checks.h"
 #include "robot/perception/robots/uniform_patches.h"
+#include "tests/unit/robot/box_blob.h"
 
 namespace legged::robot {
 namespace {
 
-Blob blob(ColourClass c, int x0, int y0, int x1, int y1, uint32_t pixels) {
-  Blob b;
-  b.colour = c;
-  b.x_min_px = x0;
-  b.y_min_px = y0;
-  b.x_max_px = x1;
-  b.y_max_px = y1;
-  b.pixel_count = pixels;
-  b.centroid_x_px = (x0 + x1 + 1) / 2.0;
-  b.centroid_y_px = (y0 + y1 + 1) / 2.0;
-  return b;
-}
+constexpr auto blob = testing::box_blob;
 
 TEST(UniformPatches, NoiseFloorIsLargestPatchOverN) {
   UniformPatchParams p;
