@@ -6,12 +6,18 @@ target_link_libraries(legged_launch PUBLIC legged_dds legged_common legged_refer
 legged_project_target(legged_launch)
 
 add_subdirectory(sim)
+
+# The in-process penalty kick of the tournament's shoot-outs (tournament/shootout_kick.h).
+add_library(legged_shootout_kick STATIC tournament/shootout_kick.cpp)
+target_include_directories(legged_shootout_kick PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_shootout_kick PUBLIC legged_tournament legged_sim_bridge)
+legged_project_target(legged_shootout_kick)
+
 add_subdirectory(eval)
 
 # `legged tournament` (tournament_command.h) with its in-process shoot-out kicks.
-add_library(legged_tournament_command STATIC
-  tournament_command.cpp tournament/shootout_kick.cpp tournament/tournament_progress.cpp)
-target_link_libraries(legged_tournament_command PUBLIC legged_launch legged_tournament legged_sim_bridge)
+add_library(legged_tournament_command STATIC tournament_command.cpp tournament/tournament_progress.cpp)
+target_link_libraries(legged_tournament_command PUBLIC legged_launch legged_shootout_kick)
 legged_project_target(legged_tournament_command)
 
 # `legged ref` (ref_command.h): inject a referee command over DDS.
@@ -25,7 +31,7 @@ target_link_libraries(legged PRIVATE legged_launch legged_loc_eval_command legge
   legged_walk_optimise_command)
 target_link_libraries(legged PRIVATE legged_tournament_command)
 target_link_libraries(legged PRIVATE legged_match_eval_command)
-target_link_libraries(legged PRIVATE legged_challenge_command)
+target_link_libraries(legged PRIVATE legged_challenge_command legged_shootout_eval_command)
 target_link_libraries(legged PRIVATE legged_vision_eval_command legged_view_frame_command)
 legged_project_target(legged)
 # The processes a match launches sit beside `legged`.

@@ -63,3 +63,14 @@ legged_project_target(legged_challenge_eval)
 add_library(legged_challenge_command STATIC challenge_command.cpp)
 target_link_libraries(legged_challenge_command PUBLIC legged_challenge_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_challenge_command)
+
+# legged_shootout_eval: the penalty-kick table (shootout_eval.h) over the
+# tournament's kick simulator; legged_shootout_eval_command: `legged shootout-eval`.
+add_library(legged_shootout_eval STATIC shootout_eval.cpp)
+target_include_directories(legged_shootout_eval PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_shootout_eval PUBLIC legged_shootout_kick)
+legged_project_target(legged_shootout_eval)
+
+add_library(legged_shootout_eval_command STATIC shootout_eval_command.cpp)
+target_link_libraries(legged_shootout_eval_command PUBLIC legged_shootout_eval nlohmann_json::nlohmann_json)
+legged_project_target(legged_shootout_eval_command)

@@ -30,14 +30,9 @@
 //   - set_ticks SET ticks, then PLAYING for duration_s; a goal is
 //     World::ball_in_goal() == yellow at any tick; the kick ends there, at
 //     the time limit, or when the ball is in the other goal.
-// Measured (10 kicks each, seeds kick_seed(7, 0, 1..10), 15 s), goals:
-//   striker       unsw cmu humboldt lrp essex mcgill
-//   cmu goalie     6    7     7      0    7     0
-//   unsw goalie    1    7     7      0    6     0
-//   held cmu       8    8     7      2    7     0
-// The seed's goalie stops the dribbled shots of its own forwards but not
-// the hard kickers; McGill's 3.5 s reaction delay and slow walk use up the
-// time, and LRP's dribble never beats a goalie that plays.
+// How often each team scores (against a goalie that plays, one held, an
+// empty goal): `legged shootout-eval` (launch/eval/shootout_eval.h); the
+// table and its command are in docs/referee.md.
 // Pure and deterministic: the same setup (seed included) gives the same
 // outcome. The world's walk slip and the placements come from the seed.
 #pragma once

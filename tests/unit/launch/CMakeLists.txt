@@ -20,3 +20,7 @@ endif()
 if(TARGET legged_challenge_command)
   legged_add_unit_test(launch_challenge_test SOURCES challenge_test.cpp LIBS legged_challenge_command)
 endif()
+# The shoot-out kick table and its command (`legged shootout-eval`).
+if(TARGET legged_shootout_eval_command)
+  legged_add_unit_test(launch_shootout_eval_test SOURCES shootout_eval_test.cpp LIBS legged_shootout_eval_command)
+endif()
