@@ -39,6 +39,8 @@ add_library(legged_robot_core STATIC
   behaviour/challenge/search_skills.cpp
   behaviour/challenge/ball_skills.cpp
   behaviour/challenge/approach_skills.cpp
+  behaviour/challenge/pass_receiving.cpp
+  behaviour/challenge/line_up.cpp
   behaviour/challenge/challenge_behaviour.cpp
   behaviour/challenge/obstacle_avoidance.cpp
   motion/motion.cpp

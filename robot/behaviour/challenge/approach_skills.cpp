@@ -14,14 +14,19 @@ constexpr double kAlignRangeGain = 1.0;    // forward per metre of distance erro
 
 }  // namespace
 
-SkillStep align(const SkillInputs& in, SkillMemory*) {
+SkillStep align(const SkillInputs& in, SkillMemory* m) {
   SkillStep s;
   const Vec2 b = in.world->ball.relative_m;
   const double err = line_up_error_rad(b, in.line_up_m);
   s.walk = in.ctx->base_command();
   // Stepping right (negative left) swings the robot-ball line
   // counter-clockwise about the ball, which shrinks a positive error.
-  s.walk.left_m_per_step = -std::clamp(err / kAlignFullSideRad, -1.0, 1.0) * in.ctx->walk.max_left_m_per_step;
+  // While the step is saturated the way round is kept: near 180 degrees the
+  // error's sign flips with every wobble of the belief, and a robot taking
+  // it afresh each tick steps left and right and never gets round.
+  if (m->align_dir == 0 || std::abs(err) < kAlignFullSideRad) m->align_dir = err >= 0.0 ? +1 : -1;
+  const double side = std::abs(err) < kAlignFullSideRad ? err / kAlignFullSideRad : m->align_dir;
+  s.walk.left_m_per_step = -side * in.ctx->walk.max_left_m_per_step;
   s.walk.forward_m_per_step = kAlignRangeGain * (b.norm() - kAlignDistanceM);
   s.walk.turn_ccw_rad_per_step = b.angle_rad();
   skills::add_track_ball(b, in.sensors, *in.ctx, &s.walk);

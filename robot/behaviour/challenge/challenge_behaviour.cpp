@@ -4,6 +4,7 @@
 #include <string>
 
 #include "robot/behaviour/challenge/obstacle_avoidance.h"
+#include "robot/behaviour/challenge/pass_receiving.h"
 #include "robot/behaviour/roles/role_common.h"
 #include "robot/behaviour/seed_behaviour.h"
 
@@ -14,7 +15,14 @@ ChallengeBehaviour::ChallengeBehaviour(RobotId id, const TeamConfig& team, const
     : id_(id), field_(field), ctx_(make_skill_context(team, model, field)), params_(params) {}
 
 Vec2 ChallengeBehaviour::aim_of(const WorldState& world) const {
-  if (params_.aim == AimKind::kTargetGoal) return world.target_goal.relative_m;
+  if (params_.aim == AimKind::kTargetGoal) {
+    // The shooter's is the back of the goal (aim_behind_mouth_share 1):
+    // from beside the goal line a shot at the mouth's centre runs along the
+    // line, past the posts. The offset is turned into the body frame by the
+    // believed heading; the goal itself is its sighting when there is one.
+    const Vec2 behind_team{field_.def().goal_depth_m * params_.aim_behind_mouth_share, 0.0};
+    return world.target_goal.relative_m + behind_team.rotated(-world.pose_team.heading_rad);
+  }
   // The beacons level with the target goal line, either side of it: the
   // nearer one (seed 9.2.3).
   const double sign = world.attacks_yellow ? 1.0 : -1.0;
@@ -34,7 +42,16 @@ Vec2 ChallengeBehaviour::aim_of(const WorldState& world) const {
 
 Vec2 ChallengeBehaviour::line_up_of(const WorldState& world) const {
   const Vec2 aim_team = world.pose_team.to_parent(aim_of(world));
-  return world.pose_team.to_relative(line_up_point(world.ball_team_m, aim_team, field_));
+  const Vec2 preferred = line_up_point(world.ball_team_m, aim_team, field_);
+  const LineUpRoom room = line_up_room(field_, params_.half, params_.confinement_margin_m);
+  return world.pose_team.to_relative(reachable_line_up_point(world.ball_team_m, preferred, room));
+}
+
+Vec2 ChallengeBehaviour::defence_team_of(const WorldState& world) const {
+  if (params_.receive_pass && world.ball.known && world.ball_team_m.x < 0.0) {
+    return receiving_point_team_m(world.ball_team_m, field_, params_.receive_x_m);
+  }
+  return params_.defence_team_m;
 }
 
 TreeInputs ChallengeBehaviour::tree_inputs(const WorldState& world) const {
@@ -68,7 +85,7 @@ BehaviourOutput ChallengeBehaviour::decide(const WorldState& world, const RobotI
   si.sensors = roles::sensors_of(in);
   si.aim_m = aim_of(world);
   si.line_up_m = line_up_of(world);
-  si.defence_m = roles::team_to_body(world, params_.defence_team_m);
+  si.defence_m = roles::team_to_body(world, defence_team_of(world));
   si.ctx = &ctx_;
   si.params = &params_;
   si.field = &field_;

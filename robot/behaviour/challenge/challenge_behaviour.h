@@ -36,10 +36,16 @@ class ChallengeBehaviour : public Behaviour {
 
   // The tree's inputs for a WorldState (for monitors and tests).
   TreeInputs tree_inputs(const WorldState& world) const;
-  // The aim (body frame): the target goal, or the nearer beacon beside it.
+  // The aim (body frame): the target goal (its mouth centre, or
+  // params.aim_behind_mouth_share of its depth behind it), or the nearer
+  // beacon beside it.
   Vec2 aim_of(const WorldState& world) const;
-  // line_up_point (challenge_skills.h) for this tick, body frame.
+  // reachable_line_up_point (line_up.h) for this tick, body frame.
   Vec2 line_up_of(const WorldState& world) const;
+  // The defensive position (team frame): params.defence_team_m, or for a
+  // receiver (params.receive_pass) believing the ball in the back half the
+  // receiving point on the expected pass line (pass_receiving.h).
+  Vec2 defence_team_of(const WorldState& world) const;
 
  private:
   void start(const SkillRun& run);

@@ -22,6 +22,8 @@ ChallengeParams passer_params(const FieldModel& field) {
 ChallengeParams shooter_params(const FieldModel& field) {
   ChallengeParams p = striker_params(field);
   p.half = HalfConfinement::kFront;
+  p.receive_pass = true;
+  p.aim_behind_mouth_share = 1.0;  // the ball arrives by the corner: no shots along the goal line
   return p;
 }
 

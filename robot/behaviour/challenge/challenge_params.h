@@ -24,6 +24,10 @@ struct ChallengeParams {
   HalfConfinement half = HalfConfinement::kAny;
   Vec2 defence_team_m{0.75, 0.0};  // "the middle of the front half" (striker)
   AimKind aim = AimKind::kTargetGoal;
+  // kTargetGoal: aim this share of the goal's depth behind the mouth centre
+  // (the shooter: 1, the back of the goal; docs/challenges.md has the
+  // measurements that keep the striker at the mouth).
+  double aim_behind_mouth_share = 0.0;
   double close_m = 0.30;  // Program 2 line 9
   // Localisation (GAINCONFIDENCE): below low the tree looks for beacons;
   // the skill ends once confidence reaches confident (or on its timeout).
@@ -38,6 +42,11 @@ struct ChallengeParams {
   double shoot_aim_deg = 12.0;
   double shoot_from_x_m = 1e9;  // team-frame x; the passer's is just short of halfway
   double confinement_margin_m = 0.05;
+  // The collaboration's shooter (pass_receiving.h): while it believes the
+  // ball in the back half it waits on the expected pass line at x
+  // receive_x_m instead of at defence_team_m.
+  bool receive_pass = false;
+  double receive_x_m = 0.75;
   // The obstacles challenge (seed 9.2.4): walks round the obstacle map's
   // robots with the path planner, and the IR step-away.
   bool avoid_obstacles = false;

@@ -16,16 +16,6 @@ bool is_aligned(const Vec2& ball_m, const Vec2& aim_m, const ChallengeParams& pa
   return std::abs(line_up_error_rad(ball_m, aim_m)) <= tol && std::abs(ball_m.angle_rad()) <= tol;
 }
 
-Vec2 line_up_point(const Vec2& ball_team_m, const Vec2& aim_team_m, const FieldModel& field) {
-  const double hl = field.half_length_m(), hw = field.half_width_m();
-  const Vec2& b = ball_team_m;
-  const bool near_end = b.x > hl - kWallBandM;
-  const bool near_side = std::abs(b.y) > hw - kWallBandM;
-  if (near_end && std::abs(b.y) > field.def().goal_width_m / 2.0) return {b.x, 0.0};
-  if (near_side) return {b.x + 1.0, b.y};
-  return aim_team_m;
-}
-
 WalkCommand walk_along(const Vec2& to_m, double face_rad, const skills::SkillContext& ctx) {
   WalkCommand cmd = ctx.base_command();
   const double fx = std::max(ctx.walk.max_forward_m_per_step, 1e-6);

@@ -18,7 +18,9 @@
 //                done, watching that ball, or turning on the spot looking
 //                round when there is none.
 //   FINDBU       backward at full speed, head sweeping side to side low;
-//                done after 5 steps. Failed (= found) once the ball is seen.
+//                done after 5 steps, or (a robot confined to the front
+//                half) at its halfway line. Failed (= found) once the ball
+//                is seen.
 //   FINDTURN     turn on the spot toward the side the world model puts the
 //                ball (else the target goal), head scanning (ScanForBall);
 //                done after 360 degrees. Failed (= found) once seen.
@@ -44,8 +46,11 @@
 //   SHOOT        the kick (walk type kKickWalkType) for kKickTicks: done.
 //   ALIGN        circle sideways round the ball facing it, keeping
 //                kAlignDistanceM, the sideways step proportional to the
-//                line-up error; done when aligned (never times out itself;
-//                the tree re-decides every tick).
+//                line-up error up to the full step (kAlignFullSideRad);
+//                while it is full the way round chosen first is kept (near
+//                180 degrees the error's sign flips with belief noise);
+//                done when aligned (never times out itself; the tree
+//                re-decides every tick).
 //   GOSIDE       walk to the point kSideM beside the ball and a little behind
 //                it, on the robot's side unless the ball is within kSideM
 //                of a side wall (then the centre side), facing the ball.
@@ -55,6 +60,7 @@
 #include "common/field/field_model.h"
 #include "robot/behaviour/challenge/challenge_params.h"
 #include "robot/behaviour/challenge/challenge_skill.h"
+#include "robot/behaviour/challenge/line_up.h"
 #include "robot/behaviour/skills/scan_for_ball.h"
 #include "robot/behaviour/skills/skill_context.h"
 #include "robot/localisation/world_model.h"
@@ -78,6 +84,7 @@ constexpr double kChinTurnRad = 0.25;
 constexpr double kChinMouthRad = -0.2;
 constexpr double kBallFeltLoad = 0.15;
 constexpr double kAlignDistanceM = 0.22;
+static_assert(kLineUpStandM == kAlignDistanceM, "line_up.h's standing point is where ALIGN holds the body");
 constexpr double kSideM = 0.35;
 
 struct SkillInputs {
@@ -103,6 +110,7 @@ struct SkillMemory {
   int ticks = 0;            // ticks this skill has run (before this one)
   double turned_rad = 0.0;  // FINDTURN
   int turn_dir = 0;         // FINDTURN: +1 ccw, -1 cw; 0 not chosen yet
+  int align_dir = 0;        // ALIGN: the way round while the sideways step is saturated (+1: error > 0)
   int unseen_ticks = 0;     // TOUCHCHEST
   int unfelt_ticks = 0;     // CHINWALK
   int look_ticks = 0;       // GAINCONFIDENCE / CHINWALK's look for beacons
@@ -118,13 +126,8 @@ SkillStep step_skill(ChallengeSkill skill, const SkillInputs& in, SkillMemory* m
 double line_up_error_rad(const Vec2& ball_m, const Vec2& aim_m);
 bool is_aligned(const Vec2& ball_m, const Vec2& aim_m, const ChallengeParams& params);
 
-// The point (team frame) to line the ball up with before taking it: the
-// aim, except with the ball within kWallBandM of a side wall (then straight
-// up the field along the wall: the robot cannot stand between ball and
-// wall; CHINWALK turns to the aim with the ball held) or, outside the goal
-// mouth, of the target goal line (then along that line toward the mouth).
-constexpr double kWallBandM = 0.30;
-Vec2 line_up_point(const Vec2& ball_team_m, const Vec2& aim_team_m, const FieldModel& field);
+// The point to line the ball up with (line_up_point, reachable_line_up_point)
+// is line_up.h's.
 
 // Walk along `to_m` (body frame) at the largest step in the ellipse of the
 // per-step maxima, slowing within a step of it; turn by face_rad.

@@ -54,7 +54,10 @@ SkillStep find_backing_up(const SkillInputs& in, SkillMemory* m) {
   s.walk = in.ctx->base_command();
   s.walk.forward_m_per_step = -in.ctx->walk.max_forward_m_per_step;
   pan_sweep(m->ticks, 2.0 * kPanSweepRad, kSearchTiltRad, &s.walk);
-  if (m->ticks + 1 >= kFindBackSteps * in.ctx->ticks_per_step()) s.result = SkillResult::kDone;
+  // A robot confined to the front half stops at its halfway line: backing
+  // over it would only send it home (the overriding rule) before FINDTURN.
+  const bool at_own_line = in.params->half == HalfConfinement::kFront && in.world->pose_team.x_m <= 0.0;
+  if (at_own_line || m->ticks + 1 >= kFindBackSteps * in.ctx->ticks_per_step()) s.result = SkillResult::kDone;
   return s;
 }
 

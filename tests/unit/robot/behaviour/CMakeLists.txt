@@ -8,4 +8,5 @@ legged_add_unit_test(robot_behaviour_planning_test
   LIBS legged_robot_core)
 # The challenge behaviour (robot/behaviour/challenge/): Program 2's tree and its skills.
 legged_add_unit_test(robot_behaviour_challenge_test SOURCES challenge_tree_test.cpp challenge_skills_test.cpp
+  challenge_collaboration_test.cpp
   LIBS legged_robot_core)
