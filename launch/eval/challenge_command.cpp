@@ -47,7 +47,9 @@ void add_challenge_options(CLI::App& sub, ChallengeOptions& o) {
       ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();
   sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  sub.add_flag("--skills", o.skills, "print the robot-ticks each skill ran, over all trials");
+  sub.add_flag(
+      "--skills", o.skills,
+      "print the robot-ticks each skill ran, over all trials (obstacles: and the skill each contact began in)");
   sub.add_option("--avoid", o.avoid, "obstacles: on, or off to run the plain striker among them (for comparison)")
       ->capture_default_str();
   sub.add_option("--trace", o.trace_every_ticks, "print truth, belief and skill every N ticks (stderr)")
@@ -85,6 +87,7 @@ int run_challenge_command(ChallengeOptions o) {
   nlohmann::json list = nlohmann::json::array();
   std::vector<double> times, distances;
   std::map<std::string, int64_t> skills;
+  std::map<std::string, int> contact_skills;
   int successes = 0;
   eval::ChallengeTrace trace;
   if (o.trace_every_ticks > 0) {
@@ -103,6 +106,13 @@ int run_challenge_command(ChallengeOptions o) {
   if (o.only_trial >= 0) o.trials = 1;
   for (int i = first; i < first + o.trials; ++i) {
     setup.seed = eval::trial_seed(o.seed, i);
+    if (o.trace_every_ticks > 0) {
+      const eval::ChallengeLayout layout = eval::draw_challenge_setup(setup.kind, setup.field, setup.seed);
+      for (const eval::PlacedRobot& r : layout.obstacles) {
+        std::fprintf(stderr, "trace layout: obstacle robot %d at (%5.2f %5.2f %4.0f deg)\n", r.wire_id, r.pose.x_m,
+                     r.pose.y_m, rad_to_deg(r.pose.heading_rad));
+      }
+    }
     const eval::ChallengeOutcome r = eval::run_challenge(
         setup,
         [&](int64_t ticks) {
@@ -110,6 +120,7 @@ int run_challenge_command(ChallengeOptions o) {
         },
         trace);
     for (const auto& [k, v] : r.skills) skills[k] += v;
+    for (const auto& [k, v] : r.contact_skills) contact_skills[k] += v;
     const bool ok = success(setup.kind, r);
     successes += ok;
     if (ok) times.push_back(r.time_s);
@@ -156,6 +167,10 @@ int run_challenge_command(ChallengeOptions o) {
     for (const auto& [k, v] : skills) {
       std::printf("  %-28s %9lld  %5.1f%%\n", k.c_str(), static_cast<long long>(v),
                   100.0 * v / std::max<int64_t>(total, 1));
+    }
+    if (setup.kind == eval::ChallengeKind::kObstacles) {
+      std::printf("contacts by the skill run as each began:\n");
+      for (const auto& [k, v] : contact_skills) std::printf("  %-28s %9d\n", k.c_str(), v);
     }
   }
   if (o.json) {

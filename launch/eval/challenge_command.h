@@ -13,8 +13,10 @@
 //    "wall_s"}
 // Trial i uses seed trial_seed(--seed, i). Errors: "error: <where>: <what>"
 // on stderr, exit 2 (unknown challenge, unknown team, bad value). Progress
-// on stderr: a line per trial. --skills prints the robot-ticks per skill;
-// --trace N prints every Nth tick's truth, belief and skill to stderr;
+// on stderr: a line per trial. --skills prints the robot-ticks per skill
+// (obstacles: and the contacts by the skill run as each began); --trace N
+// prints each trial's obstacle layout and every Nth tick's truth, belief
+// and skill to stderr;
 // --trial I runs only trial I of the series (to study one).
 #pragma once
 

@@ -101,6 +101,7 @@ ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgr
   std::array<worldsim::RobotCommand, kMaxRobots> commands{};
   for (const PlacedRobot& r : out.layout.obstacles) commands[r.wire_id].present = true;  // they stand
   std::vector<bool> touching(out.layout.players.size() * out.layout.obstacles.size(), false);
+  std::vector<std::string> last_skill(out.layout.players.size());
   const Vec2 target = setup.field.goal_centre_m(GoalColour::kYellow);
 
   while (out.ticks < limit_ticks) {
@@ -112,6 +113,7 @@ ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgr
       const robot::RobotOutputs o = brains[i]->step(sim::robot_inputs(world, camera, scene, w, game));
       commands[w] = sim::body_command(o);
       ++out.skills[o.skill];
+      last_skill[i] = o.skill;
       if (trace) trace({world.tick(), w, world.robot(w).pose, world.ball().position_m, o.belief, o.skill});
     }
     world.step(commands);
@@ -125,7 +127,10 @@ ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgr
         out.closest_gap_m = std::min(out.closest_gap_m, gap);
         const bool now = gap <= kContactGapM;
         const size_t slot = i * out.layout.obstacles.size() + k;
-        if (now && !touching[slot]) ++out.contacts;
+        if (now && !touching[slot]) {
+          ++out.contacts;
+          ++out.contact_skills[last_skill[i]];
+        }
         touching[slot] = now;
       }
     }

@@ -78,6 +78,8 @@ struct ChallengeOutcome {
   double closest_gap_m = 1e9;             // obstacles challenge: the least body_gap_m to an obstacle
   int64_t outside_half_ticks = 0;         // collaboration
   std::map<std::string, int64_t> skills;  // robot-ticks per RobotOutputs::skill
+  // Obstacles challenge: the contacts by the skill the robot ran in the tick each began.
+  std::map<std::string, int> contact_skills;
 };
 
 using ChallengeProgress = std::function<void(int64_t ticks)>;

@@ -1,5 +1,8 @@
 #include "robot/behaviour/challenge/obstacle_avoidance.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -12,19 +15,12 @@ namespace legged::robot::challenge {
 
 namespace planning = behaviour::planning;
 
-namespace {
-
-// The seed's X: two bodies' half lengths (0.24 m) leave no room for the
-// noise of the pose and of the obstacle map; of 0.30, 0.40 and 0.50 m, 0.50
-// scored most without contact over 20 trials
-// (docs/challenges.md).
-planning::PlannerParams planner_params() {
-  planning::PlannerParams p;
-  p.clearance_m = kObstacleClearanceM;
-  return p;
+double obstacle_clearance_m(const Vec2& destination_m, const std::vector<Vec2>& obstacles_m) {
+  double nearest_m = std::numeric_limits<double>::infinity();
+  for (const Vec2& o : obstacles_m) nearest_m = std::min(nearest_m, (o - destination_m).norm());
+  if (!std::isfinite(nearest_m)) return kMaxObstacleClearanceM;
+  return std::clamp(nearest_m - kDestinationRoomM, kMinObstacleClearanceM, kMaxObstacleClearanceM);
 }
-
-}  // namespace
 
 void avoid_obstacles(ChallengeSkill ran, const WorldState& world, const RobotInputs& in, const SkillInputs& si,
                      const FieldModel& field, const skills::SkillContext& ctx, BehaviourOutput* out) {
@@ -41,7 +37,9 @@ void avoid_obstacles(ChallengeSkill ran, const WorldState& world, const RobotInp
   }
   std::optional<planning::PathPlan> plan;
   if (destination && !obstacles.empty()) {
-    plan = planning::plan_path(field, world.pose.position(), *destination, obstacles, planner_params());
+    planning::PlannerParams params;
+    params.clearance_m = obstacle_clearance_m(*destination, obstacles);
+    plan = planning::plan_path(field, world.pose.position(), *destination, obstacles, params);
   }
 
   const planning::IrStepAwayParams ir;

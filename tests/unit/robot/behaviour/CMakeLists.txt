@@ -10,3 +10,5 @@ legged_add_unit_test(robot_behaviour_planning_test
 legged_add_unit_test(robot_behaviour_challenge_test SOURCES challenge_tree_test.cpp challenge_skills_test.cpp
   challenge_collaboration_test.cpp
   LIBS legged_robot_core)
+# The obstacles challenge's additions (robot/behaviour/challenge/obstacle_avoidance.h).
+legged_add_unit_test(robot_behaviour_obstacle_avoidance_test SOURCES obstacle_avoidance_test.cpp LIBS legged_robot_core)
