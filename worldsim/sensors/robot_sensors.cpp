@@ -25,6 +25,16 @@ double ray_segment(const Vec2& origin, const Vec2& dir, const Vec2& a, const Vec
   return t;
 }
 
+// Seed 4.3.1: "Below 10 cm, the IR will read somewhere between 10-20 cm". A
+// triangulating range finder's output peaks at its minimum range and falls
+// again closer in, so a target at d < min reads as far beyond min as it is
+// short of it (folded back), within [min, 2 min]. Ours: the seed gives the
+// band, not the curve.
+double near_fold_reading_m(double distance_m, const IrDef& ir) {
+  if (distance_m >= ir.min_range_m) return distance_m;
+  return 2.0 * ir.min_range_m - std::max(distance_m, 0.0);
+}
+
 double ir_range(const World& world, int wire_id) {
   const WorldDef& def = world.def();
   const IrDef& ir = def.robot.ir;
@@ -45,8 +55,8 @@ double ir_range(const World& world, int wire_id) {
                                    r.pose.to_parent({-hl, -hw})};
     for (int k = 0; k < 4; ++k) nearest = std::min(nearest, ray_segment(origin, dir, c[k], c[(k + 1) % 4]));
   }
-  if (nearest < ir.min_range_m || nearest > ir.max_range_m) return ir.no_target_m;
-  return nearest;
+  if (nearest > ir.max_range_m) return ir.no_target_m;
+  return near_fold_reading_m(nearest, ir);
 }
 
 }  // namespace

@@ -5,8 +5,11 @@
 //  - ir_range_m: the head's IR range finder. A ray from the camera position
 //    along the head's forward direction, projected onto the ground plane,
 //    hits the nearest other active robot body or wall (border or goal box);
-//    a hit within [ir.min_range_m, ir.max_range_m] reads its distance,
-//    anything else reads ir.no_target_m. As in the seed, when the effective
+//    a hit within [ir.min_range_m, ir.max_range_m] reads its distance; a
+//    hit closer than min_range_m reads folded back into [min, 2 min]
+//    (2 min - distance: the seed's "below 10 cm, the IR will read somewhere
+//    between 10-20 cm"); no hit, or one beyond max_range_m, reads
+//    ir.no_target_m. As in the seed, when the effective
 //    pitch tilt*cos(pan) is below ir.pitch_cutoff_rad (looking down at the
 //    floor) the reading is always no_target_m.
 //  - chin_switch: the ball touches the front face of the body: its surface

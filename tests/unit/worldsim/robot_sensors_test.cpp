@@ -47,6 +47,22 @@ TEST_F(RobotSensorsTest, IrMeasuresDistanceToRobotAhead) {
   EXPECT_NEAR(read_sensors(*world_, 0).ir_range_m, face - camera_forward_m(), 1e-4);
 }
 
+// Seed 4.3.1: below 10 cm the IR reads between 10 and 20 cm, never
+// "nothing": a robot in contact ahead is still seen (folded: 2 min - d).
+TEST_F(RobotSensorsTest, IrBelowMinRangeReadsFoldedBackNotNothing) {
+  const IrDef& ir = world_->def().robot.ir;
+  world_->set_active(3, true);
+  for (const double gap_m : {0.01, 0.04, 0.08}) {
+    world_->place_robot(0, {0.0, 0.0, 0.0});
+    const double face = camera_forward_m() + gap_m;  // the near face this far ahead of the camera
+    world_->place_robot(3, {face + world_->def().robot.body.width_m / 2, 0.0, kPi / 2});
+    const double reading = read_sensors(*world_, 0).ir_range_m;
+    EXPECT_NEAR(reading, 2 * ir.min_range_m - gap_m, 1e-4) << "gap " << gap_m;
+    EXPECT_GE(reading, ir.min_range_m);
+    EXPECT_LE(reading, 2 * ir.min_range_m);
+  }
+}
+
 TEST_F(RobotSensorsTest, IrMeasuresDistanceToWall) {
   world_->place_robot(0, {1.0, 0.5, 0.0});
   const double wall_x = world_->def().field.half_length_m();
