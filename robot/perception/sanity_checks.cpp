@@ -13,6 +13,13 @@ bool boxes_overlap(const Blob& a, const Blob& b, int grow_px) {
          a.y_min_px - grow_px <= b.y_max_px && b.y_min_px <= a.y_max_px + grow_px;
 }
 
+// Pixels of the intersection of two blobs' bounding boxes (0 if apart).
+double box_intersection_px(const Blob& a, const Blob& b) {
+  const int w = std::min(a.x_max_px, b.x_max_px) - std::max(a.x_min_px, b.x_min_px) + 1;
+  const int h = std::min(a.y_max_px, b.y_max_px) - std::max(a.y_min_px, b.y_min_px) + 1;
+  return w > 0 && h > 0 ? static_cast<double>(w) * h : 0.0;
+}
+
 }  // namespace
 
 bool sits_on_green(const BlobList& blobs, int index, int image_height_px) {
@@ -37,11 +44,18 @@ bool goal_shape_plausible(const Blob& b, int image_width_px, int image_height_px
 
 bool more_red_than_orange(const BlobList& blobs, int index) {
   const Blob& ball = blobs[index];
-  uint64_t red = 0;
+  const double box_px = static_cast<double>(ball.width_px()) * ball.height_px();
+  double red_in_box_px = 0.0;
   for (const Blob& r : blobs) {
-    if (r.colour == ColourClass::kRobotRed && boxes_overlap(r, ball, 0)) red += r.pixel_count;
+    if (r.colour != ColourClass::kRobotRed) continue;
+    const double overlap_px = box_intersection_px(r, ball);
+    if (overlap_px <= 0.0) continue;
+    // A blob's pixels spread evenly over its box.
+    red_in_box_px += r.pixel_count * overlap_px / (static_cast<double>(r.width_px()) * r.height_px());
   }
-  return red > ball.pixel_count;
+  // A pixel has one class: what the orange pixels cover is not red.
+  red_in_box_px = std::min(red_in_box_px, box_px - ball.pixel_count);
+  return red_in_box_px > ball.pixel_count;
 }
 
 bool near_yellow_goal(const BlobList& blobs, int index) {

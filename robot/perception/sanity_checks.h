@@ -14,9 +14,17 @@
 //     a whole goal is about 2:1, so a blob cut by no image edge must have
 //     width >= kGoalMinAspect * height (a tall thin yellow or blue patch is
 //     a band, a robot or clutter, not a goal); a cut blob is not judged.
-//   - more_red_than_orange(blobs, i): the robot_red pixels of blobs whose
-//     bounding boxes overlap the orange blob's box outnumber its orange
-//     pixels: a red uniform whose edge blurred into orange, not the ball.
+//   - more_red_than_orange(blobs, i): the seed's "more red pixels than
+//     orange pixels in the orange bounding box": a red uniform whose edge
+//     blurred into orange, not the ball. Blobs carry no pixel map, so the
+//     robot_red pixels inside the orange box are estimated: each red blob's
+//     pixel count times the share of its own box that lies in the orange
+//     box, summed, and at most the orange box's pixels that are not orange.
+//     A whole ball seen in front of a red robot (orange filling ~79 % of
+//     its box) therefore always passes; counting every pixel of any red
+//     blob touching the box (as before) hid the ball from everyone each
+//     time a red robot was near it: a bias for the red team
+//     (docs/behaviour.md, "Side bias").
 //   - near_yellow_goal(blobs, i): a yellow blob's bounding box, grown by
 //     kNearGoalPx, overlaps the orange blob's.
 //   - within_side_beacons(azimuth, goal, field, beacons): the seed's "the

@@ -36,10 +36,29 @@ TEST(PerceptionSanity, GoalShape) {
 }
 
 TEST(PerceptionSanity, MoreRedThanOrange) {
-  const Blob orange = box(ColourClass::kOrange, 40, 30, 45, 35, 20);
-  EXPECT_TRUE(more_red_than_orange({orange, box(ColourClass::kRobotRed, 35, 25, 50, 40, 120)}, 0));
-  EXPECT_FALSE(more_red_than_orange({orange, box(ColourClass::kRobotRed, 35, 25, 50, 40, 10)}, 0));
-  EXPECT_FALSE(more_red_than_orange({orange, box(ColourClass::kRobotRed, 60, 25, 70, 40, 120)}, 0));  // elsewhere
+  // A sparse orange fringe (12 of its 36 box pixels) on a dense red uniform
+  // (200 of 256): ~28 red pixels in the orange box, at most 24 not orange.
+  const Blob fringe = box(ColourClass::kOrange, 40, 30, 45, 35, 12);
+  const Blob uniform = box(ColourClass::kRobotRed, 35, 25, 50, 40, 200);
+  EXPECT_TRUE(more_red_than_orange({fringe, uniform}, 0));
+  EXPECT_FALSE(more_red_than_orange({fringe, box(ColourClass::kRobotRed, 35, 25, 50, 40, 20)}, 0));  // sparse red
+  EXPECT_FALSE(more_red_than_orange({fringe, box(ColourClass::kRobotRed, 60, 25, 70, 40, 150)}, 0));  // elsewhere
+  // Only the part of a red blob inside the orange box counts: the uniform
+  // overlapping the fringe's box by one column (6 of its 256 box pixels).
+  EXPECT_FALSE(more_red_than_orange({fringe, box(ColourClass::kRobotRed, 45, 20, 60, 35, 256)}, 0));
+  // Red blobs add up: each covers half the fringe's box (~11 red pixels in
+  // it, fewer than the 12 orange); the two together ~22.
+  const Blob left = box(ColourClass::kRobotRed, 40, 30, 42, 40, 20);
+  const Blob right = box(ColourClass::kRobotRed, 43, 30, 45, 40, 20);
+  EXPECT_FALSE(more_red_than_orange({fringe, left}, 0));
+  EXPECT_TRUE(more_red_than_orange({fringe, left, right}, 0));
+}
+
+TEST(PerceptionSanity, WholeBallInFrontOfARedRobotIsNotRed) {
+  // A whole ball fills ~79 % of its box, so at most ~21 % can be red, however
+  // dense the uniform behind it: the ball is seen, as in front of a blue robot.
+  const Blob ball = box(ColourClass::kOrange, 40, 30, 45, 35, 28);
+  EXPECT_FALSE(more_red_than_orange({ball, box(ColourClass::kRobotRed, 30, 20, 60, 50, 900)}, 0));
 }
 
 TEST(PerceptionSanity, NearYellowGoal) {
@@ -71,8 +90,13 @@ TEST(PerceptionSanity, RedOrangeAndOffCarpetOrangeByTheYellowGoalAreNoBall) {
   const Blob ball = box(ColourClass::kOrange, 40, 40, 45, 45, 28);
   const Blob carpet = box(ColourClass::kFieldGreen, 0, 30, 87, 59, 2000);
   ASSERT_TRUE(perceive({ball, carpet}, head, m.model, m.field).ball.seen);
-  const Blob uniform = box(ColourClass::kRobotRed, 36, 36, 50, 50, 150);
-  EXPECT_FALSE(perceive({ball, carpet, uniform}, head, m.model, m.field).ball.seen);
+  // A sparse orange fringe on a dense red uniform is no ball; the whole
+  // ball in front of the same uniform is.
+  const Blob fringe = box(ColourClass::kOrange, 40, 40, 45, 45, 12);
+  ASSERT_TRUE(perceive({fringe, carpet}, head, m.model, m.field).ball.seen);
+  const Blob uniform = box(ColourClass::kRobotRed, 36, 36, 50, 50, 200);
+  EXPECT_FALSE(perceive({fringe, carpet, uniform}, head, m.model, m.field).ball.seen);
+  EXPECT_TRUE(perceive({ball, carpet, uniform}, head, m.model, m.field).ball.seen);
   // Beside the yellow goal: with the carpet under it still a ball, without not.
   const Blob yellow = box(ColourClass::kYellow, 46, 34, 80, 44, 300);
   EXPECT_TRUE(perceive({ball, carpet, yellow}, head, m.model, m.field).ball.seen);
