@@ -1,8 +1,10 @@
 #include "launch/eval/match_eval.h"
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "common/core/rng.h"
@@ -63,11 +65,37 @@ std::optional<int> possessing_side(const worldsim::World& world) {
   return side;
 }
 
+// Whether the camera shows the ball: an orange blob with pixels (the blob
+// camera draws orange for the ball only).
+bool ball_in_view(const BlobList& blobs) {
+  return std::any_of(blobs.begin(), blobs.end(),
+                     [](const Blob& b) { return b.colour == ColourClass::kOrange && b.pixel_count > 0; });
+}
+
 }  // namespace
 
 uint64_t match_seed(uint64_t base, int index) {
   RngStream rng(base, 5000 + static_cast<uint64_t>(index));
   return rng.next_u64();
+}
+
+MatchEvalSetup swapped_sides(MatchEvalSetup setup) {
+  std::swap(setup.home, setup.away);
+  std::swap(setup.teamcomm_home, setup.teamcomm_away);
+  return setup;
+}
+
+MatchOutcome swapped_sides(MatchOutcome o) {
+  std::swap(o.home_goals, o.away_goals);
+  std::swap(o.home_possession, o.away_possession);
+  std::swap(o.home_kicks, o.away_kicks);
+  std::swap(o.home_penalties, o.away_penalties);
+  std::swap(o.home_refused_reports, o.away_refused_reports);
+  std::swap(o.home_goals_by_half, o.away_goals_by_half);
+  std::swap(o.home_ball_in_view_ticks, o.away_ball_in_view_ticks);
+  std::swap(o.home_ball_unseen_ticks, o.away_ball_unseen_ticks);
+  std::swap(o.home_skills, o.away_skills);
+  return o;
 }
 
 MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progress, const MatchEvents& events) {
@@ -99,8 +127,10 @@ MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progre
     apply(step.controls, &world);
     for (const referee::GameEvent& e : step.events) {
       if (events) events(e);
-      if (e.type != "penalized" || !e.team) continue;
-      ++(*e.team == TeamColour::kRed ? out.home_penalties : out.away_penalties);
+      if (!e.team) continue;
+      const bool home = *e.team == TeamColour::kRed;
+      if (e.type == "penalized") ++(home ? out.home_penalties : out.away_penalties);
+      if (e.type == "goal") ++(home ? out.home_goals_by_half : out.away_goals_by_half)[step.state.half == 1 ? 0 : 1];
     }
     const GameState& game = step.state;
     const int64_t tick = world.tick();
@@ -113,6 +143,11 @@ MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progre
       commands[w] = sim::body_command(o);
       reports[w] = o.team_report;
       ++(w < kPlayersPerTeam ? out.home_skills : out.away_skills)[o.skill];
+      if (ball_in_view(brains[w]->last_blobs())) {
+        const bool home = w < kPlayersPerTeam;
+        ++(home ? out.home_ball_in_view_ticks : out.away_ball_in_view_ticks);
+        if (!brains[w]->last_percepts().ball.seen) ++(home ? out.home_ball_unseen_ticks : out.away_ball_unseen_ticks);
+      }
     }
     // Post this tick's reports (usable by teammates from the next tick).
     for (int w = 0; w < kMaxRobots; ++w) {

@@ -24,11 +24,14 @@
 //           share of clock-running ticks in which the robot nearest the
 //           ball, within kPossessionRangeM, was of that side; ticks with
 //           nobody that close count for neither), kicks, penalties and
-//           refused teammates' reports per side, the ticks of each skill;
+//           refused teammates' reports per side, goals per half, the
+//           robot-ticks the ball was in view but not recognised, the ticks
+//           of each skill;
 //           every referee event to the `events` callback when given.
 // Deterministic: the same setup (seed included) gives the same outcome.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -68,6 +71,18 @@ struct MatchOutcome {
   int away_penalties = 0;
   int home_refused_reports = 0;
   int away_refused_reports = 0;
+  // Goals scored in the first [0] and second [1] half. The sides change
+  // ends at half time: home attacks the yellow goal in the first half.
+  std::array<int, 2> home_goals_by_half{};
+  std::array<int, 2> away_goals_by_half{};
+  // Robot-ticks in which a side's camera showed the ball (an orange blob),
+  // and of those the ticks its recognition found no ball (a sanity check
+  // refused it, or it could not be measured). A side bias in vision shows
+  // here first (docs/behaviour.md, "Side bias").
+  int64_t home_ball_in_view_ticks = 0;
+  int64_t away_ball_in_view_ticks = 0;
+  int64_t home_ball_unseen_ticks = 0;
+  int64_t away_ball_unseen_ticks = 0;
   // Ticks each skill name (RobotOutputs::skill) ran, summed over a side's robots.
   std::map<std::string, int64_t> home_skills;
   std::map<std::string, int64_t> away_skills;
@@ -85,5 +100,12 @@ MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progre
 
 // The seed of match `index` (0-based) of a series started from `base`.
 uint64_t match_seed(uint64_t base, int index);
+
+// Changing colours (`match-eval --alternate-sides`): the setup with the two
+// teams (configs and teamcomm) swapped, so the away team plays red; and an
+// outcome with its home_* and away_* fields swapped, to read a match played
+// with swapped_sides(setup) from the original home team's side.
+MatchEvalSetup swapped_sides(MatchEvalSetup setup);
+MatchOutcome swapped_sides(MatchOutcome outcome);
 
 }  // namespace legged::launch::eval

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <map>
 #include <cstdio>
@@ -21,6 +22,11 @@ bool parse_on_off(const std::string& text, bool* out) {
   if (text == "on") return *out = true, true;
   if (text == "off") return *out = false, true;
   return false;
+}
+
+// The share of the ticks with the ball in view in which it was not recognised.
+double unseen_share(int64_t unseen_ticks, int64_t in_view_ticks) {
+  return in_view_ticks > 0 ? static_cast<double>(unseen_ticks) / in_view_ticks : 0.0;
 }
 
 }  // namespace
@@ -44,6 +50,9 @@ void add_match_eval_options(CLI::App& sub, MatchEvalOptions& o) {
   sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub.add_flag("--skills", o.skills, "print the robot-ticks each skill ran, per side, over all matches");
   sub.add_flag("--events", o.events, "print every referee event (goals, penalties and their reasons, ...) to stderr");
+  sub.add_flag("--alternate-sides", o.alternate_sides,
+               "change colours every other match: matches 2, 4, ... put --home's team in blue (with its\n"
+               "teamcomm setting); results stay those of --home's team");
   sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
 }
 
@@ -80,15 +89,20 @@ int run_match_eval(MatchEvalOptions o) {
   double poss_home = 0.0, poss_away = 0.0;
   nlohmann::json list = nlohmann::json::array();
   std::map<std::string, int64_t> home_skills, away_skills;
+  std::array<int, 2> home_goals_by_half{}, away_goals_by_half{};
+  int64_t home_in_view = 0, away_in_view = 0, home_unseen = 0, away_unseen = 0;
   for (int i = 0; i < o.matches; ++i) {
     setup.seed = eval::match_seed(o.seed, i);
-    const eval::MatchOutcome r = eval::play_match(setup, [&](int64_t ticks) {
+    const bool home_in_blue = o.alternate_sides && i % 2 == 1;
+    const eval::MatchOutcome played = eval::play_match(home_in_blue ? eval::swapped_sides(setup) : setup,
+                                                       [&](int64_t ticks) {
       std::fprintf(stderr, "match-eval: match %d/%d: %lld ticks\n", i + 1, o.matches, static_cast<long long>(ticks));
     }, [&](const referee::GameEvent& e) {
       if (!o.events) return;
       std::fprintf(stderr, "match-eval: match %d/%d: tick %lld: %s: %s\n", i + 1, o.matches,
                    static_cast<long long>(e.tick), e.type.c_str(), e.detail.c_str());
     });
+    const eval::MatchOutcome r = home_in_blue ? eval::swapped_sides(played) : played;
     for (const auto& [k, v] : r.home_skills) home_skills[k] += v;
     for (const auto& [k, v] : r.away_skills) away_skills[k] += v;
     wins += r.home_goals > r.away_goals;
@@ -101,13 +115,26 @@ int run_match_eval(MatchEvalOptions o) {
     std::fprintf(stderr, "match-eval: [%d/%d] %s %d - %d %s (possession %.0f%% / %.0f%%)\n", i + 1, o.matches,
                  o.home.c_str(), r.home_goals, r.away_goals, o.away.c_str(), 100 * r.home_possession,
                  100 * r.away_possession);
-    std::printf("%3d  seed %20llu  %s %2d - %2d %s  possession %3.0f%% / %3.0f%%  kicks %d / %d  penalties %d / %d"
-                "  refused reports %d / %d\n",
-                i + 1, static_cast<unsigned long long>(setup.seed), o.home.c_str(), r.home_goals, r.away_goals,
-                o.away.c_str(), 100 * r.home_possession, 100 * r.away_possession, r.home_kicks, r.away_kicks,
-                r.home_penalties, r.away_penalties, r.home_refused_reports, r.away_refused_reports);
+    std::printf("%3d  seed %20llu  %s%s %2d - %2d %s  halves %d-%d / %d-%d  possession %3.0f%% / %3.0f%%"
+                "  kicks %d / %d  penalties %d / %d  refused reports %d / %d  ball unseen %3.0f%% / %3.0f%%\n",
+                i + 1, static_cast<unsigned long long>(setup.seed), o.home.c_str(), home_in_blue ? " (blue)" : "",
+                r.home_goals, r.away_goals, o.away.c_str(), r.home_goals_by_half[0], r.away_goals_by_half[0],
+                r.home_goals_by_half[1], r.away_goals_by_half[1], 100 * r.home_possession, 100 * r.away_possession,
+                r.home_kicks, r.away_kicks, r.home_penalties, r.away_penalties, r.home_refused_reports,
+                r.away_refused_reports,
+                100.0 * unseen_share(r.home_ball_unseen_ticks, r.home_ball_in_view_ticks),
+                100.0 * unseen_share(r.away_ball_unseen_ticks, r.away_ball_in_view_ticks));
+    for (int h = 0; h < 2; ++h) {
+      home_goals_by_half[h] += r.home_goals_by_half[h];
+      away_goals_by_half[h] += r.away_goals_by_half[h];
+    }
+    home_in_view += r.home_ball_in_view_ticks;
+    away_in_view += r.away_ball_in_view_ticks;
+    home_unseen += r.home_ball_unseen_ticks;
+    away_unseen += r.away_ball_unseen_ticks;
     list.push_back({{"index", i},
                     {"seed", setup.seed},
+                    {"home_colour", home_in_blue ? "blue" : "red"},
                     {"home_goals", r.home_goals},
                     {"away_goals", r.away_goals},
                     {"home_possession", r.home_possession},
@@ -118,6 +145,12 @@ int run_match_eval(MatchEvalOptions o) {
                     {"away_penalties", r.away_penalties},
                     {"home_refused_reports", r.home_refused_reports},
                     {"away_refused_reports", r.away_refused_reports},
+                    {"home_goals_by_half", r.home_goals_by_half},
+                    {"away_goals_by_half", r.away_goals_by_half},
+                    {"home_ball_in_view_ticks", r.home_ball_in_view_ticks},
+                    {"away_ball_in_view_ticks", r.away_ball_in_view_ticks},
+                    {"home_ball_unseen_ticks", r.home_ball_unseen_ticks},
+                    {"away_ball_unseen_ticks", r.away_ball_unseen_ticks},
                     {"ticks", r.ticks}});
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -125,6 +158,10 @@ int run_match_eval(MatchEvalOptions o) {
               "goals %d - %d; possession %.0f%% / %.0f%%; %.1f s wall\n",
               o.home.c_str(), o.teamcomm_home.c_str(), o.away.c_str(), o.teamcomm_away.c_str(), o.matches, o.half_s,
               wins, draws, losses, goals_for, goals_against, 100 * poss_home, 100 * poss_away, wall_s);
+  std::printf("goals by half%s: first %d - %d, second %d - %d; ball in view but unseen %.1f%% / %.1f%%\n",
+              o.alternate_sides ? " (colours alternated)" : " (red attacks the yellow goal in the first)",
+              home_goals_by_half[0], away_goals_by_half[0], home_goals_by_half[1], away_goals_by_half[1],
+              100.0 * unseen_share(home_unseen, home_in_view), 100.0 * unseen_share(away_unseen, away_in_view));
   if (o.skills) {
     for (const auto& [side, skills] : {std::pair{&o.home, &home_skills}, std::pair{&o.away, &away_skills}}) {
       int64_t total = 0;
@@ -144,11 +181,16 @@ int run_match_eval(MatchEvalOptions o) {
     j["seed"] = o.seed;
     j["teamcomm_home"] = setup.teamcomm_home;
     j["teamcomm_away"] = setup.teamcomm_away;
+    j["alternate_sides"] = o.alternate_sides;
     j["results"] = list;
     j["summary"] = {{"home_wins", wins},         {"draws", draws},
                     {"home_losses", losses},     {"home_goals", goals_for},
                     {"away_goals", goals_against}, {"home_possession", poss_home},
-                    {"away_possession", poss_away}};
+                    {"away_possession", poss_away},
+                    {"home_goals_by_half", home_goals_by_half},
+                    {"away_goals_by_half", away_goals_by_half},
+                    {"home_ball_unseen_share", unseen_share(home_unseen, home_in_view)},
+                    {"away_ball_unseen_share", unseen_share(away_unseen, away_in_view)}};
     j["wall_s"] = wall_s;
     std::printf("%s\n", j.dump().c_str());
   }

@@ -5,10 +5,23 @@
 // possession for the home side. With --json one JSON object is the last
 // line of stdout:
 //   {"home","away","matches","half_s","seed","teamcomm_home","teamcomm_away",
-//    "results":[{"index","seed","home_goals","away_goals","home_possession",
-//                "away_possession","home_kicks","away_kicks","ticks"}],
+//    "alternate_sides",
+//    "results":[{"index","seed","home_colour","home_goals","away_goals",
+//                "home_possession","away_possession","home_kicks","away_kicks",
+//                "home_penalties","away_penalties","home_refused_reports",
+//                "away_refused_reports","home_goals_by_half","away_goals_by_half",
+//                "home_ball_in_view_ticks","away_ball_in_view_ticks",
+//                "home_ball_unseen_ticks","away_ball_unseen_ticks","ticks"}],
 //    "summary":{"home_wins","draws","home_losses","home_goals","away_goals",
-//               "home_possession","away_possession"},"wall_s"}
+//               "home_possession","away_possession","home_goals_by_half",
+//               "away_goals_by_half","home_ball_unseen_share",
+//               "away_ball_unseen_share"},"wall_s"}
+// "home" is always --home's team; it plays red unless --alternate-sides
+// puts it in blue (matches 2, 4, ...: "home_colour"), with its own
+// teamcomm setting. Goals by half are [first, second]; red attacks the
+// yellow goal in the first half. Ball unseen: the share of a side's
+// robot-ticks with the ball in its camera's blobs in which recognition
+// found no ball (match_eval.h).
 // Match i is played with seed match_seed(--seed, i). Errors: "error:
 // <where>: <what>" on stderr, exit 2 (unknown team, bad value). Progress on
 // stderr: a line per match and every kProgressTicks ticks. --skills prints
@@ -35,6 +48,7 @@ struct MatchEvalOptions {
   std::string config_dir;
   bool skills = false;  // print the ticks per skill of each side
   bool events = false;  // print every referee event to stderr
+  bool alternate_sides = false;  // --home's team in blue in every other match
   bool json = false;
 };
 
