@@ -27,9 +27,11 @@ behaviour:
   # walk type 2) loses more than it gains against the simple baseline (5 of
   # 10 won with it, 10 of 10 without), so UNSW charges (dribble/bunt) instead.
   kick_enabled: false
-  # Measured too: with the ball call on, teamcomm made UNSW lose to itself
-  # without teamcomm (3 won, 11 lost over 20 matches); with it off (teamcomm
-  # still gives backup and the shared ball) 10 won, 7 lost.
+  # Measured too (docs/behaviour.md, after the side-bias fix, 40 matches
+  # from both sides and with colours alternated): with the ball call on,
+  # teamcomm made UNSW lose to itself without teamcomm (12 won, 24 lost);
+  # with it off (teamcomm still gives the penalty fence and the shared
+  # ball) 22 won, 10 lost.
   call_ball: false
   # Measured (docs/behaviour.md): backing up from teammates' reports (the
   # seed saw its teammates; teamcomm off never backs up) cost teamcomm on
