@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "behaviour_test_world.h"
+#include "challenge_skill_fixture.h"
 #include "robot/behaviour/challenge/challenge_behaviour.h"
 #include "robot/behaviour/challenge/challenge_skills.h"
 #include "robot/behaviour/challenge/line_up.h"
@@ -156,26 +157,13 @@ TEST(GoalAim, TheShooterAimsAtTheBackOfTheGoalTheStrikerAtTheMouth) {
   EXPECT_NEAR(beacon_team.y, f.beacons()[0].position_m.y, 1e-9);
 }
 
-class CollaborationSkillsTest : public ::testing::Test {
+class CollaborationSkillsTest : public testing::ChallengeSkillFixture {
  protected:
+  CollaborationSkillsTest() : ChallengeSkillFixture(shooter_params(FieldModel{})) {}
   SkillInputs inputs(const WorldState& w, const Vec2& line_up_team) {
-    world_ = w;
-    SkillInputs in;
-    in.world = &world_;
-    in.aim_m = world_.target_goal.relative_m;
-    in.line_up_m = world_.pose_team.to_relative(line_up_team);
-    in.defence_m = world_.pose_team.to_relative(params_.defence_team_m);
-    in.ctx = &ctx_;
-    in.params = &params_;
-    in.field = &field_;
-    return in;
+    return inputs_for(w, line_up_team, params_.defence_team_m);
   }
-  FieldModel field_;
-  skills::SkillContext ctx_ = testing::test_context();
-  ChallengeParams params_ = shooter_params(FieldModel{});
-  WorldState world_;
 };
-
 TEST_F(CollaborationSkillsTest, AlignKeepsItsWayRoundWhenTheErrorFlipsAtHalfATurn) {
   // The robot exactly on the wrong side of the ball (the passer of trial 19,
   // seed 2): the error is +-180 degrees, its sign flips with belief noise.

@@ -7,30 +7,18 @@
 #include <cmath>
 
 #include "behaviour_test_world.h"
+#include "challenge_skill_fixture.h"
 
 namespace legged::robot::challenge {
 namespace {
 
-class ChallengeSkillsTest : public ::testing::Test {
+class ChallengeSkillsTest : public testing::ChallengeSkillFixture {
  protected:
+  ChallengeSkillsTest() : ChallengeSkillFixture(striker_params(FieldModel{})) {}
   SkillInputs inputs(const WorldState& w, const Vec2& defence_team = {0.75, 0.0}) {
-    world_ = w;
-    SkillInputs in;
-    in.world = &world_;
-    in.aim_m = world_.target_goal.relative_m;
-    in.line_up_m = in.aim_m;
-    in.defence_m = world_.pose_team.to_relative(defence_team);
-    in.ctx = &ctx_;
-    in.params = &params_;
-    in.field = &field_;
-    return in;
+    return inputs_for(w, std::nullopt, defence_team);
   }
-  FieldModel field_;
-  skills::SkillContext ctx_ = testing::test_context();
-  ChallengeParams params_ = striker_params(FieldModel{});
-  WorldState world_;
 };
-
 TEST_F(ChallengeSkillsTest, WalkAlongReachesTheEllipseOfStepMaxima) {
   // Straight ahead: the full forward step; straight left: the full left step.
   WalkCommand ahead = walk_along({1.0, 0.0}, 0.0, ctx_);
