@@ -86,15 +86,7 @@ MatchEvalSetup swapped_sides(MatchEvalSetup setup) {
 }
 
 MatchOutcome swapped_sides(MatchOutcome o) {
-  std::swap(o.home_goals, o.away_goals);
-  std::swap(o.home_possession, o.away_possession);
-  std::swap(o.home_kicks, o.away_kicks);
-  std::swap(o.home_penalties, o.away_penalties);
-  std::swap(o.home_refused_reports, o.away_refused_reports);
-  std::swap(o.home_goals_by_half, o.away_goals_by_half);
-  std::swap(o.home_ball_in_view_ticks, o.away_ball_in_view_ticks);
-  std::swap(o.home_ball_unseen_ticks, o.away_ball_unseen_ticks);
-  std::swap(o.home_skills, o.away_skills);
+  std::swap(o.home, o.away);
   return o;
 }
 
@@ -128,9 +120,9 @@ MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progre
     for (const referee::GameEvent& e : step.events) {
       if (events) events(e);
       if (!e.team) continue;
-      const bool home = *e.team == TeamColour::kRed;
-      if (e.type == "penalized") ++(home ? out.home_penalties : out.away_penalties);
-      if (e.type == "goal") ++(home ? out.home_goals_by_half : out.away_goals_by_half)[step.state.half == 1 ? 0 : 1];
+      SideOutcome& side = *e.team == TeamColour::kRed ? out.home : out.away;
+      if (e.type == "penalized") ++side.penalties;
+      if (e.type == "goal") ++side.goals_by_half[step.state.half == 1 ? 0 : 1];
     }
     const GameState& game = step.state;
     const int64_t tick = world.tick();
@@ -142,11 +134,11 @@ MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progre
       const robot::RobotOutputs o = brains[w]->step(in);
       commands[w] = sim::body_command(o);
       reports[w] = o.team_report;
-      ++(w < kPlayersPerTeam ? out.home_skills : out.away_skills)[o.skill];
+      SideOutcome& side = w < kPlayersPerTeam ? out.home : out.away;
+      ++side.skills[o.skill];
       if (ball_in_view(brains[w]->last_blobs())) {
-        const bool home = w < kPlayersPerTeam;
-        ++(home ? out.home_ball_in_view_ticks : out.away_ball_in_view_ticks);
-        if (!brains[w]->last_percepts().ball.seen) ++(home ? out.home_ball_unseen_ticks : out.away_ball_unseen_ticks);
+        ++side.ball_in_view_ticks;
+        if (!brains[w]->last_percepts().ball.seen) ++side.ball_unseen_ticks;
       }
     }
     // Post this tick's reports (usable by teammates from the next tick).
@@ -157,7 +149,7 @@ MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progre
       if (!teamcomm::is_send_tick(tick, id.player, team.teamcomm.send_every_ticks)) continue;
       for (int m = 0; m < kMaxRobots; ++m) {
         if (m == w || !comm[m] || m / kPlayersPerTeam != w / kPlayersPerTeam) continue;
-        if (!mailboxes[m]->accept(reports[w])) ++(m < kPlayersPerTeam ? out.home_refused_reports : out.away_refused_reports);
+        if (!mailboxes[m]->accept(reports[w])) ++(m < kPlayersPerTeam ? out.home : out.away).refused_reports;
       }
     }
     world.step(commands);
@@ -169,15 +161,13 @@ MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progre
     if (progress && out.ticks % kProgressTicks == 0) progress(out.ticks);
   }
   const GameState& final_state = ref.state();
-  out.home_goals = final_state.team(TeamColour::kRed).score;
-  out.away_goals = final_state.team(TeamColour::kBlue).score;
+  out.home.goals = final_state.team(TeamColour::kRed).score;
+  out.away.goals = final_state.team(TeamColour::kBlue).score;
   if (clock_ticks > 0) {
-    out.home_possession = static_cast<double>(possession[0]) / clock_ticks;
-    out.away_possession = static_cast<double>(possession[1]) / clock_ticks;
+    out.home.possession = static_cast<double>(possession[0]) / clock_ticks;
+    out.away.possession = static_cast<double>(possession[1]) / clock_ticks;
   }
-  for (int w = 0; w < kMaxRobots; ++w) {
-    (w < kPlayersPerTeam ? out.home_kicks : out.away_kicks) += world.robot(w).kicks;
-  }
+  for (int w = 0; w < kMaxRobots; ++w) (w < kPlayersPerTeam ? out.home : out.away).kicks += world.robot(w).kicks;
   return out;
 }
 

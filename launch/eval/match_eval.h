@@ -57,35 +57,32 @@ struct MatchEvalSetup {
   uint64_t seed = 1;
 };
 
-struct MatchOutcome {
-  int home_goals = 0;
-  int away_goals = 0;
-  int64_t ticks = 0;
-  double home_possession = 0.0;  // 0..1
-  double away_possession = 0.0;
-  int home_kicks = 0;  // kicks that launched the ball (worldsim RobotState::kicks)
-  int away_kicks = 0;
-  // Robots of a side penalised by the referee ("penalized" events), and
+// What one side did in a match.
+struct SideOutcome {
+  int goals = 0;
+  double possession = 0.0;  // 0..1
+  int kicks = 0;            // kicks that launched the ball (worldsim RobotState::kicks)
+  // Robots of the side penalised by the referee ("penalized" events), and
   // teammates' reports the side's mailboxes refused (teamcomm on only).
-  int home_penalties = 0;
-  int away_penalties = 0;
-  int home_refused_reports = 0;
-  int away_refused_reports = 0;
+  int penalties = 0;
+  int refused_reports = 0;
   // Goals scored in the first [0] and second [1] half. The sides change
   // ends at half time: home attacks the yellow goal in the first half.
-  std::array<int, 2> home_goals_by_half{};
-  std::array<int, 2> away_goals_by_half{};
-  // Robot-ticks in which a side's camera showed the ball (an orange blob),
-  // and of those the ticks its recognition found no ball (a sanity check
-  // refused it, or it could not be measured). A side bias in vision shows
-  // here first (docs/behaviour.md, "Side bias").
-  int64_t home_ball_in_view_ticks = 0;
-  int64_t away_ball_in_view_ticks = 0;
-  int64_t home_ball_unseen_ticks = 0;
-  int64_t away_ball_unseen_ticks = 0;
-  // Ticks each skill name (RobotOutputs::skill) ran, summed over a side's robots.
-  std::map<std::string, int64_t> home_skills;
-  std::map<std::string, int64_t> away_skills;
+  std::array<int, 2> goals_by_half{};
+  // Robot-ticks in which the side's cameras showed the ball (an orange
+  // blob), and of those the ticks its recognition found no ball (a sanity
+  // check refused it, or it could not be measured). A side bias in vision
+  // shows here first (docs/behaviour.md, "Side bias").
+  int64_t ball_in_view_ticks = 0;
+  int64_t ball_unseen_ticks = 0;
+  // Ticks each skill name (RobotOutputs::skill) ran, summed over the side's robots.
+  std::map<std::string, int64_t> skills;
+};
+
+struct MatchOutcome {
+  SideOutcome home;  // red
+  SideOutcome away;  // blue
+  int64_t ticks = 0;
 };
 
 // Called every kProgressTicks ticks with the ticks done.
@@ -103,8 +100,8 @@ uint64_t match_seed(uint64_t base, int index);
 
 // Changing colours (`match-eval --alternate-sides`): the setup with the two
 // teams (configs and teamcomm) swapped, so the away team plays red; and an
-// outcome with its home_* and away_* fields swapped, to read a match played
-// with swapped_sides(setup) from the original home team's side.
+// outcome with its two sides swapped, to read a match played with
+// swapped_sides(setup) from the original home team's side.
 MatchEvalSetup swapped_sides(MatchEvalSetup setup);
 MatchOutcome swapped_sides(MatchOutcome outcome);
 

@@ -29,6 +29,32 @@ double unseen_share(int64_t unseen_ticks, int64_t in_view_ticks) {
   return in_view_ticks > 0 ? static_cast<double>(unseen_ticks) / in_view_ticks : 0.0;
 }
 
+// One match's side added into a series total (possession averaged over
+// `matches`).
+void add_to(eval::SideOutcome* total, const eval::SideOutcome& one, int matches) {
+  total->goals += one.goals;
+  total->possession += one.possession / matches;
+  total->kicks += one.kicks;
+  total->penalties += one.penalties;
+  total->refused_reports += one.refused_reports;
+  for (int h = 0; h < 2; ++h) total->goals_by_half[h] += one.goals_by_half[h];
+  total->ball_in_view_ticks += one.ball_in_view_ticks;
+  total->ball_unseen_ticks += one.ball_unseen_ticks;
+  for (const auto& [k, v] : one.skills) total->skills[k] += v;
+}
+
+// A match's side as JSON fields named <side>_goals, <side>_possession, ...
+void put_side(nlohmann::json* j, const std::string& side, const eval::SideOutcome& o) {
+  (*j)[side + "_goals"] = o.goals;
+  (*j)[side + "_possession"] = o.possession;
+  (*j)[side + "_kicks"] = o.kicks;
+  (*j)[side + "_penalties"] = o.penalties;
+  (*j)[side + "_refused_reports"] = o.refused_reports;
+  (*j)[side + "_goals_by_half"] = o.goals_by_half;
+  (*j)[side + "_ball_in_view_ticks"] = o.ball_in_view_ticks;
+  (*j)[side + "_ball_unseen_ticks"] = o.ball_unseen_ticks;
+}
+
 }  // namespace
 
 void add_match_eval_options(CLI::App& sub, MatchEvalOptions& o) {
@@ -85,12 +111,9 @@ int run_match_eval(MatchEvalOptions o) {
 
   const auto start = std::chrono::steady_clock::now();  // for the report only, never a decision
   std::vector<eval::MatchOutcome> results;
-  int wins = 0, draws = 0, losses = 0, goals_for = 0, goals_against = 0;
-  double poss_home = 0.0, poss_away = 0.0;
+  int wins = 0, draws = 0, losses = 0;
   nlohmann::json list = nlohmann::json::array();
-  std::map<std::string, int64_t> home_skills, away_skills;
-  std::array<int, 2> home_goals_by_half{}, away_goals_by_half{};
-  int64_t home_in_view = 0, away_in_view = 0, home_unseen = 0, away_unseen = 0;
+  eval::SideOutcome home_total, away_total;
   for (int i = 0; i < o.matches; ++i) {
     setup.seed = eval::match_seed(o.seed, i);
     const bool home_in_blue = o.alternate_sides && i % 2 == 1;
@@ -103,67 +126,43 @@ int run_match_eval(MatchEvalOptions o) {
                    static_cast<long long>(e.tick), e.type.c_str(), e.detail.c_str());
     });
     const eval::MatchOutcome r = home_in_blue ? eval::swapped_sides(played) : played;
-    for (const auto& [k, v] : r.home_skills) home_skills[k] += v;
-    for (const auto& [k, v] : r.away_skills) away_skills[k] += v;
-    wins += r.home_goals > r.away_goals;
-    draws += r.home_goals == r.away_goals;
-    losses += r.home_goals < r.away_goals;
-    goals_for += r.home_goals;
-    goals_against += r.away_goals;
-    poss_home += r.home_possession / o.matches;
-    poss_away += r.away_possession / o.matches;
+    add_to(&home_total, r.home, o.matches);
+    add_to(&away_total, r.away, o.matches);
+    wins += r.home.goals > r.away.goals;
+    draws += r.home.goals == r.away.goals;
+    losses += r.home.goals < r.away.goals;
     std::fprintf(stderr, "match-eval: [%d/%d] %s %d - %d %s (possession %.0f%% / %.0f%%)\n", i + 1, o.matches,
-                 o.home.c_str(), r.home_goals, r.away_goals, o.away.c_str(), 100 * r.home_possession,
-                 100 * r.away_possession);
+                 o.home.c_str(), r.home.goals, r.away.goals, o.away.c_str(), 100 * r.home.possession,
+                 100 * r.away.possession);
     std::printf("%3d  seed %20llu  %s%s %2d - %2d %s  halves %d-%d / %d-%d  possession %3.0f%% / %3.0f%%"
                 "  kicks %d / %d  penalties %d / %d  refused reports %d / %d  ball unseen %3.0f%% / %3.0f%%\n",
                 i + 1, static_cast<unsigned long long>(setup.seed), o.home.c_str(), home_in_blue ? " (blue)" : "",
-                r.home_goals, r.away_goals, o.away.c_str(), r.home_goals_by_half[0], r.away_goals_by_half[0],
-                r.home_goals_by_half[1], r.away_goals_by_half[1], 100 * r.home_possession, 100 * r.away_possession,
-                r.home_kicks, r.away_kicks, r.home_penalties, r.away_penalties, r.home_refused_reports,
-                r.away_refused_reports,
-                100.0 * unseen_share(r.home_ball_unseen_ticks, r.home_ball_in_view_ticks),
-                100.0 * unseen_share(r.away_ball_unseen_ticks, r.away_ball_in_view_ticks));
-    for (int h = 0; h < 2; ++h) {
-      home_goals_by_half[h] += r.home_goals_by_half[h];
-      away_goals_by_half[h] += r.away_goals_by_half[h];
-    }
-    home_in_view += r.home_ball_in_view_ticks;
-    away_in_view += r.away_ball_in_view_ticks;
-    home_unseen += r.home_ball_unseen_ticks;
-    away_unseen += r.away_ball_unseen_ticks;
-    list.push_back({{"index", i},
-                    {"seed", setup.seed},
-                    {"home_colour", home_in_blue ? "blue" : "red"},
-                    {"home_goals", r.home_goals},
-                    {"away_goals", r.away_goals},
-                    {"home_possession", r.home_possession},
-                    {"away_possession", r.away_possession},
-                    {"home_kicks", r.home_kicks},
-                    {"away_kicks", r.away_kicks},
-                    {"home_penalties", r.home_penalties},
-                    {"away_penalties", r.away_penalties},
-                    {"home_refused_reports", r.home_refused_reports},
-                    {"away_refused_reports", r.away_refused_reports},
-                    {"home_goals_by_half", r.home_goals_by_half},
-                    {"away_goals_by_half", r.away_goals_by_half},
-                    {"home_ball_in_view_ticks", r.home_ball_in_view_ticks},
-                    {"away_ball_in_view_ticks", r.away_ball_in_view_ticks},
-                    {"home_ball_unseen_ticks", r.home_ball_unseen_ticks},
-                    {"away_ball_unseen_ticks", r.away_ball_unseen_ticks},
-                    {"ticks", r.ticks}});
+                r.home.goals, r.away.goals, o.away.c_str(), r.home.goals_by_half[0], r.away.goals_by_half[0],
+                r.home.goals_by_half[1], r.away.goals_by_half[1], 100 * r.home.possession, 100 * r.away.possession,
+                r.home.kicks, r.away.kicks, r.home.penalties, r.away.penalties, r.home.refused_reports,
+                r.away.refused_reports,
+                100.0 * unseen_share(r.home.ball_unseen_ticks, r.home.ball_in_view_ticks),
+                100.0 * unseen_share(r.away.ball_unseen_ticks, r.away.ball_in_view_ticks));
+    nlohmann::json match = {{"index", i}, {"seed", setup.seed}, {"home_colour", home_in_blue ? "blue" : "red"}};
+    put_side(&match, "home", r.home);
+    put_side(&match, "away", r.away);
+    match["ticks"] = r.ticks;
+    list.push_back(match);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("%s (teamcomm %s) vs %s (teamcomm %s), %d matches of 2 x %.0f s: %d won, %d drawn, %d lost; "
               "goals %d - %d; possession %.0f%% / %.0f%%; %.1f s wall\n",
               o.home.c_str(), o.teamcomm_home.c_str(), o.away.c_str(), o.teamcomm_away.c_str(), o.matches, o.half_s,
-              wins, draws, losses, goals_for, goals_against, 100 * poss_home, 100 * poss_away, wall_s);
+              wins, draws, losses, home_total.goals, away_total.goals, 100 * home_total.possession,
+              100 * away_total.possession, wall_s);
   std::printf("goals by half%s: first %d - %d, second %d - %d; ball in view but unseen %.1f%% / %.1f%%\n",
               o.alternate_sides ? " (colours alternated)" : " (red attacks the yellow goal in the first)",
-              home_goals_by_half[0], away_goals_by_half[0], home_goals_by_half[1], away_goals_by_half[1],
-              100.0 * unseen_share(home_unseen, home_in_view), 100.0 * unseen_share(away_unseen, away_in_view));
+              home_total.goals_by_half[0], away_total.goals_by_half[0], home_total.goals_by_half[1],
+              away_total.goals_by_half[1],
+              100.0 * unseen_share(home_total.ball_unseen_ticks, home_total.ball_in_view_ticks),
+              100.0 * unseen_share(away_total.ball_unseen_ticks, away_total.ball_in_view_ticks));
   if (o.skills) {
-    for (const auto& [side, skills] : {std::pair{&o.home, &home_skills}, std::pair{&o.away, &away_skills}}) {
+    for (const auto& [side, skills] : {std::pair{&o.home, &home_total.skills}, std::pair{&o.away, &away_total.skills}}) {
       int64_t total = 0;
       for (const auto& kv : *skills) total += kv.second;
       std::printf("skills of %s (robot-ticks):\n", side->c_str());
@@ -184,13 +183,13 @@ int run_match_eval(MatchEvalOptions o) {
     j["alternate_sides"] = o.alternate_sides;
     j["results"] = list;
     j["summary"] = {{"home_wins", wins},         {"draws", draws},
-                    {"home_losses", losses},     {"home_goals", goals_for},
-                    {"away_goals", goals_against}, {"home_possession", poss_home},
-                    {"away_possession", poss_away},
-                    {"home_goals_by_half", home_goals_by_half},
-                    {"away_goals_by_half", away_goals_by_half},
-                    {"home_ball_unseen_share", unseen_share(home_unseen, home_in_view)},
-                    {"away_ball_unseen_share", unseen_share(away_unseen, away_in_view)}};
+                    {"home_losses", losses},     {"home_goals", home_total.goals},
+                    {"away_goals", away_total.goals}, {"home_possession", home_total.possession},
+                    {"away_possession", away_total.possession},
+                    {"home_goals_by_half", home_total.goals_by_half},
+                    {"away_goals_by_half", away_total.goals_by_half},
+                    {"home_ball_unseen_share", unseen_share(home_total.ball_unseen_ticks, home_total.ball_in_view_ticks)},
+                    {"away_ball_unseen_share", unseen_share(away_total.ball_unseen_ticks, away_total.ball_in_view_ticks)}};
     j["wall_s"] = wall_s;
     std::printf("%s\n", j.dump().c_str());
   }

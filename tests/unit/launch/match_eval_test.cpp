@@ -27,11 +27,11 @@ TEST(MatchEval, SameSeedSameMatch) {
   const MatchEvalSetup s = short_match("unsw", "simple", 3);
   const MatchOutcome a = play_match(s);
   const MatchOutcome b = play_match(s);
-  EXPECT_EQ(a.home_goals, b.home_goals);
-  EXPECT_EQ(a.away_goals, b.away_goals);
+  EXPECT_EQ(a.home.goals, b.home.goals);
+  EXPECT_EQ(a.away.goals, b.away.goals);
   EXPECT_EQ(a.ticks, b.ticks);
-  EXPECT_EQ(a.home_possession, b.home_possession);
-  EXPECT_EQ(a.home_kicks, b.home_kicks);
+  EXPECT_EQ(a.home.possession, b.home.possession);
+  EXPECT_EQ(a.home.kicks, b.home.kicks);
 }
 
 TEST(MatchEval, PlaysBothHalvesAndSomebodyReachesTheBall) {
@@ -41,21 +41,21 @@ TEST(MatchEval, PlaysBothHalvesAndSomebodyReachesTheBall) {
   // Two halves of 500 clock ticks plus the READY/SET phases.
   EXPECT_GE(m.ticks, 1000);
   EXPECT_EQ(progress_calls, m.ticks / kProgressTicks);
-  EXPECT_GT(m.home_possession + m.away_possession, 0.05);
-  EXPECT_LE(m.home_possession + m.away_possession, 1.0);
+  EXPECT_GT(m.home.possession + m.away.possession, 0.05);
+  EXPECT_LE(m.home.possession + m.away.possession, 1.0);
 }
 
 TEST(MatchEval, GoalsByHalfAddUpToTheScoreAndUnseenBallsAreInView) {
   MatchEvalSetup s = short_match("unsw", "simple", 3);
   s.rules.half_s = 90.0;
   const MatchOutcome m = play_match(s);
-  ASSERT_GT(m.home_goals + m.away_goals, 0);  // else the sums below say nothing
-  EXPECT_EQ(m.home_goals_by_half[0] + m.home_goals_by_half[1], m.home_goals);
-  EXPECT_EQ(m.away_goals_by_half[0] + m.away_goals_by_half[1], m.away_goals);
-  EXPECT_GT(m.home_ball_in_view_ticks, 0);
-  EXPECT_GT(m.away_ball_in_view_ticks, 0);
-  EXPECT_LE(m.home_ball_unseen_ticks, m.home_ball_in_view_ticks);
-  EXPECT_LE(m.away_ball_unseen_ticks, m.away_ball_in_view_ticks);
+  ASSERT_GT(m.home.goals + m.away.goals, 0);  // else the sums below say nothing
+  EXPECT_EQ(m.home.goals_by_half[0] + m.home.goals_by_half[1], m.home.goals);
+  EXPECT_EQ(m.away.goals_by_half[0] + m.away.goals_by_half[1], m.away.goals);
+  EXPECT_GT(m.home.ball_in_view_ticks, 0);
+  EXPECT_GT(m.away.ball_in_view_ticks, 0);
+  EXPECT_LE(m.home.ball_unseen_ticks, m.home.ball_in_view_ticks);
+  EXPECT_LE(m.away.ball_unseen_ticks, m.away.ball_in_view_ticks);
 }
 
 TEST(MatchEval, SwappedSidesSwapsTeamsAndEveryPerSideResult) {
@@ -70,34 +70,34 @@ TEST(MatchEval, SwappedSidesSwapsTeamsAndEveryPerSideResult) {
   EXPECT_EQ(t.seed, s.seed);
 
   MatchOutcome o;
-  o.home_goals = 1, o.away_goals = 2, o.ticks = 7;
-  o.home_possession = 0.25, o.away_possession = 0.5;
-  o.home_kicks = 3, o.away_kicks = 4, o.home_penalties = 5, o.away_penalties = 6;
-  o.home_refused_reports = 8, o.away_refused_reports = 9;
-  o.home_goals_by_half = {1, 0}, o.away_goals_by_half = {0, 2};
-  o.home_ball_in_view_ticks = 10, o.away_ball_in_view_ticks = 11;
-  o.home_ball_unseen_ticks = 12, o.away_ball_unseen_ticks = 13;
-  o.home_skills["a"] = 14, o.away_skills["b"] = 15;
+  o.home.goals = 1, o.away.goals = 2, o.ticks = 7;
+  o.home.possession = 0.25, o.away.possession = 0.5;
+  o.home.kicks = 3, o.away.kicks = 4, o.home.penalties = 5, o.away.penalties = 6;
+  o.home.refused_reports = 8, o.away.refused_reports = 9;
+  o.home.goals_by_half = {1, 0}, o.away.goals_by_half = {0, 2};
+  o.home.ball_in_view_ticks = 10, o.away.ball_in_view_ticks = 11;
+  o.home.ball_unseen_ticks = 12, o.away.ball_unseen_ticks = 13;
+  o.home.skills["a"] = 14, o.away.skills["b"] = 15;
   const MatchOutcome p = swapped_sides(o);
-  EXPECT_EQ(p.home_goals, 2);
-  EXPECT_EQ(p.away_goals, 1);
+  EXPECT_EQ(p.home.goals, 2);
+  EXPECT_EQ(p.away.goals, 1);
   EXPECT_EQ(p.ticks, 7);
-  EXPECT_EQ(p.home_possession, 0.5);
-  EXPECT_EQ(p.away_possession, 0.25);
-  EXPECT_EQ(p.home_kicks, 4);
-  EXPECT_EQ(p.away_kicks, 3);
-  EXPECT_EQ(p.home_penalties, 6);
-  EXPECT_EQ(p.away_penalties, 5);
-  EXPECT_EQ(p.home_refused_reports, 9);
-  EXPECT_EQ(p.away_refused_reports, 8);
-  EXPECT_EQ(p.home_goals_by_half, (std::array<int, 2>{0, 2}));
-  EXPECT_EQ(p.away_goals_by_half, (std::array<int, 2>{1, 0}));
-  EXPECT_EQ(p.home_ball_in_view_ticks, 11);
-  EXPECT_EQ(p.away_ball_in_view_ticks, 10);
-  EXPECT_EQ(p.home_ball_unseen_ticks, 13);
-  EXPECT_EQ(p.away_ball_unseen_ticks, 12);
-  EXPECT_EQ(p.home_skills.count("b"), 1u);
-  EXPECT_EQ(p.away_skills.count("a"), 1u);
+  EXPECT_EQ(p.home.possession, 0.5);
+  EXPECT_EQ(p.away.possession, 0.25);
+  EXPECT_EQ(p.home.kicks, 4);
+  EXPECT_EQ(p.away.kicks, 3);
+  EXPECT_EQ(p.home.penalties, 6);
+  EXPECT_EQ(p.away.penalties, 5);
+  EXPECT_EQ(p.home.refused_reports, 9);
+  EXPECT_EQ(p.away.refused_reports, 8);
+  EXPECT_EQ(p.home.goals_by_half, (std::array<int, 2>{0, 2}));
+  EXPECT_EQ(p.away.goals_by_half, (std::array<int, 2>{1, 0}));
+  EXPECT_EQ(p.home.ball_in_view_ticks, 11);
+  EXPECT_EQ(p.away.ball_in_view_ticks, 10);
+  EXPECT_EQ(p.home.ball_unseen_ticks, 13);
+  EXPECT_EQ(p.away.ball_unseen_ticks, 12);
+  EXPECT_EQ(p.home.skills.count("b"), 1u);
+  EXPECT_EQ(p.away.skills.count("a"), 1u);
 }
 
 TEST(MatchEval, SeriesSeedsDiffer) {
