@@ -48,14 +48,25 @@ TEST(MatchEval, PlaysBothHalvesAndSomebodyReachesTheBall) {
 TEST(MatchEval, GoalsByHalfAddUpToTheScoreAndUnseenBallsAreInView) {
   MatchEvalSetup s = short_match("unsw", "simple", 3);
   s.rules.half_s = 90.0;
-  const MatchOutcome m = play_match(s);
+  // The goal events, split at the referee's "second_half" event.
+  std::array<std::array<int, 2>, 2> goals_seen{};  // [red, blue][half]
+  int half = 0;
+  const MatchOutcome m = play_match(s, {}, [&](const referee::GameEvent& e) {
+    if (e.type == "second_half") half = 1;
+    if (e.type == "goal" && e.team) ++goals_seen[*e.team == TeamColour::kRed ? 0 : 1][half];
+  });
   ASSERT_GT(m.home.goals + m.away.goals, 0);  // else the sums below say nothing
+  EXPECT_EQ(m.home.goals_by_half, goals_seen[0]);
+  EXPECT_EQ(m.away.goals_by_half, goals_seen[1]);
   EXPECT_EQ(m.home.goals_by_half[0] + m.home.goals_by_half[1], m.home.goals);
   EXPECT_EQ(m.away.goals_by_half[0] + m.away.goals_by_half[1], m.away.goals);
-  EXPECT_GT(m.home.ball_in_view_ticks, 0);
-  EXPECT_GT(m.away.ball_in_view_ticks, 0);
-  EXPECT_LE(m.home.ball_unseen_ticks, m.home.ball_in_view_ticks);
-  EXPECT_LE(m.away.ball_unseen_ticks, m.away.ball_in_view_ticks);
+  // In view: some robot-ticks of each side, at most all of them; unseen:
+  // recognition refuses a ball in view far less than half the time.
+  for (const SideOutcome* side : {&m.home, &m.away}) {
+    EXPECT_GT(side->ball_in_view_ticks, 0);
+    EXPECT_LE(side->ball_in_view_ticks, m.ticks * kPlayersPerTeam);
+    EXPECT_LT(side->ball_unseen_ticks, side->ball_in_view_ticks / 2);
+  }
 }
 
 TEST(MatchEval, SwappedSidesSwapsTeamsAndEveryPerSideResult) {

@@ -35,14 +35,16 @@ TEST(ShootoutEval, EachCellCountsTheTournamentsOwnKicks) {
     EXPECT_EQ(cells[g].kicks, 3);
     // The same kicks a shoot-out with match seed 7 plays for its home side.
     int goals = 0;
+    int64_t ticks = 0;
     for (int k = 1; k <= s.kicks; ++k) {
       KickSetup kick{s.field, s.robot, s.strikers[0], s.goalies[g].team, kick_seed(7, 0, k), s.kick_duration_s};
       kick.goalie_plays = s.goalies[g].plays;
-      goals += simulate_kick(kick).goal ? 1 : 0;
+      const KickOutcome outcome = simulate_kick(kick);
+      goals += outcome.goal ? 1 : 0;
+      ticks += outcome.ticks;
     }
     EXPECT_EQ(cells[g].goals, goals) << cells[g].goalie;
-    EXPECT_GT(cells[g].mean_kick_s, 0.0);
-    EXPECT_LE(cells[g].mean_kick_s, s.kick_duration_s + 1.0);
+    EXPECT_NEAR(cells[g].mean_kick_s, ticks * 0.040 / s.kicks, 1e-9) << cells[g].goalie;  // 40 ms ticks
   }
 }
 

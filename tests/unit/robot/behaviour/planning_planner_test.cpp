@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 
 #include "common/field/field_model.h"
 #include "robot/behaviour/planning/field_margin.h"
@@ -300,8 +302,14 @@ TEST(PathPlanner, PreferredSidesAreKeptUnlessAnotherWayIsShorterByMoreThanTheMar
 }
 
 TEST(PathPlanner, RejectionNamesAreDistinct) {
-  EXPECT_STRNE(rejection_name(Rejection::kEdgeMargin), rejection_name(Rejection::kBetweenOverlapping));
-  EXPECT_STRNE(rejection_name(Rejection::kEntersCircle), rejection_name(Rejection::kNoWayRound));
+  std::set<std::string> names;
+  for (Rejection r : {Rejection::kNone, Rejection::kBetweenOverlapping, Rejection::kEdgeMargin,
+                      Rejection::kEntersCircle, Rejection::kNoWayRound}) {
+    const std::string name = rejection_name(r);
+    EXPECT_NE(name, "?");
+    names.insert(name);
+  }
+  EXPECT_EQ(names.size(), 5u);
 }
 
 }  // namespace
