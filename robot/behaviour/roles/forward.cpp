@@ -55,8 +55,7 @@ bool Forward::backup(const WorldState& world, const RobotInputs& in, WalkCommand
   Vec2 nearest;
   double nearest_gap = 1e9;
   for (const teamcomm::TeamReport& r : in.teammates) {
-    if (r.sender.team != id_.team || r.sender.player == id_.player) continue;
-    if (in.tick - r.tick > team::kReportStaleTicks) continue;
+    if (!team::fresh_teammate_report(r, id_, in.tick)) continue;
     const Vec2 rel = world.pose.to_relative(r.pose.position());
     const double gap = rel.norm() - kBodyLengthM;
     if (gap < nearest_gap) {
@@ -76,8 +75,7 @@ bool Forward::shared_ball(const WorldState& world, const RobotInputs& in, Vec2* 
   double best_age = kSharedBallFreshS;
   bool found = false;
   for (const teamcomm::TeamReport& r : in.teammates) {
-    if (r.sender.team != id_.team || r.sender.player == id_.player) continue;
-    if (in.tick - r.tick > team::kReportStaleTicks || !r.ball_known) continue;
+    if (!team::fresh_teammate_report(r, id_, in.tick) || !r.ball_known) continue;
     const double age = r.ball_age_s + (in.tick - r.tick) * kTickS;
     if (age < best_age) {
       best_age = age;

@@ -12,9 +12,8 @@ bool teammate_holds_own_penalty_region(RobotId self, const RobotInputs& in, cons
   const GoalColour own_goal = attacks_yellow ? GoalColour::kBlue : GoalColour::kYellow;
   const TeamGameState& team = in.game.team(self.team);
   for (const teamcomm::TeamReport& r : in.teammates) {
-    if (r.sender.team != self.team || r.sender.player == self.player) continue;
-    if (r.sender.player < 1 || r.sender.player > kPlayersPerTeam) continue;
-    if (in.tick - r.tick > team::kReportStaleTicks) continue;
+    if (!team::fresh_teammate_report(r, self, in.tick)) continue;
+    if (r.sender.player < 1 || r.sender.player > kPlayersPerTeam) continue;  // indexes penalized[] below
     if (team.penalized[static_cast<size_t>(r.sender.player - 1)]) continue;
     if (r.role == teamcomm::Role::kGoalie || field.in_penalty_region(r.pose.position(), own_goal)) return true;
   }

@@ -15,6 +15,11 @@ double estimate_time_to_ball_s(const Pose2D& pose, const Vec2& ball_m, const Tea
   return walk_s + turn_s;
 }
 
+bool fresh_teammate_report(const teamcomm::TeamReport& r, RobotId self, int64_t tick) {
+  return r.sender.team == self.team && r.sender.player != self.player && tick - r.tick <= kReportStaleTicks &&
+         r.tick <= tick;
+}
+
 BallCall call_ball(const OwnEstimate& self, int64_t tick, const std::vector<teamcomm::TeamReport>& teammates,
                    bool was_taking, const TeamWalkDef& walk, const BehaviourDef& params) {
   const double inf = std::numeric_limits<double>::infinity();
@@ -25,9 +30,7 @@ BallCall call_ball(const OwnEstimate& self, int64_t tick, const std::vector<team
     best = estimate_time_to_ball_s(self.pose, self.ball_m, walk) - (was_taking ? params.call_hysteresis_s : 0.0);
   }
   for (const teamcomm::TeamReport& r : teammates) {
-    if (r.sender.team != self.id.team || r.sender.player == self.id.player) continue;
-    if (r.role != teamcomm::Role::kForward) continue;
-    if (tick - r.tick > kReportStaleTicks || r.tick > tick) continue;
+    if (!fresh_teammate_report(r, self.id, tick) || r.role != teamcomm::Role::kForward) continue;
     if (!r.ball_known || r.ball_age_s >= kBallStaleS) continue;
     const double t = estimate_time_to_ball_s(r.pose, r.ball_m, walk) -
                      (r.intention == teamcomm::Intention::kGoingForBall ? params.call_hysteresis_s : 0.0);

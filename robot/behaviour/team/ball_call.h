@@ -29,6 +29,11 @@
 namespace legged::robot::team {
 
 constexpr int kReportStaleTicks = 25;  // 1 s
+
+// Whether report r is usable at `tick` by robot `self`: from a teammate
+// (same team, another player), at most kReportStaleTicks old and not from
+// a later tick. Every use of teammates' reports filters with this.
+bool fresh_teammate_report(const teamcomm::TeamReport& r, RobotId self, int64_t tick);
 constexpr double kBallStaleS = 2.0;
 
 // Seconds to walk from pose to ball: the straight distance at the

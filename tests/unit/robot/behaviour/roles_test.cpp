@@ -281,6 +281,18 @@ team::OwnEstimate self_at(const Pose2D& pose, const Vec2& ball) {
   return s;
 }
 
+TEST(TeammateReports, FreshMeansATeammateAtMostOneSecondOldAndNotFromTheFuture) {
+  const RobotId self{TeamColour::kRed, 2};
+  EXPECT_TRUE(team::fresh_teammate_report(report(3, {}, 100), self, 100));
+  EXPECT_TRUE(team::fresh_teammate_report(report(1, {}, 100 - team::kReportStaleTicks), self, 100));
+  EXPECT_FALSE(team::fresh_teammate_report(report(1, {}, 99 - team::kReportStaleTicks), self, 100));  // stale
+  EXPECT_FALSE(team::fresh_teammate_report(report(3, {}, 101), self, 100));                            // future
+  EXPECT_FALSE(team::fresh_teammate_report(report(2, {}, 100), self, 100));                            // itself
+  teamcomm::TeamReport other = report(3, {}, 100);
+  other.sender.team = TeamColour::kBlue;
+  EXPECT_FALSE(team::fresh_teammate_report(other, self, 100));  // the other team
+}
+
 TEST(BallCall, TheTeammateNearerTheBallTakesItAndTiesGoToTheLowerNumber) {
   const TeamWalkDef walk;
   const BehaviourDef params;
