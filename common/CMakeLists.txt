@@ -7,7 +7,8 @@ add_library(legged_common STATIC
   config/team_config.cpp
   config/walk_profile.cpp
   field/field_model.cpp
-  field/kickoff.cpp)
+  field/kickoff.cpp
+  journal/journal.cpp)
 target_include_directories(legged_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(legged_common PUBLIC yaml-cpp)
 legged_project_target(legged_common)

@@ -20,6 +20,12 @@ struct ProcessOptions {
   uint64_t seed = 1;
   std::string config_dir;   // empty: $LEGGED_CONFIG_DIR or the source tree's configs/
   std::string dds_profile;  // empty: $LEGGED_DDS_PROFILE or configs/dds/loopback.xml
+  // How long a process waits, mid-match, for a peer that went silent (the
+  // world for the referee's answer, the referee and the robots for the
+  // world's next tick) before it gives up: long enough for the launcher to
+  // restart the peer and for the peer to rebuild its state from its journal
+  // (docs/reliability.md).
+  int peer_timeout_s = 30;
 };
 
 inline void add_process_options(CLI::App& app, ProcessOptions& o) {
@@ -27,6 +33,10 @@ inline void add_process_options(CLI::App& app, ProcessOptions& o) {
   app.add_option("--seed", o.seed, "match seed: every random draw derives from it")->capture_default_str();
   app.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   app.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
+  app.add_option("--peer-timeout-s", o.peer_timeout_s,
+                 "longest wait, mid-match, for a silent peer (a restarted world or referee) before giving up")
+      ->check(CLI::Range(1, 3600))
+      ->capture_default_str();
 }
 
 // Checks the domain id and fills in the default directories.

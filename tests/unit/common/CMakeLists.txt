@@ -1,4 +1,5 @@
 legged_add_unit_test(common_tests
   SOURCES config_reader_test.cpp field_model_test.cpp rng_test.cpp geometry_test.cpp configs_test.cpp
+          journal_test.cpp
   LIBS legged_common)
 legged_add_unit_test(common_walk_config_test SOURCES walk_config_test.cpp LIBS legged_common)
