@@ -174,7 +174,7 @@ void RefereeCore::enter_ready(RefereeStep* out) {
   const TeamColour kicking = state_.kickoff_team;
   for (int wire = 0; wire < kMaxRobots; ++wire) {
     const RobotId id = *RobotId::from_wire(static_cast<uint32_t>(wire));
-    if (penalized(wire)) continue;  // stays off the field until it returns
+    if (penalized(wire) || lost_[wire]) continue;  // stays off the field until it returns
     ControlRequest c;
     c.kind = ControlKind::kPlaceRobot;
     c.robot_wire_id = wire;
@@ -236,11 +236,22 @@ void RefereeCore::track_answers(const TruthView& truth, RefereeStep* out) {
     bool& active = state_.team(id.team).active[id.player - 1];
     if (truth.robots[wire].answered) {
       missed_[wire] = 0;
-      if (!active) {
+      if (lost_[wire] && tick_ > lost_at_tick_[wire]) {
+        lost_[wire] = false;
+        active = true;
+        if (penalized(wire)) {
+          emit(out, "robot_returned", id.name() + " answers again after its restart; it stays off until its penalty ends",
+               {wire}, id.team);
+        } else {
+          put_back(wire, out);
+          emit(out, "robot_returned", id.name() + " answers again after its restart; it returns at the halfway line",
+               {wire}, id.team);
+        }
+      } else if (!active && !lost_[wire]) {
         active = true;
         emit(out, "robot_active", id.name() + " answers again", {wire}, id.team);
       }
-    } else if (++missed_[wire] >= rules_.inactive_after_ticks && active) {
+    } else if (++missed_[wire] >= rules_.inactive_after_ticks && active && !lost_[wire]) {
       active = false;
       emit(out, "robot_inactive", id.name() + " missed " + std::to_string(missed_[wire]) + " ticks in a row", {wire},
            id.team);

@@ -151,7 +151,7 @@ struct GameEvent {
   int64_t tick = 0;
   // kickoff, goal, half_time, second_half, finished, robot_inactive,
   // robot_active, dropball, penalized, unpenalized, robots_separated, paused,
-  // resumed, state
+  // resumed, state, robot_lost, robot_returned
   std::string type;
   std::string detail;       // human-readable
   std::vector<int> robots;  // wire ids involved
@@ -163,6 +163,8 @@ struct GameEvent {
 //   goal <team> | kickoff <team>
 //   penalize <team> <player> (reason in `reason`) | unpenalize <team> <player>
 //   state <initial|ready|set|playing|finished>
+//   robot_lost <team> <player> (the launcher's report that the robot's
+//   process died; `reason` says how, e.g. "killed by signal 9 (SIGKILL)")
 // <team> is red, blue, or a team's config name; <player> is 1..3.
 struct RefereeOrder {
   std::string command_id;
@@ -247,6 +249,8 @@ class RefereeCore {
   void check_locked(const TruthView& truth, RefereeStep* out);
   void count_down_penalties(RefereeStep* out);
   void penalize(int wire, const std::string& reason, RefereeStep* out);
+  void lose(int wire, const std::string& reason, RefereeStep* out);
+  void put_back(int wire, RefereeStep* out);
   void unpenalize(int wire, const std::string& why, RefereeStep* out);
   void reset_fouls();
   void drop_ball(const Vec2& from, const std::string& why, RefereeStep* out);
@@ -288,6 +292,8 @@ class RefereeCore {
   bool end_sent_ = false;
   int64_t tick_ = 0;  // tick of the step being decided
   std::array<int, kMaxRobots> missed_{};
+  std::array<bool, kMaxRobots> lost_{};            // robot_lost applied, not yet answering again
+  std::array<int64_t, kMaxRobots> lost_at_tick_{};  // the step the loss was applied at
 
   // Durations in ticks, from rules_.
   int64_t ready_ticks_ = 0;

@@ -197,6 +197,18 @@ void RefereeCore::unpenalize(int wire, const std::string& why, RefereeStep* out)
   TeamGameState& team = state_.team(id.team);
   team.penalized[id.player - 1] = false;
   penalty_ticks_left_[wire] = 0;
+  if (lost_[wire]) {
+    // Its process is gone: it comes back when its restart answers.
+    emit(out, "unpenalized", id.name() + "'s penalty is over: " + why + "; it returns once its restart answers", {wire},
+         id.team);
+    return;
+  }
+  put_back(wire, out);
+  emit(out, "unpenalized", id.name() + " returns at the halfway line: " + why, {wire}, id.team);
+}
+
+void RefereeCore::put_back(int wire, RefereeStep* out) {
+  const RobotId id = *RobotId::from_wire(static_cast<uint32_t>(wire));
   ControlRequest on;
   on.kind = ControlKind::kSetActive;
   on.robot_wire_id = wire;
@@ -205,9 +217,24 @@ void RefereeCore::unpenalize(int wire, const std::string& why, RefereeStep* out)
   ControlRequest place;
   place.kind = ControlKind::kPlaceRobot;
   place.robot_wire_id = wire;
-  place.pose = return_pose(field_, id, team.attacks_yellow);
+  place.pose = return_pose(field_, id, state_.team(id.team).attacks_yellow);
   control(out, place);
-  emit(out, "unpenalized", id.name() + " returns at the halfway line: " + why, {wire}, id.team);
+}
+
+void RefereeCore::lose(int wire, const std::string& reason, RefereeStep* out) {
+  const RobotId id = *RobotId::from_wire(static_cast<uint32_t>(wire));
+  lost_[wire] = true;
+  lost_at_tick_[wire] = tick_;
+  missed_[wire] = 0;
+  state_.team(id.team).active[id.player - 1] = false;
+  region_entry_tick_[wire] = -1;
+  ControlRequest off;
+  off.kind = ControlKind::kSetActive;
+  off.robot_wire_id = wire;
+  off.active = false;
+  control(out, off);
+  emit(out, "robot_lost", id.name() + " lost: " + reason + "; off the field until its restart answers", {wire},
+       id.team);
 }
 
 }  // namespace legged::referee

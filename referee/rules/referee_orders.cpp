@@ -110,6 +110,13 @@ OrderAnswer RefereeCore::apply(const RefereeOrder& order, RefereeStep* out) {
     unpenalize(*wire, "by the referee", out);
     return applied(name + " unpenalized", {*wire});
   }
+  if (verb == "robot_lost") {
+    std::optional<int> wire;
+    if (std::string e = parse_robot(&wire); !e.empty()) return rejected(e);
+    if (finished) return rejected(illegal + "the match is over");
+    lose(*wire, order.reason.empty() ? "its process ended" : order.reason, out);
+    return applied(RobotId::from_wire(static_cast<uint32_t>(*wire))->name() + " lost", {*wire});
+  }
   if (verb == "state") {
     if (args.size() != 1) return rejected("bad arguments: state takes initial|ready|set|playing|finished");
     return apply_state(args[0], out);
@@ -131,7 +138,7 @@ OrderAnswer RefereeCore::apply(const RefereeOrder& order, RefereeStep* out) {
     return applied(std::string(team_colour_name(*team)) + " kicks off");
   }
   return rejected("unknown verb: " + verb +
-                  " (pause, resume, goal, penalize, unpenalize, state, dropball, kickoff, status)");
+                  " (pause, resume, goal, penalize, unpenalize, state, dropball, kickoff, status, robot_lost)");
 }
 
 OrderAnswer RefereeCore::apply_state(const std::string& target, RefereeStep* out) {

@@ -6,3 +6,4 @@ legged_add_unit_test(referee_orders_test SOURCES referee_orders_test.cpp LIBS le
 legged_add_unit_test(referee_kickoff_test SOURCES kickoff_test.cpp LIBS legged_referee_core)
 
 add_subdirectory(tournament)
+legged_add_unit_test(referee_robot_lost_test SOURCES referee_robot_lost_test.cpp LIBS legged_referee_core)
