@@ -21,6 +21,10 @@ int main(int argc, char** argv) {
   app.add_option("--result", o.result_path, "write the result JSON here");
   app.add_option("--log", o.log_path, "write WorldTruth and GameState changes as JSON lines here");
   app.add_option("--camera", o.camera_mode, "camera mode of the match (recorded in the result)");
+  app.add_option("--journal", o.journal_path,
+                 "append every decided tick here (write-ahead), so a restarted referee can --resume");
+  app.add_flag("--resume", o.resume,
+               "rebuild the state from --journal first (the match goes on where this referee's predecessor died)");
   app.add_flag("--manual", o.manual, "stay in INITIAL until `legged ref state ready` (or kickoff) starts the game");
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   if (auto s = legged::dds::resolve_process_options(o); !s.ok()) return legged::cli::fail(s);

@@ -3,22 +3,25 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <memory>
+#include <optional>
 #include <thread>
-
-#include <nlohmann/json.hpp>
 
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
-#include "common/core/hash.h"
 #include "common/dds/bounded_pubsub.h"
 #include "common/dds/dds_context.h"
-#include "common/dds/game_msg.h"
 #include "common/dds/shutdown.h"
 #include "common/dds/topics.h"
 #include "common/field/field_model.h"
+#include "common/journal/journal.h"
 #include "gamePubSubTypes.h"
+#include "referee/app/game_state_publisher.h"
 #include "referee/app/match_record.h"
+#include "referee/app/referee_journal.h"
 #include "referee/rules/referee_core.h"
 #include "refereePubSubTypes.h"
 #include "worldPubSubTypes.h"
@@ -50,25 +53,6 @@ TruthView to_truth_view(const msg::WorldTruth& m, bool* valid) {
   }
   v.state_hash = m.state_hash();
   return v;
-}
-
-void to_control_msg(const ControlRequest& c, uint32_t seq, int64_t tick, msg::WorldControl* m) {
-  m->game_revision(0);
-  m->seq(seq);
-  m->tick(static_cast<int32_t>(tick));
-  switch (c.kind) {
-    case ControlKind::kPlaceRobot: m->type(msg::CONTROL_PLACE_ROBOT); break;
-    case ControlKind::kPlaceBall: m->type(msg::CONTROL_PLACE_BALL); break;
-    case ControlKind::kPause: m->type(msg::CONTROL_PAUSE); break;
-    case ControlKind::kResume: m->type(msg::CONTROL_RESUME); break;
-    case ControlKind::kSetActive: m->type(msg::CONTROL_SET_ACTIVE); break;
-    case ControlKind::kEnd: m->type(msg::CONTROL_END); break;
-  }
-  m->robot_id(static_cast<uint16_t>(c.robot_wire_id));
-  m->pose().x_m(c.pose.x_m);
-  m->pose().y_m(c.pose.y_m);
-  m->pose().heading_rad(c.pose.heading_rad);
-  m->active(c.active);
 }
 
 void to_event_msg(const GameEvent& e, msg::RefereeEvent* m) {
@@ -104,65 +88,238 @@ RefereeOrder to_order(const msg::RefereeCommand& c) {
   return o;
 }
 
-// Publishes WorldControls with consecutive sequence numbers and the
-// GameState when it changes (ignoring the clock) or a simulated second
-// after the last one, each with the next revision.
-class GameStatePublisher {
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+struct Endpoints {
+  dds::TopicWriter<msg::GameState, msg::GameStatePubSubType> game;
+  dds::TopicWriter<msg::WorldControl, msg::WorldControlPubSubType> control;
+  dds::TopicWriter<msg::RefereeEvent, msg::RefereeEventPubSubType> event;
+  dds::TopicReader<msg::WorldTruth, dds::Bounded<msg::WorldTruthPubSubType>> truth;
+  dds::TopicReader<msg::RefereeCommand, msg::RefereeCommandPubSubType> command;
+
+  Status init(dds::DdsContext& ctx) {
+    for (Status s : {command.init(ctx, dds::kRefereeCommand.name, dds::kRefereeCommand.reader_profile),
+                     game.init(ctx, dds::kGameState.name, dds::kGameState.writer_profile),
+                     control.init(ctx, dds::kWorldControl.name, dds::kWorldControl.writer_profile),
+                     event.init(ctx, dds::kRefereeEvent.name, dds::kRefereeEvent.writer_profile),
+                     truth.init(ctx, dds::kWorldTruth.name, dds::kWorldTruth.reader_profile)}) {
+      if (!s.ok()) return s;
+    }
+    return Status::Ok();
+  }
+};
+
+// The referee's loop: one decision per WorldTruth, in tick order.
+class RefereeLoop {
  public:
-  using GameWriter = dds::TopicWriter<msg::GameState, msg::GameStatePubSubType>;
-  using ControlWriter = dds::TopicWriter<msg::WorldControl, msg::WorldControlPubSubType>;
-  static constexpr int64_t kClockRefreshTicks = 25;
+  RefereeLoop(const RefereeNodeOptions& o, const RulesDef& rules, const FieldModel& field, Endpoints& ep,
+              MatchRecord& record)
+      : o_(o), core_(rules, field, o.home, o.away), ep_(ep), publisher_(ep.game, ep.control), record_(record) {}
 
-  GameStatePublisher(GameWriter& game, ControlWriter& control) : game_(game), control_(control) {}
+  // Rebuilds the state from the journal's tick records (nothing is
+  // published), leaving the journal open for appending. Returns the number
+  // of ticks replayed.
+  Expected<int64_t> resume(const journal::Contents& contents, const JournalHeader& want) {
+    if (contents.records.empty() || contents.records[0].type != static_cast<uint8_t>(JournalRecordType::kHeader)) {
+      return Status::Error("--resume: " + o_.journal_path + ": the journal has no header record");
+    }
+    auto header = decode_header(contents.records[0].payload);
+    if (!header) return Status::Error("--resume: " + o_.journal_path + ": " + header.status().message());
+    if (!(*header == want)) {
+      return Status::Error("--resume: " + o_.journal_path + " is the journal of another match (" +
+                           header->difference_from(want) + ")");
+    }
+    replaying_ = true;
+    publisher_.set_live(false);
+    hello_sent_ = true;
+    publisher_.publish_state(core_.state(), -1);
+    publisher_.tick_done(-1);
+    for (size_t i = 1; i < contents.records.size(); ++i) {
+      const journal::Record& rec = contents.records[i];
+      if (rec.type != static_cast<uint8_t>(JournalRecordType::kTick)) continue;
+      auto tick = decode_tick(rec.payload);
+      if (!tick) return Status::Error("--resume: " + o_.journal_path + ": record " + std::to_string(i) + ": " +
+                                      tick.status().message());
+      if (tick->truth.tick() != expected_tick_) {
+        return Status::Error("--resume: " + o_.journal_path + ": record " + std::to_string(i) + " is tick " +
+                             std::to_string(tick->truth.tick()) + ", expected " + std::to_string(expected_tick_));
+      }
+      if (Status s = decide(tick->truth, tick->orders); !s.ok()) return s;
+    }
+    replaying_ = false;
+    publisher_.set_live(true);
+    auto writer = journal::Writer::open_for_append(o_.journal_path, contents);
+    if (!writer) return writer.status();
+    journal_ = std::move(*writer);
+    return expected_tick_;
+  }
 
-  bool control(const ControlRequest& c, int64_t tick) {
-    msg::WorldControl m;
-    to_control_msg(c, ++seq_, tick, &m);
-    return control_.write(m);
+  Status start_journal(const JournalHeader& header) {
+    auto writer = journal::Writer::create(o_.journal_path);
+    if (!writer) return writer.status();
+    journal_ = std::move(*writer);
+    journal_->append(static_cast<uint8_t>(JournalRecordType::kHeader), encode_header(header));
+    return journal_->flush();
   }
-  bool tick_done(int64_t tick) {
-    msg::WorldControl m;
-    m.seq(++seq_);
-    m.tick(static_cast<int32_t>(tick));
-    m.type(msg::CONTROL_TICK_DONE);
-    m.game_revision(revision_);
-    return control_.write(m);
-  }
-  void maybe_publish_state(const GameState& g, int64_t tick) {
-    if (tick - last_published_tick_ >= kClockRefreshTicks || !same_except_clock(g, last_)) publish_state(g, tick);
-  }
-  bool publish_state(GameState g, int64_t tick) {
-    g.revision = ++revision_;
-    g.tick = tick;
-    g.last_control_seq = seq_;
-    last_ = g;
-    last_published_tick_ = tick;
-    to_msg(g, &msg_);
-    return game_.write(msg_);
+
+  int run() {
+    if (!hello_sent_) {
+      if (int code = hello(); code >= 0) return code;
+    } else {
+      // A resumed referee: the world and the robots are waiting mid-match.
+      // Whatever of the last decided tick they may have missed goes out
+      // again; they drop what they already hold.
+      if (!publisher_.republish_recent_states() || !publisher_.republish_last_tick()) {
+        return cli::fail("referee: cannot publish GameState", cli::kExitFailed);
+      }
+      std::fprintf(stderr, "referee: resumed at tick %lld on domain %d\n", static_cast<long long>(expected_tick_),
+                   o_.domain_id);
+    }
+    auto last_truth = Clock::now();
+    bool started = expected_tick_ > 0;
+    while (!dds::shutdown_requested()) {
+      bool progressed = false;
+      std::string bad;
+      ep_.command.take_all([&](const msg::RefereeCommand& c) { orders_.push_back(to_order(c)); });
+      std::vector<msg::WorldTruth> truths = ep_.truth.take_samples();
+      if (early_truth_) {
+        truths.insert(truths.begin(), *early_truth_);
+        early_truth_.reset();
+      }
+      for (const msg::WorldTruth& m : truths) {
+        if (core_.finished() || !bad.empty()) break;
+        if (m.tick() == expected_tick_ - 1 && expected_tick_ > 0) {
+          // A restarted world asks again for the tick decided last.
+          publisher_.republish_last_tick();
+          continue;
+        }
+        if (m.tick() != expected_tick_) {
+          if (m.tick() > expected_tick_) {
+            bad = "WorldTruth jumped from tick " + std::to_string(expected_tick_) + " to " + std::to_string(m.tick());
+          }
+          continue;  // a stale repeat is ignored
+        }
+        bool valid = true;
+        to_truth_view(m, &valid);
+        if (!valid) {
+          bad = "WorldTruth at tick " + std::to_string(m.tick()) + " is malformed";
+          break;
+        }
+        if (Status s = decide(m, std::move(orders_)); !s.ok()) return cli::fail(s, cli::kExitFailed);
+        orders_.clear();
+        progressed = true;
+      }
+      if (!bad.empty()) return cli::fail("referee: " + bad, cli::kExitFailed);
+      if (core_.finished()) break;
+      if (progressed) {
+        last_truth = Clock::now();
+        started = true;
+      } else {
+        const auto limit = started ? std::chrono::seconds(o_.peer_timeout_s) : std::chrono::seconds(o_.start_timeout_s);
+        if (Clock::now() - last_truth > limit) {
+          return cli::fail("referee: no WorldTruth for tick " + std::to_string(expected_tick_) + " within " +
+                               std::to_string(limit.count()) + " s (is worldsim running?)",
+                           cli::kExitFailed);
+        }
+        ep_.truth.wait(milliseconds(50));
+      }
+    }
+    const bool finished = core_.finished();
+    if (journal_) journal_->flush();
+    if (Status s = record_.write_result(core_, finished); !s.ok()) return cli::fail(s, cli::kExitFailed);
+    const GameState& g = core_.state();
+    std::fprintf(stderr, "referee: %s %s %d - %d %s\n", finished ? "final" : "stopped", g.teams[0].name.c_str(),
+                 g.teams[0].score, g.teams[1].score, g.teams[1].name.c_str());
+    // Let the last GameState and WorldControl reach every reader before the
+    // participant goes away.
+    std::this_thread::sleep_for(milliseconds(200));
+    return finished || dds::shutdown_requested() ? cli::kExitOk : cli::kExitFailed;
   }
 
  private:
-  static bool same_except_clock(const GameState& a, const GameState& b) {
-    if (a.state != b.state || a.half != b.half || a.kickoff_team != b.kickoff_team || a.paused != b.paused) {
-      return false;
-    }
-    for (int i = 0; i < 2; ++i) {
-      const TeamGameState &x = a.teams[i], &y = b.teams[i];
-      if (x.score != y.score || x.attacks_yellow != y.attacks_yellow || x.penalized != y.penalized ||
-          x.active != y.active || x.name != y.name) {
-        return false;
+  // The referee's hello: the first GameState (transient local) and a
+  // TICK_DONE for tick -1, which the world waits for before tick 0 — sent
+  // in answer to the world's start probe (a WorldTruth for tick -1), which
+  // proves the truth path carries samples, so WorldTruth(0) is not lost. A
+  // referee restarted before it decided any tick may find the world past
+  // its probes, asking for tick 0: that truth is kept for the loop.
+  // Returns an exit code to stop with, or -1 to go on.
+  int hello() {
+    const auto hello_deadline = Clock::now() + std::chrono::seconds(o_.start_timeout_s);
+    bool probed = false;
+    while (!probed && !dds::shutdown_requested()) {
+      ep_.truth.take_all([&](const msg::WorldTruth& m) {
+        probed = probed || m.tick() == -1;
+        if (m.tick() == 0 && o_.resume) {
+          probed = true;
+          early_truth_ = m;
+        }
+      });
+      if (probed) break;
+      if (Clock::now() >= hello_deadline) {
+        return cli::fail("referee: no worldsim appeared on domain " + std::to_string(o_.domain_id) + " within " +
+                             std::to_string(o_.start_timeout_s) + " s",
+                         cli::kExitFailed);
       }
+      ep_.truth.wait(milliseconds(20));
     }
-    return true;
+    if (dds::shutdown_requested()) return cli::kExitOk;
+    hello_sent_ = true;
+    if (!publisher_.publish_state(core_.state(), -1) || !publisher_.tick_done(-1)) {
+      return cli::fail("referee: cannot publish GameState", cli::kExitFailed);
+    }
+    return -1;
   }
 
-  GameWriter& game_;
-  ControlWriter& control_;
-  uint32_t seq_ = 0;
-  uint32_t revision_ = 0;
-  int64_t last_published_tick_ = -1;
-  GameState last_;
-  msg::GameState msg_;
+  // Decides tick m.tick() with `orders`: journals it (write-ahead), then
+  // publishes its controls, GameState, TICK_DONE and events (nothing while
+  // replaying), and records it.
+  Status decide(const msg::WorldTruth& m, std::vector<RefereeOrder> orders) {
+    bool valid = true;
+    const TruthView truth = to_truth_view(m, &valid);
+    RefereeStep step = core_.step(truth, orders);
+    if (journal_ && !replaying_) {
+      journal_->append(static_cast<uint8_t>(JournalRecordType::kTick), encode_tick(m, orders));
+      if (Status s = journal_->flush(); !s.ok()) return s;
+    }
+    publisher_.begin_tick();
+    bool ok = true;
+    for (const ControlRequest& c : step.controls) ok = publisher_.control(c, truth.tick) && ok;
+    ok = publisher_.maybe_publish_state(step.state, truth.tick) && ok;
+    ok = publisher_.tick_done(truth.tick) && ok;
+    if (!ok) std::fprintf(stderr, "referee: tick %lld: a control or GameState was refused by DDS\n",
+                          static_cast<long long>(truth.tick));
+    if (!replaying_) {
+      for (const GameEvent& e : step.events) {
+        msg::RefereeEvent em;
+        to_event_msg(e, &em);
+        ep_.event.write(em);
+      }
+      for (const OrderAnswer& a : step.answers) {
+        msg::RefereeEvent em;
+        to_answer_msg(a, &em);
+        ep_.event.write(em);
+      }
+    }
+    record_.on_tick(m, step);
+    ++expected_tick_;
+    return Status::Ok();
+  }
+
+  const RefereeNodeOptions& o_;
+  RefereeCore core_;
+  Endpoints& ep_;
+  GameStatePublisher publisher_;
+  MatchRecord& record_;
+  std::unique_ptr<journal::Writer> journal_;
+  int64_t expected_tick_ = 0;
+  bool hello_sent_ = false;
+  bool replaying_ = false;  // resume() is running the journal through decide()
+  std::vector<RefereeOrder> orders_;  // arrived since the last step; applied at the next
+  std::optional<msg::WorldTruth> early_truth_;
 };
 
 }  // namespace
@@ -179,112 +336,42 @@ int run_referee_node(const RefereeNodeOptions& o) {
   if (!rules) return cli::fail(rules.status());
   if (o.half_s > 0) rules->half_s = o.half_s;
   if (o.manual) rules->auto_start = false;
+  if (o.resume && o.journal_path.empty()) return cli::fail("--resume: needs --journal FILE");
+
+  const JournalHeader header{o.home, o.away, rules->half_s, o.seed, o.camera_mode, o.manual, read_text(o.rules_path)};
+  std::optional<journal::Contents> contents;
+  if (o.resume) {
+    if (std::filesystem::exists(o.journal_path)) {
+      auto c = journal::read(o.journal_path);
+      if (!c) return cli::fail("--resume: " + c.status().message());
+      contents = std::move(*c);
+      // Died before its header reached the file: nothing was decided.
+      if (contents->records.empty()) contents.reset();
+    } else {
+      std::fprintf(stderr, "referee: --resume: no journal at %s yet; starting from the beginning\n",
+                   o.journal_path.c_str());
+    }
+  }
 
   MatchRecord record(o, *rules);
   if (Status s = record.open_log(); !s.ok()) return cli::fail(s);
-
   auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, "legged referee");
   if (!ctx) return cli::fail(ctx.status(), cli::kExitFailed);
-  dds::TopicWriter<msg::GameState, msg::GameStatePubSubType> game_writer;
-  dds::TopicWriter<msg::WorldControl, msg::WorldControlPubSubType> control_writer;
-  dds::TopicWriter<msg::RefereeEvent, msg::RefereeEventPubSubType> event_writer;
-  dds::TopicReader<msg::WorldTruth, dds::Bounded<msg::WorldTruthPubSubType>> truth_reader;
-  dds::TopicReader<msg::RefereeCommand, msg::RefereeCommandPubSubType> command_reader;
-  for (Status s : {command_reader.init(**ctx, dds::kRefereeCommand.name, dds::kRefereeCommand.reader_profile),
-                   game_writer.init(**ctx, dds::kGameState.name, dds::kGameState.writer_profile),
-                   control_writer.init(**ctx, dds::kWorldControl.name, dds::kWorldControl.writer_profile),
-                   event_writer.init(**ctx, dds::kRefereeEvent.name, dds::kRefereeEvent.writer_profile),
-                   truth_reader.init(**ctx, dds::kWorldTruth.name, dds::kWorldTruth.reader_profile)}) {
-    if (!s.ok()) return cli::fail(s, cli::kExitFailed);
-  }
+  Endpoints ep;
+  if (Status s = ep.init(**ctx); !s.ok()) return cli::fail(s, cli::kExitFailed);
 
-  RefereeCore core(*rules, *field, o.home, o.away);
-  GameStatePublisher publisher(game_writer, control_writer);
-  // The referee's hello: the first GameState (transient local) and a
-  // TICK_DONE for tick -1, which the world waits for before tick 0 — sent
-  // in answer to the world's start probe (a WorldTruth for tick -1), which
-  // proves the truth path carries samples, so WorldTruth(0) is not lost.
-  const auto hello_deadline = Clock::now() + std::chrono::seconds(o.start_timeout_s);
-  bool probed = false;
-  while (!probed && !dds::shutdown_requested()) {
-    truth_reader.take_all([&](const msg::WorldTruth& m) { probed = probed || m.tick() == -1; });
-    if (probed) break;
-    if (Clock::now() >= hello_deadline) {
-      return cli::fail("referee: no worldsim appeared on domain " + std::to_string(o.domain_id) + " within " +
-                           std::to_string(o.start_timeout_s) + " s",
-                       cli::kExitFailed);
-    }
-    truth_reader.wait(milliseconds(20));
+  RefereeLoop loop(o, *rules, *field, ep, record);
+  if (contents) {
+    const auto t0 = Clock::now();
+    auto replayed = loop.resume(*contents, header);
+    if (!replayed) return cli::fail(replayed.status());
+    std::fprintf(stderr, "referee: rebuilt %lld ticks from %s in %.3f s%s\n", static_cast<long long>(*replayed),
+                 o.journal_path.c_str(), std::chrono::duration<double>(Clock::now() - t0).count(),
+                 contents->torn_tail ? " (a torn last record was dropped)" : "");
+  } else if (!o.journal_path.empty()) {
+    if (Status s = loop.start_journal(header); !s.ok()) return cli::fail(s, cli::kExitFailed);
   }
-  if (!publisher.publish_state(core.state(), -1) || !publisher.tick_done(-1)) {
-    return cli::fail("referee: cannot publish GameState", cli::kExitFailed);
-  }
-
-  int64_t expected_tick = 0;
-  auto last_truth = Clock::now();
-  bool started = false;
-  // Commands wait here for the next tick's step: what a step applies
-  // depends only on what arrived before it, never on the wall clock.
-  std::vector<RefereeOrder> orders;
-  while (!dds::shutdown_requested()) {
-    bool progressed = false;
-    std::string bad;
-    command_reader.take_all([&](const msg::RefereeCommand& c) { orders.push_back(to_order(c)); });
-    truth_reader.take_all([&](const msg::WorldTruth& m) {
-      if (core.finished() || !bad.empty()) return;
-      if (m.tick() != expected_tick) {
-        if (m.tick() > expected_tick) bad = "WorldTruth jumped from tick " + std::to_string(expected_tick) +
-                                            " to " + std::to_string(m.tick());
-        return;  // a stale repeat is ignored
-      }
-      bool valid = true;
-      const TruthView truth = to_truth_view(m, &valid);
-      if (!valid) {
-        bad = "WorldTruth at tick " + std::to_string(m.tick()) + " is malformed";
-        return;
-      }
-      RefereeStep step = core.step(truth, orders);
-      orders.clear();
-      for (const ControlRequest& c : step.controls) publisher.control(c, truth.tick);
-      publisher.maybe_publish_state(step.state, truth.tick);
-      publisher.tick_done(truth.tick);
-      for (const GameEvent& e : step.events) {
-        msg::RefereeEvent em;
-        to_event_msg(e, &em);
-        event_writer.write(em);
-      }
-      for (const OrderAnswer& a : step.answers) {
-        msg::RefereeEvent em;
-        to_answer_msg(a, &em);
-        event_writer.write(em);
-      }
-      record.on_tick(m, step);
-      ++expected_tick;
-      progressed = true;
-    });
-    if (!bad.empty()) return cli::fail("referee: " + bad, cli::kExitFailed);
-    if (core.finished()) break;
-    if (progressed) {
-      last_truth = Clock::now();
-      started = true;
-    } else {
-      const auto limit = started ? milliseconds(o.truth_timeout_ms) : std::chrono::seconds(o.start_timeout_s);
-      if (Clock::now() - last_truth > limit) {
-        return cli::fail("referee: no WorldTruth for tick " + std::to_string(expected_tick) + " (is worldsim running?)",
-                         cli::kExitFailed);
-      }
-      truth_reader.wait(milliseconds(50));
-    }
-  }
-  const bool finished = core.finished();
-  if (Status s = record.write_result(core, finished); !s.ok()) return cli::fail(s, cli::kExitFailed);
-  const GameState& g = core.state();
-  std::fprintf(stderr, "referee: %s %s %d - %d %s\n", finished ? "final" : "stopped", g.teams[0].name.c_str(),
-               g.teams[0].score, g.teams[1].score, g.teams[1].name.c_str());
-  // Let the last GameState and WorldControl reach every reader before the
-  // participant goes away.
-  std::this_thread::sleep_for(milliseconds(200));
-  return finished || dds::shutdown_requested() ? cli::kExitOk : cli::kExitFailed;
+  return loop.run();
 }
 
 }  // namespace legged::referee

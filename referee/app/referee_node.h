@@ -7,6 +7,16 @@
 // RefereeCommands are read between ticks and passed to the next tick's
 // step; every one is answered with a RefereeEvent carrying its command_id
 // (type "applied" or "rejected").
+//
+// Durability (docs/reliability.md): with --journal FILE every decided tick
+// (its WorldTruth and the orders applied) is appended and flushed before
+// anything of that tick is published. With --resume the referee first
+// rebuilds its whole state (core, control seq numbers, GameState
+// revisions, truth hash, log) by replaying FILE through the same code, then
+// re-sends its last GameStates and the last tick's controls and goes on.
+// A WorldTruth for the tick it decided last (a restarted world asking
+// again) is answered by re-sending that tick's controls. Mid-match it
+// waits at most --peer-timeout-s for the next WorldTruth.
 #pragma once
 
 #include <cstdint>
@@ -24,7 +34,8 @@ struct RefereeNodeOptions : dds::ProcessOptions {
   std::string result_path;       // empty: no result file
   std::string log_path;          // empty: no log
   std::string camera_mode = "blobs";  // recorded in the result
-  int truth_timeout_ms = 15000;
+  std::string journal_path;      // empty: no journal
+  bool resume = false;           // rebuild from journal_path first
   int start_timeout_s = 60;
   bool manual = false;           // stay in INITIAL until a command moves on (rules auto_start false)
 };

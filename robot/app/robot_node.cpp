@@ -40,20 +40,25 @@ namespace {
 
 constexpr const char* kNamePrefix = "legged robot ";
 
-// "legged robot red-2 @<start ns>": the start stamp decides which of two
-// robots with the same identity was there first. Wall time is used only
-// for this, never in a decision of the game.
-std::string participant_name(RobotId id, int64_t start_ns) {
-  return kNamePrefix + id.name() + " @" + std::to_string(start_ns);
+// "legged robot red-2 #<incarnation> @<start ns>": the start stamp decides
+// which of two robots with the same identity and incarnation was there
+// first. Wall time is used only for this, never in a decision of the game.
+std::string participant_name(RobotId id, int incarnation, int64_t start_ns) {
+  return kNamePrefix + id.name() + " #" + std::to_string(incarnation) + " @" + std::to_string(start_ns);
 }
 
-// True when another participant claims the same robot and started first.
-bool duplicate_running(const dds::DdsContext& ctx, RobotId id, int64_t start_ns) {
-  const std::string prefix = kNamePrefix + id.name() + " @";
+// True when another participant claims the same robot with a later
+// incarnation, or with the same one and an earlier start. An earlier
+// incarnation is a predecessor the launcher has seen die.
+bool duplicate_running(const dds::DdsContext& ctx, RobotId id, int incarnation, int64_t start_ns) {
+  const std::string prefix = kNamePrefix + id.name() + " #";
   for (const std::string& name : ctx.participant_names_seen()) {
-    if (name.rfind(prefix, 0) != 0) continue;
-    const int64_t other = std::stoll(name.substr(prefix.size()));
-    if (other <= start_ns && name != ctx.name()) return true;
+    if (name.rfind(prefix, 0) != 0 || name == ctx.name()) continue;
+    int other_incarnation = 0;
+    long long other_start = 0;
+    if (std::sscanf(name.c_str() + prefix.size(), "%d @%lld", &other_incarnation, &other_start) != 2) continue;
+    if (other_incarnation > incarnation) return true;
+    if (other_incarnation == incarnation && other_start <= start_ns) return true;
   }
   return false;
 }
@@ -112,15 +117,21 @@ class RobotLoop {
         exit_code_ = write_timing() ? cli::kExitOk : cli::fail("--timing-out: cannot write " + o_.timing_out, 1);
         break;
       }
-      if (frame_pending_ && Clock::now() - last_frame_ > milliseconds(o_.game_timeout_ms)) {
+      if (frame_pending_ && Clock::now() - last_frame_ > std::chrono::seconds(o_.peer_timeout_s)) {
         exit_code_ = cli::fail("robot " + o_.id.name() + ": tick " + std::to_string(frame_.tick()) +
                                    ": no GameState revision " + std::to_string(frame_.game_revision()) + " within " +
-                                   std::to_string(o_.game_timeout_ms) + " ms",
+                                   std::to_string(o_.peer_timeout_s) + " s (is the referee running?)",
                                cli::kExitFailed);
         break;
       }
+      if (o_.incarnation > 0 && last_tick_ < 0 && !frame_pending_ && Clock::now() - last_hello_ > milliseconds(100)) {
+        // A rebooted robot mid-match: the world sends no start probe any
+        // more, so say hello until a frame comes.
+        say_hello();
+        last_hello_ = Clock::now();
+      }
       const auto since = last_tick_ < 0 ? start : last_frame_;
-      const auto limit = last_tick_ < 0 ? std::chrono::seconds(o_.start_timeout_s) : std::chrono::seconds(o_.idle_timeout_s);
+      const auto limit = last_tick_ < 0 ? std::chrono::seconds(o_.start_timeout_s) : std::chrono::seconds(o_.peer_timeout_s);
       if (Clock::now() - since > limit) {
         exit_code_ = cli::fail("robot " + o_.id.name() + ": no SensorFrame for " +
                                    std::to_string(std::chrono::duration_cast<std::chrono::seconds>(limit).count()) +
@@ -178,23 +189,26 @@ class RobotLoop {
   void on_frames() {
     bool got = false;
     bool probed = false;
+    bool asked_again = false;
     msg::SensorFrame newest;
     ep_.sensor.take_all([&](const msg::SensorFrame& f) {
       if (f.robot_id() != o_.id.wire()) return;
       if (f.tick() == -1 && last_tick_ < 0) probed = true;
+      if (f.tick() >= 0 && f.tick() == last_tick_) asked_again = true;
       if (f.tick() <= last_tick_) return;
       newest = f;
       got = true;
     });
     // The world's start probe: answer with the hello (worldsim's start
     // handshake), which proves both directions of this robot's data path.
-    if (probed && !stopping_) {
-      msg::ActuatorCommand hello;
-      to_actuator_command(o_.id, -1, RobotOutputs{}, &hello);
-      ep_.command.write(hello);
+    if (probed && !stopping_) say_hello();
+    std::lock_guard<std::mutex> lock(mu_);
+    if (asked_again && !got && !frame_pending_ && !stopping_) {
+      // A restarted world asks again for the tick answered last: the same
+      // answer, so the match stays the one it was.
+      ep_.command.write(command_);
     }
     if (!got || stopping_) return;
-    std::lock_guard<std::mutex> lock(mu_);
     frame_ = std::move(newest);
     frame_pending_ = true;
     last_frame_ = Clock::now();
@@ -242,6 +256,12 @@ class RobotLoop {
     last_tick_ = t;
   }
 
+  void say_hello() {
+    msg::ActuatorCommand hello;
+    to_actuator_command(o_.id, -1, RobotOutputs{}, &hello);
+    ep_.command.write(hello);
+  }
+
   bool write_timing() const {
     if (o_.timing_out.empty()) return true;
     std::ofstream out(o_.timing_out);
@@ -264,6 +284,7 @@ class RobotLoop {
   std::map<uint32_t, GameState> recent_games_;  // by revision
   std::atomic<int64_t> last_tick_{-1};
   Clock::time_point last_frame_{};
+  Clock::time_point last_hello_{};
   int64_t cycles_ = 0;
   int64_t brain_ns_ = 0;
   msg::SensorFrame frame_;      // the newest frame; guarded by mu_
@@ -297,12 +318,12 @@ int run_robot_node(const RobotNodeOptions& o) {
   const int64_t start_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                std::chrono::system_clock::now().time_since_epoch())
                                .count();
-  auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, participant_name(o.id, start_ns));
+  auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, participant_name(o.id, o.incarnation, start_ns));
   if (!ctx) return cli::fail(ctx.status(), cli::kExitFailed);
   // Give discovery a moment to show an older robot with our identity.
   for (int i = 0; i < 10 && !dds::shutdown_requested(); ++i) {
     std::this_thread::sleep_for(milliseconds(60));
-    if (duplicate_running(**ctx, o.id, start_ns)) {
+    if (duplicate_running(**ctx, o.id, o.incarnation, start_ns)) {
       return cli::fail("robot " + o.id.name() + ": a robot " + o.id.name() + " is already running on domain " +
                        std::to_string(o.domain_id) + "; refusing to start a second one");
     }
@@ -311,6 +332,8 @@ int run_robot_node(const RobotNodeOptions& o) {
   if (Status s = ep.init(**ctx, o.id); !s.ok()) return cli::fail(s, cli::kExitFailed);
   RobotBrain brain(o.id, *team, *model, *field, o.seed);
   brain.set_colour_table(*colour_table);
+  // A rebooted robot knows nothing of where it was put back.
+  if (o.incarnation > 0) brain.start_unplaced();
   std::unique_ptr<teamcomm::TeamChannel> team_link;  // --teamcomm off: none, no topic at all
   if (o.teamcomm) {
     team_link = std::make_unique<teamcomm::TeamChannel>(

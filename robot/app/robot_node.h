@@ -10,10 +10,19 @@
 // each active teammate's report due before t, waiting at most
 // teamcomm_wait_ms (teamcomm/dds/team_channel.h, docs/teamcomm.md).
 //
-// At start it announces itself as "legged robot <team>-<player>" and refuses
-// to run (exit 2) when a robot with the same team and player is already on
-// the domain. It ends when the game is FINISHED, on SIGINT/SIGTERM, or when
-// the world has been silent for idle_timeout_s.
+// At start it announces itself as "legged robot <team>-<player> #<k>" (k its
+// incarnation) and refuses to run (exit 2) when a robot with the same team,
+// player and incarnation, or a later incarnation, is already on the domain;
+// a restarted robot (k >= 1) is not refused for its dead predecessor, which
+// discovery may still list for a few seconds. A restarted robot starts
+// unplaced (a rebooted robot has lost its belief) and sends its hello
+// every 100 ms until its first frame, so the world can send it the frame
+// of the tick in progress.
+//
+// A SensorFrame for the tick the robot answered last (a restarted world
+// asking again) is answered with the same ActuatorCommand, unchanged: the
+// brain never runs a tick twice. It ends when the game is FINISHED, on
+// SIGINT/SIGTERM, or when the world has been silent for peer_timeout_s.
 #pragma once
 
 #include <cstdint>
@@ -28,8 +37,7 @@ struct RobotNodeOptions : dds::ProcessOptions {
   RobotId id;
   std::string team_config = "unsw";   // configs/teams/<name>.yaml
   int start_timeout_s = 60;
-  int idle_timeout_s = 30;
-  int game_timeout_ms = 5000;         // wait for GameState(t) after SensorFrame(t)
+  int incarnation = 0;                // restarts so far in this match (0: the first start)
   std::string timing_out;             // write {"cycles","brain_us_per_cycle","teamcomm"} here at the end
   bool teamcomm = true;               // publish and read the team's TeamMessage topic (docs/teamcomm.md)
   int teamcomm_wait_ms = 1000;        // longest wait for a teammate's due report before it counts as silent
