@@ -1,5 +1,12 @@
 # referee process: the thin DDS adapter around legged_referee_core.
-add_executable(referee main.cpp referee_node.cpp match_record.cpp game_state_publisher.cpp referee_journal.cpp)
-target_link_libraries(referee PRIVATE legged_referee_core legged_dds nlohmann_json::nlohmann_json)
+# The journal's record codec is a library of its own so that it is unit
+# tested without DDS.
+add_library(legged_referee_journal STATIC referee_journal.cpp)
+target_link_libraries(legged_referee_journal PUBLIC legged_referee_core legged_idl legged_common)
+target_include_directories(legged_referee_journal PUBLIC ${CMAKE_SOURCE_DIR})
+legged_project_target(legged_referee_journal)
+
+add_executable(referee main.cpp referee_node.cpp match_record.cpp game_state_publisher.cpp)
+target_link_libraries(referee PRIVATE legged_referee_journal legged_referee_core legged_dds nlohmann_json::nlohmann_json)
 target_include_directories(referee PRIVATE ${CMAKE_SOURCE_DIR})
 legged_project_target(referee)
