@@ -16,10 +16,12 @@ namespace legged::launch {
 ChildProcesses::~ChildProcesses() { stop_all(); }
 
 Status ChildProcesses::spawn(const std::string& name, const std::vector<std::string>& argv,
-                             const std::string& log_path) {
+                             const std::string& log_path, bool append) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  const std::string cannot_run = "error: launcher: cannot run " + argv.at(0) + "\n";
+  const int log_flags = O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC);
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) return Status::Error("launcher: cannot fork for " + name + ": " + std::strerror(errno));
@@ -28,7 +30,7 @@ Status ChildProcesses::spawn(const std::string& name, const std::vector<std::str
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(127);  // the launcher died before prctl
     if (!log_path.empty()) {
-      const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int fd = open(log_path.c_str(), log_flags, 0644);
       if (fd >= 0) {
         dup2(fd, STDOUT_FILENO);
         dup2(fd, STDERR_FILENO);
@@ -36,10 +38,12 @@ Status ChildProcesses::spawn(const std::string& name, const std::vector<std::str
       }
     }
     execv(args[0], args.data());
-    std::fprintf(stderr, "error: launcher: cannot run %s: %s\n", args[0], std::strerror(errno));
+    // Only async-signal-safe calls here: the parent has other threads.
+    ssize_t ignored = write(STDERR_FILENO, cannot_run.data(), cannot_run.size());
+    (void)ignored;
     _exit(127);
   }
-  children_.push_back(ChildProcess{name, pid, true, -1, log_path});
+  children_.push_back(ChildProcess{name, pid, true, -1, 0, log_path});
   return Status::Ok();
 }
 
@@ -52,10 +56,25 @@ std::vector<ChildProcess> ChildProcesses::poll() {
     if (r == c.pid) {
       c.running = false;
       c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      c.term_signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
       exited.push_back(c);
     }
   }
   return exited;
+}
+
+bool ChildProcesses::signal(const std::string& name, int sig) {
+  for (const auto& c : children_) {
+    if (c.running && c.name == name) return kill(c.pid, sig) == 0;
+  }
+  return false;
+}
+
+bool ChildProcesses::running(const std::string& name) const {
+  for (const auto& c : children_) {
+    if (c.running && c.name == name) return true;
+  }
+  return false;
 }
 
 bool ChildProcesses::any_running() const {
@@ -78,7 +97,10 @@ bool ChildProcesses::wait_all(std::chrono::milliseconds timeout) {
 void ChildProcesses::stop_all(std::chrono::milliseconds grace) {
   poll();
   for (const auto& c : children_) {
-    if (c.running) kill(c.pid, SIGTERM);
+    if (c.running) {
+      kill(c.pid, SIGTERM);
+      kill(c.pid, SIGCONT);  // a stopped child (--freeze) acts on SIGTERM only once it runs
+    }
   }
   if (!wait_all(grace)) {
     for (const auto& c : children_) {

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -18,7 +20,11 @@
 #include "common/dds/dds_context.h"
 #include "common/dds/shutdown.h"
 #include "launch/child_processes.h"
+#include "launch/fault_schedule.h"
 #include "launch/match_monitor.h"
+#include "launch/match_result.h"
+#include "launch/restart_policy.h"
+#include "launch/supervisor.h"
 #include "referee/rules/referee_core.h"
 
 namespace legged::launch {
@@ -58,15 +64,60 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
     if (value == &o.teamcomm) opt->capture_default_str();
   }
   sub.add_flag("--quiet", o.quiet, "no progress line");
+  sub.add_option("--restart", o.restart,
+                 "on-failure: a process that fails (exit code != 0, or a signal) before the final whistle is\n"
+                 "started again (worldsim and referee with --resume from their journals, a robot as a\n"
+                 "rebooted one); never: the match is aborted")
+      ->capture_default_str();
+  sub.add_option("--max-restarts", o.max_restarts,
+                 "restarts per process per match; one more failure aborts the match")
+      ->capture_default_str();
+  sub.add_option("--restart-backoff-ms", o.restart_backoff_ms,
+                 "wait before a restart, doubled for each further restart of the same process")
+      ->capture_default_str();
+  sub.add_option("--peer-timeout-s", o.peer_timeout_s,
+                 "every process's longest wait for a silent peer mid-match (its --peer-timeout-s)")
+      ->check(CLI::Range(1, 3600))
+      ->capture_default_str();
+  sub.add_option("--bin-dir", o.bin_dir, "run worldsim, referee and robot from here (default: beside legged)");
+  sub.add_option("--kill", o.kills,
+                 "fault: SIGKILL process NAME (worldsim, referee, red-1..3, blue-1..3) when the GameState\n"
+                 "tick reaches TICK, e.g. --kill blue-2@1500; repeatable")
+      ->type_name("NAME@TICK")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sub.add_option("--freeze", o.freezes,
+                 "fault: SIGSTOP process NAME at TICK, SIGCONT MS wall milliseconds later; repeatable")
+      ->type_name("NAME@TICK:MS")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sub.add_option("--chaos", o.chaos,
+                 "faults: N kills (default 1) of processes and at ticks drawn from SEED over the match's span")
+      ->type_name("SEED[:N]");
+  sub.add_flag("--keep-journals", o.keep_journals,
+               "keep the world's and the referee's journals (<logs>/*.journal) after a finished match");
   sub.add_flag("--manual", o.manual,
                "the referee starts in INITIAL and waits for commands (`legged ref --domain N state ready`)");
 }
 
 namespace {
 
-Status validate(MatchOptions& o, std::string* home_display, std::string* away_display) {
+Status validate(MatchOptions& o, std::string* home_display, std::string* away_display, RestartPolicy* policy,
+                std::vector<Fault>* faults) {
   if (!(o.half_s > 0.0) || o.half_s > 86400.0) {
     return Status::Error("--half: " + std::to_string(o.half_s) + " must be a positive number of seconds (at most 86400)");
+  }
+  auto mode = parse_restart_mode(o.restart);
+  if (!mode) return mode.status();
+  *policy = RestartPolicy{*mode, o.max_restarts, o.restart_backoff_ms};
+  if (Status s = check_restart_policy(*policy); !s.ok()) return s;
+  auto schedule = fault_schedule(o.kills, o.freezes, o.chaos, o.half_s);
+  if (!schedule) return schedule.status();
+  *faults = *schedule;
+  if (o.bin_dir.empty()) o.bin_dir = executable_dir();
+  for (const char* b : {"worldsim", "referee", "robot"}) {
+    const std::string path = o.bin_dir + "/" + b;
+    if (access(path.c_str(), X_OK) != 0) return Status::Error("--bin-dir: " + path + ": not an executable");
   }
   if (o.domain_id != -1) {
     if (Status s = dds::check_domain_id(o.domain_id); !s.ok()) return s;
@@ -89,7 +140,7 @@ Status validate(MatchOptions& o, std::string* home_display, std::string* away_di
 
 std::vector<std::string> common_args(const MatchOptions& o) {
   return {"--domain", std::to_string(o.domain_id), "--seed", std::to_string(o.seed), "--config-dir", o.config_dir,
-          "--dds-profile", o.dds_profile};
+          "--dds-profile", o.dds_profile, "--peer-timeout-s", std::to_string(o.peer_timeout_s)};
 }
 
 // robot --teamcomm for a team: its own flag, else --teamcomm.
@@ -98,26 +149,30 @@ const std::string& team_teamcomm(const MatchOptions& o, TeamColour team) {
   return own.empty() ? o.teamcomm : own;
 }
 
-Status start_processes(const MatchOptions& o, const std::string& referee_result, const std::string& logs_dir,
-                       ChildProcesses* procs) {
-  const std::string bin = executable_dir();
+// The eight processes, in start order, with their arguments.
+std::vector<SupervisedProcess> match_processes(const MatchOptions& o, const std::string& referee_result,
+                                               const std::string& logs_dir) {
+  const std::string& bin = o.bin_dir;
   auto with = [&](std::vector<std::string> argv) {
     for (auto& a : common_args(o)) argv.push_back(a);
     return argv;
   };
+  std::vector<SupervisedProcess> out;
   std::vector<std::string> world = with({bin + "/worldsim", "--camera", o.camera, "--tick-timeout-ms",
                                          std::to_string(o.tick_timeout_ms), "--timing-out",
-                                         logs_dir + "/worldsim.timing.json", "--legs", o.legs});
+                                         logs_dir + "/worldsim.timing.json", "--legs", o.legs, "--journal",
+                                         logs_dir + "/worldsim.journal"});
   if (o.realtime) world.push_back("--realtime");
-  if (Status s = procs->spawn("worldsim", world, logs_dir + "/worldsim.log"); !s.ok()) return s;
+  out.push_back({"worldsim", "worldsim", world, {"--resume"}, logs_dir + "/worldsim.log", false, "", 0});
   std::vector<std::string> ref = with({bin + "/referee", "--home", o.home, "--away", o.away, "--half",
-                                       std::to_string(o.half_s), "--result", referee_result, "--camera", o.camera});
+                                       std::to_string(o.half_s), "--result", referee_result, "--camera", o.camera,
+                                       "--journal", logs_dir + "/referee.journal"});
   if (o.manual) ref.push_back("--manual");
   if (!o.log_path.empty()) {
     ref.push_back("--log");
     ref.push_back(o.log_path);
   }
-  if (Status s = procs->spawn("referee", ref, logs_dir + "/referee.log"); !s.ok()) return s;
+  out.push_back({"referee", "referee", ref, {"--resume"}, logs_dir + "/referee.log", false, "", 0});
   for (int team = 0; team < 2; ++team) {
     for (int player = 1; player <= 3; ++player) {
       const RobotId id{static_cast<TeamColour>(team), player};
@@ -125,24 +180,19 @@ Status start_processes(const MatchOptions& o, const std::string& referee_result,
                                             std::to_string(player), "--team-config", team == 0 ? o.home : o.away,
                                             "--teamcomm", team_teamcomm(o, id.team),
                                             "--timing-out", logs_dir + "/robot-" + id.name() + ".timing.json"});
-      if (Status s = procs->spawn("robot " + id.name(), argv, logs_dir + "/robot-" + id.name() + ".log"); !s.ok()) {
-        return s;
-      }
+      out.push_back({id.name(), "robot " + id.name(), argv, {}, logs_dir + "/robot-" + id.name() + ".log", true,
+                     team_colour_name(id.team), player});
     }
   }
-  return Status::Ok();
+  return out;
 }
 
-std::string tail_of(const std::string& path, size_t max_lines) {
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) {
-    lines.push_back(line);
-    if (lines.size() > max_lines) lines.erase(lines.begin());
+// Journals of the world and the referee (and anything they keep beside them).
+void remove_journals(const std::string& logs_dir) {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(logs_dir, ec)) {
+    if (e.path().filename().string().find(".journal") != std::string::npos) std::filesystem::remove_all(e.path(), ec);
   }
-  std::string out;
-  for (const auto& l : lines) out += "    " + l + "\n";
-  return out;
 }
 
 // The world's per-tick split and each robot's mean brain cycle, from the
@@ -170,7 +220,9 @@ int run_match(MatchOptions o) {
   o.config_dir = config_dir(o.config_dir);
   if (o.dds_profile.empty()) o.dds_profile = dds::default_profile_path(o.config_dir);
   std::string home_display, away_display;
-  if (Status s = validate(o, &home_display, &away_display); !s.ok()) return cli::fail(s);
+  RestartPolicy policy;
+  std::vector<Fault> faults;
+  if (Status s = validate(o, &home_display, &away_display, &policy, &faults); !s.ok()) return cli::fail(s);
   if (o.domain_id == -1) o.domain_id = 1 + static_cast<int>(getpid() % 200);
   if (o.result_path.empty()) {
     o.result_path = "results/match-" + o.home + "-" + o.away + "-seed" + std::to_string(o.seed) + ".json";
@@ -182,6 +234,7 @@ int run_match(MatchOptions o) {
   if (ec) return cli::fail("--result: cannot create " + logs_dir + ": " + ec.message());
   const std::string referee_result = logs_dir + "/referee-result.json";
   std::filesystem::remove(referee_result, ec);
+  remove_journals(logs_dir);  // a previous match's must not be resumed
 
   if (o.manual) {
     // The operator needs the domain to drive the match.
@@ -189,64 +242,106 @@ int run_match(MatchOptions o) {
                  o.domain_id, o.domain_id);
   }
   const auto wall_start = Clock::now();
-  ChildProcesses procs;
-  if (Status s = start_processes(o, referee_result, logs_dir, &procs); !s.ok()) return cli::fail(s, cli::kExitFailed);
   MatchMonitor monitor(o.domain_id, o.dds_profile, home_display, away_display, 2.0 * o.half_s, !o.quiet);
+  ChildProcesses procs;
+  SupervisorOptions so;
+  so.policy = policy;
+  // Every process gives a silent peer peer_timeout_s; twice that and more
+  // without a tick means no restart is going to help.
+  so.stall_limit = std::chrono::seconds(2 * o.peer_timeout_s + 30);
+  Supervisor sup(procs, monitor, so, match_processes(o, referee_result, logs_dir), faults, wall_start);
 
-  std::string failure;
-  bool referee_done = false;
-  while (!referee_done && failure.empty()) {
+  bool interrupted = false;
+  if (Status s = sup.start_all(); !s.ok()) {
+    sup.abort(s.message(), "");
+  }
+  while (sup.state() == Supervisor::State::kPlaying) {
     if (dds::shutdown_requested()) {
-      failure = "interrupted";
+      interrupted = true;
       break;
     }
-    for (const ChildProcess& c : procs.poll()) {
-      if (c.name == "referee" && c.exit_code == 0) {
-        referee_done = true;
-      } else if (c.exit_code != 0) {
-        failure = c.name + " exited with code " + std::to_string(c.exit_code) + " before the match finished";
-        failure += "; the end of its log " + c.log_path + ":\n" + tail_of(c.log_path, 8);
-      }
-    }
+    if (sup.step() != Supervisor::State::kPlaying) break;
     monitor.poll();
     std::this_thread::sleep_for(milliseconds(20));
   }
+  const bool referee_done = sup.state() == Supervisor::State::kRefereeDone;
+  // A Ctrl-C on the terminal stops the referee too; its exit is then no final whistle.
+  if (dds::shutdown_requested()) interrupted = true;
+  bool stragglers = false;
+  if (referee_done && !interrupted) {
+    // The referee finished: the world and the robots end by themselves.
+    if (!sup.finish(milliseconds(15000))) {
+      monitor.finish_line();
+      std::fprintf(stderr, "match: some processes did not end within 15 s of the final whistle; stopping them\n");
+      stragglers = true;
+    }
+  }
+  if (interrupted) sup.abort("interrupted", "");
+  procs.stop_all();  // on SIGTERM the referee writes its "stopped" result
+  monitor.poll();
   monitor.finish_line();
-  if (!failure.empty()) {
-    procs.stop_all();
-    return cli::fail("match: " + failure, cli::kExitFailed);
-  }
-  // The referee finished: the world and the robots end by themselves.
-  if (!procs.wait_all(milliseconds(15000))) {
-    std::fprintf(stderr, "match: some processes did not end within 15 s of the final whistle; stopping them\n");
-    procs.stop_all();
-  }
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
 
   std::ifstream in(referee_result);
-  nlohmann::json r = nlohmann::json::parse(in, nullptr, false);
-  if (r.is_discarded()) return cli::fail("match: the referee wrote no readable result at " + referee_result, 1);
-  nlohmann::json processes = nlohmann::json::array();
-  bool all_ok = true;
-  for (const auto& c : procs.children()) {
-    processes.push_back({{"name", c.name}, {"pid", c.pid}, {"exit_code", c.exit_code}});
-    all_ok = all_ok && c.exit_code == 0;
+  const nlohmann::json referee = nlohmann::json::parse(in, nullptr, false);
+  in.close();
+  MatchFacts f;
+  f.home = o.home;
+  f.away = o.away;
+  f.camera = o.camera;
+  f.seed = o.seed;
+  f.half_s = o.half_s;
+  f.domain = o.domain_id;
+  f.wall_s = wall_s;
+  f.policy = policy;
+  if (monitor.seen_game()) f.latest_game = monitor.latest();
+  f.events = monitor.events();
+  f.processes = sup.processes();
+  f.restarts = sup.restarts();
+  f.faults = sup.faults();
+  f.timing = collect_timing(logs_dir);
+  const bool referee_finished = !referee.is_discarded() && referee.value("status", "") == "finished";
+  // The referee's "finished" is the final whistle, even with a Ctrl-C just after it.
+  f.finished = referee_done && referee_finished;
+  if (!f.finished) {
+    if (interrupted) {
+      f.aborted_reason = "interrupted";
+    } else if (!referee_done) {
+      f.aborted_reason = sup.aborted_reason();
+      f.failed_process = sup.failed_process();
+    } else {
+      f.aborted_reason = referee.is_discarded()
+                             ? "the referee ended without a readable result at " + referee_result
+                             : "the referee ended before the final whistle (status " +
+                                   referee.value("status", std::string("?")) + ")";
+      f.failed_process = "referee";
+    }
   }
-  r["processes"] = processes;
-  r["timing"] = collect_timing(logs_dir);
-  r["wall_s"] = wall_s;
-  r["domain"] = o.domain_id;
-  std::ofstream out(o.result_path);
-  out << r.dump(2) << '\n';
-  if (!out) return cli::fail("--result: cannot write " + o.result_path, cli::kExitFailed);
+  const nlohmann::json r = assemble_result(referee, f);
+  if (Status s = write_file_atomically(o.result_path, r.dump(2) + "\n"); !s.ok()) return cli::fail(s, 1);
 
   const auto& score = r["score"];
+  if (!f.finished) {
+    std::printf("aborted: %s %d - %d %s at tick %lld (%.1f s wall, seed %llu)\n", home_display.c_str(),
+                score[0].get<int>(), score[1].get<int>(), away_display.c_str(),
+                static_cast<long long>(f.latest_game ? f.latest_game->tick : -1), wall_s,
+                static_cast<unsigned long long>(o.seed));
+    std::printf("result: %s\n", o.result_path.c_str());
+    std::fflush(stdout);
+    std::string why = "match: " + f.aborted_reason;
+    if (!sup.failed_log_tail().empty()) why += "; " + sup.failed_log_tail();
+    return cli::fail(why, cli::kExitFailed);
+  }
+  if (!o.keep_journals) remove_journals(logs_dir);
   std::printf("final: %s %d - %d %s  (%lld ticks, %.1f s wall, seed %llu)\n", home_display.c_str(),
               score[0].get<int>(), score[1].get<int>(), away_display.c_str(), r["ticks"].get<long long>(), wall_s,
               static_cast<unsigned long long>(o.seed));
+  if (!f.restarts.empty()) std::printf("restarts: %zu (see the result's \"restarts\")\n", f.restarts.size());
   std::printf("result: %s\n", o.result_path.c_str());
-  if (!all_ok) return cli::fail("match: a process exited with an error (see " + o.result_path + ")", cli::kExitFailed);
-  return r["status"] == "finished" ? cli::kExitOk : cli::kExitFailed;
+  if (stragglers || !sup.all_ended_cleanly()) {
+    return cli::fail("match: a process exited with an error (see " + o.result_path + ")", cli::kExitFailed);
+  }
+  return cli::kExitOk;
 }
 
 }  // namespace legged::launch

@@ -1,15 +1,26 @@
 // `legged match`: plays one match as separate processes over DDS.
 //
-// Starts worldsim, the referee and six robot processes on a fresh domain,
-// shows one progress line, and when the referee has finished writes the
-// result JSON (the referee's result plus the processes and their exit
-// codes) and prints the score and the result's path. Ctrl-C, or any child
-// dying early, stops every process; children die with the launcher even if
-// it is killed (see child_processes.h).
+// Starts worldsim, the referee and six robot processes on a fresh domain
+// (from --bin-dir, default the directory of `legged`), shows one progress
+// line, and supervises them (launch/supervisor.h): a process that fails
+// before the final whistle is restarted (--restart, --max-restarts,
+// --restart-backoff-ms; worldsim and the referee with --resume from their
+// journals in the logs directory, a robot with --incarnation K, its loss
+// told to the referee), and one that cannot be brought back aborts the
+// match. --kill, --freeze and --chaos inject faults (fault_schedule.h).
+//
+// The result JSON (match_result.h) is written atomically in every outcome:
+// at the final whistle (status "finished"), and when the match cannot go on
+// or is interrupted (Ctrl-C, SIGTERM: status "aborted", "aborted_reason",
+// "failed_process", the score and events so far); it lists every loss and
+// return ("restarts") and every fault ("faults"). The journals are removed
+// after a finished match unless --keep-journals. Children die with the
+// launcher even if it is killed (see child_processes.h).
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -36,12 +47,23 @@ struct MatchOptions {
   std::string teamcomm = "on";   // robot --teamcomm for both teams ...
   std::string teamcomm_home;     // ... unless set per team here ("on"/"off")
   std::string teamcomm_away;
+  // Supervision (restart_policy.h) and faults (fault_schedule.h).
+  std::string restart = "on-failure";   // on-failure | never
+  int max_restarts = 3;                 // per process per match
+  int restart_backoff_ms = 100;         // doubled per restart of the same process
+  int peer_timeout_s = 30;              // every process's --peer-timeout-s
+  std::string bin_dir;                  // worldsim, referee, robot; default: beside `legged`
+  std::vector<std::string> kills;       // NAME@TICK
+  std::vector<std::string> freezes;     // NAME@TICK:MS
+  std::string chaos;                    // SEED[:N]
+  bool keep_journals = false;
 };
 
 // Adds the `match` subcommand's options to `sub`, bound to `o`.
 void add_match_options(CLI::App& sub, MatchOptions& o);
 
-// Runs the match; returns the exit code (0 finished, 1 failed, 2 bad input).
+// Runs the match; returns the exit code (0 finished, 1 aborted or a
+// process ended with an error, 2 bad input: nothing is started).
 int run_match(MatchOptions o);
 
 }  // namespace legged::launch

@@ -1,0 +1,122 @@
+// The result file of `legged match` (issue 12, item 5): assembled from the
+// referee's own result when it wrote one, else from what the launcher's
+// monitor saw over DDS, plus what the supervisor did; and written
+// atomically, so a reader never sees half a file and no outcome leaves
+// none.
+//
+// Fields added to the referee's result (referee/app/match_record.h):
+//   "status"          "finished" (the referee's), or "aborted" when the match
+//                     could not go on or was interrupted
+//   "aborted_reason"  (aborted) e.g. "interrupted", "robot blue-2 killed by
+//                     signal 9 (SIGKILL); restart limit 3 reached"
+//   "failed_process"  (aborted) the process name (fault_schedule.h) or null
+//   "referee_status"  (aborted, from the referee's file) its own status,
+//                     "stopped" when it was stopped by SIGTERM
+//   "result_source"   "referee" (its file) or "monitor" (GameState and
+//                     RefereeEvents seen over DDS: score, ticks, events,
+//                     commands; no truth_hash)
+//   "processes"       [{"name","pid","exit_code","restarts"}] one per process,
+//                     its last incarnation ("signal" too when one killed it)
+//   "restarts"        [RestartRecord] every loss, in the order noticed
+//   "faults"          [FaultRecord] every fault asked for; "at_tick_seen" null
+//                     for one that never fired
+//   "supervisor"      {"restart","max_restarts","restart_backoff_ms"}
+//   "timing", "wall_s", "domain"
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/core/game_state.h"
+#include "common/core/status.h"
+#include "launch/fault_schedule.h"
+#include "launch/restart_policy.h"
+
+namespace legged::launch {
+
+// A RefereeEvent as the monitor saw it.
+struct SeenEvent {
+  int64_t tick = 0;
+  std::string command_id;  // empty for the referee's own decisions
+  std::string type;        // goal, kickoff, ..., or applied/rejected for a command
+  bool accepted = false;
+  std::string detail;
+  std::vector<int> robots;
+
+  bool operator==(const SeenEvent& o) const {
+    return tick == o.tick && command_id == o.command_id && type == o.type && accepted == o.accepted &&
+           detail == o.detail && robots == o.robots;
+  }
+};
+
+// One death of a child before the final whistle.
+struct RestartRecord {
+  std::string process;       // fault_schedule.h's name, e.g. "blue-2"
+  int64_t tick = -1;         // newest GameState tick the monitor had seen when the death was noticed
+  int exit_code = 0;         // when term_signal == 0
+  int term_signal = 0;       // the signal that killed it, 0 when it exited
+  double wall_s = 0.0;       // noticed, wall seconds since the match started
+  bool restarted = false;    // a new incarnation is started (after backoff_ms)
+  int incarnation = 0;       // the new incarnation's number (1 for the first restart)
+  int backoff_ms = 0;
+  std::string why_not;       // when !restarted
+  std::optional<double> restarted_wall_s;  // when the new incarnation was spawned
+  // Robots: the referee told (robot_lost), and the referee's robot_returned.
+  std::string lost_command_id;
+  bool lost_answered = false;
+  std::optional<int64_t> returned_tick;
+  std::optional<double> returned_wall_s;
+};
+
+struct FaultRecord {
+  Fault fault;
+  std::optional<int64_t> at_tick_seen;  // the GameState tick seen when it fired
+  std::optional<double> wall_s;         // when it fired
+  std::optional<double> continued_wall_s;  // kFreeze: when SIGCONT was sent
+};
+
+struct ProcessRecord {
+  std::string name;     // as the launcher names it: "worldsim", "referee", "robot red-1"
+  int pid = -1;
+  int exit_code = -1;   // its last incarnation's; 128+signal when killed
+  int term_signal = 0;
+  int restarts = 0;
+};
+
+struct MatchFacts {
+  std::string home, away, camera;
+  uint64_t seed = 0;
+  double half_s = 0.0;
+  int domain = 0;
+  double wall_s = 0.0;
+  bool finished = false;        // the referee ended the match with status "finished"
+  std::string aborted_reason;   // when !finished
+  std::string failed_process;   // when !finished; empty: none (e.g. interrupted)
+  std::optional<GameState> latest_game;  // the monitor's newest GameState
+  std::vector<SeenEvent> events;         // the RefereeEvents the monitor saw, in order
+  std::vector<ProcessRecord> processes;
+  std::vector<RestartRecord> restarts;
+  std::vector<FaultRecord> faults;
+  RestartPolicy policy;
+  nlohmann::json timing = nlohmann::json::object();
+};
+
+// The result: `referee_result` (the referee's file, parsed; anything that
+// is not an object with a "score" counts as none) with `facts` added as the
+// header says; without it, the score, ticks, events and commands come from
+// facts.latest_game and facts.events.
+nlohmann::json assemble_result(const nlohmann::json& referee_result, const MatchFacts& facts);
+
+nlohmann::json restart_json(const RestartRecord& r);
+nlohmann::json fault_json(const FaultRecord& f);
+
+// Writes `text` to a temporary file beside `path`, flushes it to disk and
+// renames it over `path`: `path` holds the old content or the new, never
+// part of either. Creates the directory when missing.
+Status write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace legged::launch
