@@ -101,7 +101,8 @@ void Supervisor::on_death(Slot& s, const ChildProcess& c, Clock::time_point now)
     restarts_.push_back(r);
     abort(s.spec.label + " " + how + " at tick " + std::to_string(r.tick) + "; not restarted: " + d.why_not,
           s.spec.name);
-    failed_log_tail_ = c.log_path.empty() ? "" : "the end of its log " + c.log_path + ":\n" + tail_of(c.log_path, 8);
+    const std::string tail = c.log_path.empty() ? "" : tail_of(c.log_path, 8);
+    if (!tail.empty()) failed_log_tail_ = "the end of its log " + c.log_path + ":\n" + tail;
     monitor_.note("match: " + s.spec.label + " " + how + " at tick " + std::to_string(r.tick) + "; " + d.why_not +
                   ": the match is aborted");
     return;
@@ -112,15 +113,21 @@ void Supervisor::on_death(Slot& s, const ChildProcess& c, Clock::time_point now)
   s.restart_at = now + milliseconds(d.delay_ms);
   s.pending_record = restarts_.size();
   if (s.spec.robot) {
-    r.lost_command_id = "supervisor/" + s.spec.name + "/" + std::to_string(r.incarnation);
-    const int wire = (s.spec.team == "red" ? 0 : 3) + s.spec.player - 1;
-    LostReport l;
-    l.record = restarts_.size();
-    l.wire = wire;
-    l.team = s.spec.team;
-    l.player = std::to_string(s.spec.player);
-    l.reason = how;
-    lost_.push_back(l);
+    if (s.open_loss) {
+      // Still lost to the referee (its restart never answered): the same report stands.
+      r.lost_command_id = restarts_[lost_[*s.open_loss].record].lost_command_id;
+      r.lost_answered = lost_[*s.open_loss].answered;
+    } else {
+      r.lost_command_id = "supervisor/" + s.spec.name + "/" + std::to_string(r.incarnation);
+      LostReport l;
+      l.record = restarts_.size();
+      l.wire = (s.spec.team == "red" ? 0 : 3) + s.spec.player - 1;
+      l.team = s.spec.team;
+      l.player = std::to_string(s.spec.player);
+      l.reason = how;
+      s.open_loss = lost_.size();
+      lost_.push_back(l);
+    }
   }
   restarts_.push_back(r);
   monitor_.note("match: " + s.spec.label + " " + how + " at tick " + std::to_string(r.tick) + "; restart " +
@@ -173,21 +180,29 @@ void Supervisor::scan_events(Clock::time_point now) {
         RestartRecord& r = restarts_[l.record];
         if (!l.answered && e.command_id == r.lost_command_id) {
           l.answered = true;
-          r.lost_answered = true;
+          for (RestartRecord& x : restarts_) {
+            if (x.lost_command_id == r.lost_command_id) x.lost_answered = true;
+          }
           if (!e.accepted) monitor_.note("match: the referee rejected " + r.lost_command_id + ": " + e.detail);
         }
       }
       continue;
     }
     if (e.type != "robot_returned") continue;
-    for (auto it = lost_.rbegin(); it != lost_.rend(); ++it) {
-      RestartRecord& r = restarts_[it->record];
-      if (std::find(e.robots.begin(), e.robots.end(), it->wire) == e.robots.end()) continue;
-      if (!r.returned_tick) {
-        r.returned_tick = e.tick;
-        r.returned_wall_s = wall_s(now);
+    for (Slot& s : slots_) {
+      if (!s.open_loss) continue;
+      const LostReport& l = lost_[*s.open_loss];
+      // A resumed referee may publish an earlier return again: only one after this loss counts.
+      if (e.tick < restarts_[l.record].tick || std::find(e.robots.begin(), e.robots.end(), l.wire) == e.robots.end()) {
+        continue;
       }
-      break;  // the newest loss of that robot
+      s.open_loss.reset();
+      for (auto it = restarts_.rbegin(); it != restarts_.rend(); ++it) {
+        if (it->process != s.spec.name) continue;
+        it->returned_tick = e.tick;  // the newest loss of that robot
+        it->returned_wall_s = wall_s(now);
+        break;
+      }
     }
   }
 }

@@ -16,10 +16,11 @@
 //   appended to, after a marker line.
 // - tells the referee of a lost robot at once: RefereeCommand `robot_lost`
 //   [team, player] with reason e.g. "killed by signal 9 (SIGKILL)" and id
-//   "supervisor/<robot>/<K>", resent every `lost_resend` until the referee
-//   answers (it may be restarting itself; it applies an id once). The
-//   referee's "robot_returned" event for that robot is recorded as its
-//   return.
+//   "supervisor/<robot>/<K>" (K: the restart it caused), resent every
+//   `lost_resend` until the referee answers (it may be restarting itself;
+//   it applies an id once). A robot that dies again before it returned is
+//   still lost: no new report. The referee's "robot_returned" event for
+//   that robot is recorded as the return of its newest loss.
 // - fires the faults (fault_schedule.h) whose tick the newest GameState has
 //   reached, on the running incarnation of their process (a fault whose
 //   process is down waits for its restart); a freeze is continued (SIGCONT)
@@ -98,6 +99,7 @@ class Supervisor {
     std::optional<Clock::time_point> restart_at;  // a restart is due then
     std::optional<size_t> pending_record;         // its RestartRecord
     bool lost_at_end = false;                     // its last incarnation's death is recorded
+    std::optional<size_t> open_loss;              // robots: the lost_ report not yet followed by a return
   };
   struct LostReport {
     size_t record = 0;  // index into restarts_

@@ -20,6 +20,7 @@
 #include "common/dds/shutdown.h"
 #include "common/field/field_model.h"
 #include "launch/child_processes.h"
+#include "launch/restart_policy.h"
 #include "launch/tournament/shootout_kick.h"
 #include "launch/tournament/tournament_progress.h"
 #include "referee/tournament/render.h"
@@ -50,6 +51,14 @@ CLI::App* add_tournament_command(CLI::App& app, TournamentOptions& o) {
   sub->add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
   sub->add_option("--kick-s", o.kick_s, "simulated seconds of one penalty kick")->capture_default_str();
   sub->add_flag("--quiet", o.quiet, "no progress on stderr");
+  sub->add_option("--match-tries", o.match_tries,
+                  "plays of a match that ends aborted (from its seed) before the tournament gives up")
+      ->capture_default_str();
+  sub->add_option("--restart", o.restart, "each match's `legged match --restart`: on-failure or never")
+      ->capture_default_str();
+  sub->add_option("--max-restarts", o.max_restarts, "each match's `legged match --max-restarts`")
+      ->capture_default_str();
+  sub->add_option("--bin-dir", o.bin_dir, "each match's `legged match --bin-dir` (default: beside legged)");
   return sub;
 }
 
@@ -57,6 +66,7 @@ namespace {
 
 constexpr int kMaxJobs = 16;
 constexpr int kMaxDomain = 232;
+constexpr int kMaxMatchTries = 10;
 
 struct Context {
   TournamentOptions o;
@@ -106,6 +116,18 @@ std::string result_line(const tour::Fixture& f, const tour::MatchResult& r) {
 
 Status validate(Context* c, tour::TournamentDef* def) {
   TournamentOptions& o = c->o;
+  if (o.match_tries < 1 || o.match_tries > kMaxMatchTries) {
+    return Status::Error("--match-tries: " + std::to_string(o.match_tries) + " must be 1.." +
+                         std::to_string(kMaxMatchTries));
+  }
+  if (auto mode = parse_restart_mode(o.restart); !mode) return mode.status();
+  if (Status s = check_restart_policy({RestartMode::kOnFailure, o.max_restarts, 100}); !s.ok()) return s;
+  for (const char* b : {"worldsim", "referee", "robot"}) {
+    const std::string path = o.bin_dir + "/" + b;
+    if (!o.bin_dir.empty() && access(path.c_str(), X_OK) != 0) {
+      return Status::Error("--bin-dir: " + path + ": not an executable");
+    }
+  }
   if (o.jobs < 1 || o.jobs > kMaxJobs) {
     return Status::Error("--jobs: " + std::to_string(o.jobs) + " must be 1.." + std::to_string(kMaxJobs));
   }
@@ -203,7 +225,7 @@ Status write_forfeits(const Context& c, const tour::Tournament& t) {
 std::vector<std::string> match_argv(const Context& c, const tour::Fixture& f, double half_s, int domain) {
   char half[32];
   std::snprintf(half, sizeof half, "%.17g", half_s);
-  return {executable_dir() + "/legged",
+  std::vector<std::string> argv{executable_dir() + "/legged",
           "match",
           "--home",
           f.home,
@@ -221,13 +243,23 @@ std::vector<std::string> match_argv(const Context& c, const tour::Fixture& f, do
           c.o.config_dir,
           "--dds-profile",
           c.o.dds_profile,
+          "--restart",
+          c.o.restart,
+          "--max-restarts",
+          std::to_string(c.o.max_restarts),
           "--quiet"};
+  if (!c.o.bin_dir.empty()) {
+    argv.push_back("--bin-dir");
+    argv.push_back(c.o.bin_dir);
+  }
+  return argv;
 }
 
 // Reads a finished match's result; decides a drawn knockout match by a
 // shoot-out and adds it (and the match's place in the tournament) to the
 // result file.
-Expected<tour::MatchResult> read_result(const Context& c, const tour::Tournament& t, const tour::Fixture& f) {
+Expected<tour::MatchResult> read_result(const Context& c, const tour::Tournament& t, const tour::Fixture& f,
+                                        int tries) {
   const std::string path = match_path(c, f.id, ".json");
   std::ifstream in(path);
   json r = json::parse(in, nullptr, false);
@@ -242,6 +274,7 @@ Expected<tour::MatchResult> read_result(const Context& c, const tour::Tournament
   result.away_goals = r["score"][1].get<int>();
   r["match_id"] = f.id;
   r["stage"] = tour::stage_name(f.stage);
+  r["tries"] = tries;
   if (f.knockout() && result.home_goals == result.away_goals) {
     ShootoutSetup s{c.field,
                     c.robot,
@@ -263,6 +296,39 @@ Expected<tour::MatchResult> read_result(const Context& c, const tour::Tournament
   }
   if (Status s = write_file(path, r.dump(2) + "\n"); !s.ok()) return s;
   return result;
+}
+
+// A match whose launcher failed after the final whistle (a process ended
+// with an error) still has its finished result.
+bool finished_result(const Context& c, const std::string& id) {
+  std::ifstream in(match_path(c, id, ".json"));
+  const json r = json::parse(in, nullptr, false);
+  return r.is_object() && r.value("status", "") == "finished";
+}
+
+// Why a `legged match` child failed: its result's aborted_reason when it
+// wrote one, else its exit code.
+std::string failed_try_reason(const Context& c, const std::string& id, int exit_code) {
+  std::ifstream in(match_path(c, id, ".json"));
+  const json r = json::parse(in, nullptr, false);
+  if (r.is_object() && r.value("status", "") == "aborted") {
+    return "aborted: " + r.value("aborted_reason", std::string("?"));
+  }
+  return "`legged match` exited with code " + std::to_string(exit_code);
+}
+
+// Moves a failed try's result and logs aside as <id>.try<K>.*, so the next
+// try starts clean and nothing of the failed one is lost.
+void keep_failed_try(const Context& c, const std::string& id, int k) {
+  const std::string tag = ".try" + std::to_string(k);
+  for (const char* ext : {".json", ".log", ".logs"}) {
+    const std::string from = match_path(c, id, ext);
+    const std::string to = match_path(c, id, (tag + ext).c_str());
+    std::error_code ec;
+    if (!std::filesystem::exists(from, ec)) continue;
+    std::filesystem::remove_all(to, ec);
+    std::filesystem::rename(from, to, ec);
+  }
 }
 
 void print_summary(const tour::Tournament& t, const std::string& out, double wall_s) {
@@ -318,6 +384,7 @@ int play(Context& c, tour::Tournament& t, bool resumed) {
 
   ChildProcesses procs;
   std::map<std::string, Running> running;
+  std::map<std::string, int> tries;  // plays of each match started this run
   std::set<int> free_slots;
   for (int s = 0; s < c.o.jobs; ++s) free_slots.insert(s);
   std::string failure;
@@ -348,6 +415,7 @@ int play(Context& c, tour::Tournament& t, bool resumed) {
         }
         free_slots.erase(slot);
         running[f.id] = Running{f, slot, Clock::now()};
+        ++tries[f.id];
       }
     }
     if (running.empty()) {
@@ -361,12 +429,24 @@ int play(Context& c, tour::Tournament& t, bool resumed) {
       running.erase(it);
       free_slots.insert(done.slot);
       const double wall_s = std::chrono::duration<double>(Clock::now() - done.start).count();
-      if (child.exit_code != 0) {
-        failure = done.fixture.id + ": `legged match` exited with code " + std::to_string(child.exit_code) + " (see " +
-                  child.log_path + ")";
-        continue;
+      if (child.exit_code != 0 && !finished_result(c, done.fixture.id)) {
+        const std::string id = done.fixture.id;
+        const std::string why = failed_try_reason(c, id, child.exit_code);
+        // Bad input fails every try alike, and a Ctrl-C stops the tournament.
+        if (child.exit_code == cli::kExitBadInput || dds::shutdown_requested() || tries[id] >= c.o.match_tries) {
+          failure = id + ": " + why + (tries[id] > 1 ? " (try " + std::to_string(tries[id]) + " of " +
+                                                           std::to_string(c.o.match_tries) + ")"
+                                                     : "") +
+                    " (see " + child.log_path + ")";
+          continue;
+        }
+        keep_failed_try(c, id, tries[id]);
+        progress.note(id + ": try " + std::to_string(tries[id]) + " failed: " + why + "; playing it again from seed " +
+                      std::to_string(done.fixture.match_seed) + " (kept as " +
+                      match_path(c, id, (".try" + std::to_string(tries[id]) + ".json").c_str()) + ")");
+        continue;  // not recorded: next_matches() offers it again
       }
-      auto result = read_result(c, t, done.fixture);
+      auto result = read_result(c, t, done.fixture, tries[done.fixture.id]);
       if (!result) {
         failure = result.status().message();
         continue;

@@ -9,10 +9,19 @@
 // shootout_kick.h). After every match the state is saved, so --resume goes
 // on from there without replaying a finished match.
 //
+// Each match is supervised by its `legged match` (--restart and
+// --max-restarts are passed on, launch/supervisor.h). A match that ends
+// aborted (or its launcher fails) is played again from its seed, up to
+// --match-tries times in all; the failed try's files are kept as
+// matches/<id>.try<K>.json, .log and .logs/. Only when every try failed
+// does the tournament stop (exit 1; --resume continues, the match gets
+// --match-tries fresh tries).
+//
 // Output, under --out (default results/tournament-<name>-seed<N>/):
 //   state.json                the tournament state (referee/tournament/tournament_json.h)
 //   matches/<id>.json         each match's result (`legged match`'s, plus
-//                             match_id, stage and any shoot-out); forfeits too
+//                             match_id, stage, tries and any shoot-out); forfeits too
+//   matches/<id>.try<K>.*     the result and logs of a failed try K
 //   matches/<id>.log, .logs/  the match launcher's output and process logs
 //   pools.md, pools.json      the pool tables
 //   bracket.md, bracket.json  the knockout bracket (and placings when known)
@@ -43,6 +52,10 @@ struct TournamentOptions {
   std::string dds_profile;
   double kick_s = 15.0;  // simulated seconds per penalty kick (shootout_kick.h)
   bool quiet = false;    // no progress on stderr
+  int match_tries = 2;   // plays of a match before the tournament gives up on it
+  std::string restart = "on-failure";  // each `legged match --restart`
+  int max_restarts = 3;                // each `legged match --max-restarts`
+  std::string bin_dir;                 // each `legged match --bin-dir` (empty: its default)
 };
 
 // Adds the `tournament` subcommand to `app`, bound to `o`; returns it.
