@@ -74,6 +74,7 @@ json restart_json(const RestartRecord& r) {
     j["lost_answered"] = r.lost_answered;
     j["returned_tick"] = r.returned_tick ? json(*r.returned_tick) : json(nullptr);
     j["returned_wall_s"] = r.returned_wall_s ? json(*r.returned_wall_s) : json(nullptr);
+    j["answered_after_s"] = r.answered_after_s ? json(*r.answered_after_s) : json(nullptr);
   }
   return j;
 }

@@ -9,7 +9,8 @@
 //                     could not go on or was interrupted
 //   "aborted_reason"  (aborted) e.g. "interrupted", "robot blue-2 killed by
 //                     signal 9 (SIGKILL); restart limit 3 reached"
-//   "failed_process"  (aborted) the process name (fault_schedule.h) or null
+//   "failed_process"  (aborted) the process as "processes" names it
+//                     ("worldsim", "referee", "robot red-1", ...) or null
 //   "referee_status"  (aborted, from the referee's file) its own status,
 //                     "stopped" when it was stopped by SIGTERM
 //   "result_source"   "referee" (its file) or "monitor" (GameState and
@@ -17,9 +18,19 @@
 //                     commands; no truth_hash)
 //   "processes"       [{"name","pid","exit_code","restarts"}] one per process,
 //                     its last incarnation ("signal" too when one killed it)
-//   "restarts"        [RestartRecord] every loss, in the order noticed
-//   "faults"          [FaultRecord] every fault asked for; "at_tick_seen" null
-//                     for one that never fired
+//   "restarts"        [RestartRecord] every loss, in the order noticed:
+//                     {"process" (as "processes" names it), "tick", "exit_code"
+//                     or "signal", "how", "wall_s", "restarted", then
+//                     "incarnation", "backoff_ms", "restarted_wall_s" or
+//                     "why_not"; robots also "lost_command_id",
+//                     "lost_answered", "returned_tick", "returned_wall_s",
+//                     "answered_after_s" (wall seconds from the death to the
+//                     referee's robot_returned)}
+//   "faults"          [FaultRecord] every fault asked for: {"kind" (kill|freeze),
+//                     "process" (as --kill names it: "blue-2"), "tick", "origin"
+//                     (--kill|--freeze|--chaos), "at_tick_seen" (null: it never
+//                     fired), "wall_s", and for a freeze "freeze_ms",
+//                     "continued_wall_s"}
 //   "supervisor"      {"restart","max_restarts","restart_backoff_ms"}
 //   "timing", "wall_s", "domain"
 #pragma once
@@ -55,7 +66,7 @@ struct SeenEvent {
 
 // One death of a child before the final whistle.
 struct RestartRecord {
-  std::string process;       // fault_schedule.h's name, e.g. "blue-2"
+  std::string process;       // as ProcessRecord names it, e.g. "robot blue-2"
   int64_t tick = -1;         // newest GameState tick the monitor had seen when the death was noticed
   int exit_code = 0;         // when term_signal == 0
   int term_signal = 0;       // the signal that killed it, 0 when it exited
@@ -70,6 +81,7 @@ struct RestartRecord {
   bool lost_answered = false;
   std::optional<int64_t> returned_tick;
   std::optional<double> returned_wall_s;
+  std::optional<double> answered_after_s;  // returned_wall_s - wall_s
 };
 
 struct FaultRecord {
@@ -95,7 +107,7 @@ struct MatchFacts {
   double wall_s = 0.0;
   bool finished = false;        // the referee ended the match with status "finished"
   std::string aborted_reason;   // when !finished
-  std::string failed_process;   // when !finished; empty: none (e.g. interrupted)
+  std::string failed_process;   // when !finished, as ProcessRecord names it; empty: none (e.g. interrupted)
   std::optional<GameState> latest_game;  // the monitor's newest GameState
   std::vector<SeenEvent> events;         // the RefereeEvents the monitor saw, in order
   std::vector<ProcessRecord> processes;

@@ -88,7 +88,7 @@ Supervisor::State Supervisor::step() {
 
 void Supervisor::on_death(Slot& s, const ChildProcess& c, Clock::time_point now) {
   RestartRecord r;
-  r.process = s.spec.name;
+  r.process = s.spec.label;
   r.tick = monitor_.latest().tick;
   r.exit_code = c.exit_code;
   r.term_signal = c.term_signal;
@@ -100,7 +100,7 @@ void Supervisor::on_death(Slot& s, const ChildProcess& c, Clock::time_point now)
     r.why_not = d.why_not;
     restarts_.push_back(r);
     abort(s.spec.label + " " + how + " at tick " + std::to_string(r.tick) + "; not restarted: " + d.why_not,
-          s.spec.name);
+          s.spec.label);
     const std::string tail = c.log_path.empty() ? "" : tail_of(c.log_path, 8);
     if (!tail.empty()) failed_log_tail_ = "the end of its log " + c.log_path + ":\n" + tail;
     monitor_.note("match: " + s.spec.label + " " + how + " at tick " + std::to_string(r.tick) + "; " + d.why_not +
@@ -153,7 +153,7 @@ void Supervisor::restart_due(Clock::time_point now) {
           << monitor_.latest().tick << " ===\n";
     }
     if (Status st = procs_.spawn(s.spec.label, argv, s.spec.log_path, true); !st.ok()) {
-      abort(s.spec.label + ": restart failed: " + st.message(), s.spec.name);
+      abort(s.spec.label + ": restart failed: " + st.message(), s.spec.label);
       return;
     }
     s.lost_at_end = false;
@@ -198,9 +198,10 @@ void Supervisor::scan_events(Clock::time_point now) {
       }
       s.open_loss.reset();
       for (auto it = restarts_.rbegin(); it != restarts_.rend(); ++it) {
-        if (it->process != s.spec.name) continue;
+        if (it->process != s.spec.label) continue;
         it->returned_tick = e.tick;  // the newest loss of that robot
         it->returned_wall_s = wall_s(now);
+        it->answered_after_s = wall_s(now) - it->wall_s;
         break;
       }
     }

@@ -23,7 +23,7 @@ MatchFacts facts() {
   f.wall_s = 12.5;
   f.processes = {{"worldsim", 10, 0, 0, 0}, {"robot blue-2", 17, 0, 0, 1}};
   RestartRecord r;
-  r.process = "blue-2";
+  r.process = "robot blue-2";
   r.tick = 350;
   r.exit_code = 128 + SIGKILL;
   r.term_signal = SIGKILL;
@@ -36,6 +36,7 @@ MatchFacts facts() {
   r.lost_answered = true;
   r.returned_tick = 357;
   r.returned_wall_s = 3.1;
+  r.answered_after_s = 2.0;
   f.restarts = {r};
   FaultRecord k;
   k.fault = Fault{FaultKind::kKill, "blue-2", 300, 0, "--kill"};
@@ -67,7 +68,8 @@ TEST(MatchResult, AFinishedMatchIsTheRefereesResultPlusTheSupervisorsRecord) {
   EXPECT_EQ(r["processes"][1], json({{"name", "robot blue-2"}, {"pid", 17}, {"exit_code", 0}, {"restarts", 1}}));
   ASSERT_EQ(r["restarts"].size(), 1u);
   const json& x = r["restarts"][0];
-  EXPECT_EQ(x["process"], "blue-2");
+  EXPECT_EQ(x["process"], "robot blue-2");
+  EXPECT_EQ(x["answered_after_s"], 2.0);
   EXPECT_EQ(x["tick"], 350);
   EXPECT_EQ(x["signal"], 9);
   EXPECT_FALSE(x.contains("exit_code"));
@@ -90,12 +92,12 @@ TEST(MatchResult, AFinishedMatchIsTheRefereesResultPlusTheSupervisorsRecord) {
 TEST(MatchResult, AnAbortedMatchKeepsTheRefereesStoppedRecord) {
   MatchFacts f = facts();
   f.aborted_reason = "robot blue-2 exited with code 3 at tick 40; not restarted: restart limit 3 reached";
-  f.failed_process = "blue-2";
+  f.failed_process = "robot blue-2";
   const json r = assemble_result(referee_file("stopped"), f);
   EXPECT_EQ(r["status"], "aborted");
   EXPECT_EQ(r["referee_status"], "stopped");
   EXPECT_EQ(r["aborted_reason"], f.aborted_reason);
-  EXPECT_EQ(r["failed_process"], "blue-2");
+  EXPECT_EQ(r["failed_process"], "robot blue-2");
   EXPECT_EQ(r["score"], json({2, 1}));
   EXPECT_EQ(r["events"].size(), 1u);
   EXPECT_EQ(r["result_source"], "referee");
