@@ -11,7 +11,8 @@ add_executable(integration_tests
   tournament_test.cpp
   teamcomm_test.cpp
   vision_test.cpp
-  dds_lock_order_test.cpp)
+  dds_lock_order_test.cpp
+  fault_tolerance_test.cpp)
 target_link_libraries(integration_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   legged_dds)  # teamcomm_test injects TeamMessages itself
 target_include_directories(integration_tests PRIVATE ${CMAKE_SOURCE_DIR})
@@ -28,7 +29,7 @@ else()
   set(_wrap)
 endif()
 
-foreach(suite DdsGlue ShortMatch Determinism Lifecycle BadInput RefCommand Tournament Teamcomm Vision)
+foreach(suite DdsGlue ShortMatch Determinism Lifecycle BadInput RefCommand Tournament Teamcomm Vision FaultTolerance)
   add_test(NAME integration.${suite}
            COMMAND ${_wrap} $<TARGET_FILE:integration_tests> --gtest_filter=${suite}.*
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
