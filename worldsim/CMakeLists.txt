@@ -16,6 +16,8 @@ add_library(legged_worldsim_core STATIC
 target_link_libraries(legged_worldsim_core PUBLIC legged_common legged_pwalk box2d::box2d)
 legged_project_target(legged_worldsim_core)
 
+add_subdirectory(journal)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
 endif()

@@ -2,7 +2,7 @@
 # sample conversions are a library of their own so unit tests reach them.
 add_library(legged_worldsim_adapter STATIC msg_convert.cpp sensor_frames.cpp)
 target_include_directories(legged_worldsim_adapter PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_worldsim_adapter PUBLIC legged_worldsim_core legged_idl)
+target_link_libraries(legged_worldsim_adapter PUBLIC legged_worldsim_core legged_worldsim_journal legged_idl)
 legged_project_target(legged_worldsim_adapter)
 
 add_executable(worldsim main.cpp world_node.cpp)

@@ -42,7 +42,14 @@ int main(int argc, char** argv) {
                  "request's velocities directly (for teams with walk.motion: thin)")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
+  app.add_option("--journal", o.journal_path,
+                 "append one record per tick to this journal (write-ahead: flushed before the next tick's\n"
+                 "outputs), from which --resume rebuilds the world");
+  app.add_flag("--resume", o.resume,
+               "rebuild the world by replaying --journal's records and go on at the tick after the last one\n"
+               "(the peers are mid-match: no start handshake); a journal of another match is refused");
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
+  if (o.resume && o.journal_path.empty()) return legged::cli::fail("--resume: needs --journal FILE");
   if (auto s = legged::dds::resolve_process_options(o); !s.ok()) return legged::cli::fail(s);
   o.legs = legs == "on";
   return legged::worldsim::run_world_node(o);

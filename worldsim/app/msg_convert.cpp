@@ -1,53 +1,50 @@
 #include "worldsim/app/msg_convert.h"
 
-#include "worldsim/physics/walk_command.h"
-
-#include <cmath>
 
 namespace legged::worldsim {
 
-namespace {
+static_assert(static_cast<int>(ControlKind::kPlaceRobot) == legged::msg::CONTROL_PLACE_ROBOT);
+static_assert(static_cast<int>(ControlKind::kPlaceBall) == legged::msg::CONTROL_PLACE_BALL);
+static_assert(static_cast<int>(ControlKind::kPause) == legged::msg::CONTROL_PAUSE);
+static_assert(static_cast<int>(ControlKind::kResume) == legged::msg::CONTROL_RESUME);
+static_assert(static_cast<int>(ControlKind::kSetActive) == legged::msg::CONTROL_SET_ACTIVE);
+static_assert(static_cast<int>(ControlKind::kEnd) == legged::msg::CONTROL_END);
+static_assert(static_cast<int>(ControlKind::kTickDone) == legged::msg::CONTROL_TICK_DONE);
 
-bool finite_all(std::initializer_list<double> values) {
-  for (double v : values) {
-    if (!std::isfinite(v)) return false;
+WireCommand wire_command_of(const legged::msg::ActuatorCommand& cmd) {
+  WireCommand w;
+  for (int k = 0; k < kSubstepsPerTick; ++k) {
+    for (int j = 0; j < 12; ++j) w.leg_rad[k][j] = cmd.frames()[k].leg_rad()[j];
   }
-  return true;
+  const auto& walk = cmd.walk();
+  w.walk_type = walk.walk_type();
+  w.forward_m_per_step = walk.forward_m_per_step();
+  w.left_m_per_step = walk.left_m_per_step();
+  w.turn_ccw_rad_per_step = walk.turn_ccw_rad_per_step();
+  w.step_period_s = walk.step_period_s();
+  const auto& last = cmd.frames()[kSubstepsPerTick - 1];
+  w.head_tilt_rad = last.head_tilt_rad();
+  w.head_pan_rad = last.head_pan_rad();
+  w.mouth_rad = last.mouth_rad();
+  return w;
 }
 
-}  // namespace
-
 std::optional<RobotCommand> to_robot_command(const legged::msg::ActuatorCommand& cmd, std::string* why) {
-  const auto& w = cmd.walk();
-  const auto& last = cmd.frames()[4];
-  if (!finite_all({w.forward_m_per_step(), w.left_m_per_step(), w.turn_ccw_rad_per_step(), w.step_period_s(),
-                   last.head_tilt_rad(), last.head_pan_rad(), last.mouth_rad()})) {
-    *why = "walk request or head target is not a finite number";
-    return std::nullopt;
-  }
-  if (w.step_period_s() < 0.0 || w.step_period_s() > 10.0) {
-    *why = "step_period_s " + std::to_string(w.step_period_s()) + " is outside 0..10";
-    return std::nullopt;
-  }
-  RobotCommand c;
-  for (int k = 0; k < kSubstepsPerTick; ++k) {
-    for (int j = 0; j < 12; ++j) {
-      const double v = cmd.frames()[k].leg_rad()[j];
-      if (!std::isfinite(v)) {
-        *why = "frame " + std::to_string(k) + " leg joint " + std::to_string(j) + " is not a finite number";
-        return std::nullopt;
-      }
-      c.leg_frames[k][j] = v;
-    }
-  }
-  c.has_leg_frames = true;
-  c.present = true;
-  set_walk_velocity(w.walk_type(), w.forward_m_per_step(), w.left_m_per_step(), w.turn_ccw_rad_per_step(),
-                    w.step_period_s(), &c);
-  c.head_tilt_rad = last.head_tilt_rad();
-  c.head_pan_rad = last.head_pan_rad();
-  c.mouth_rad = last.mouth_rad();
-  return c;
+  return to_robot_command(wire_command_of(cmd), why);
+}
+
+ControlInput control_input_of(const legged::msg::WorldControl& c) {
+  ControlInput in;
+  in.seq = c.seq();
+  in.tick = c.tick();
+  in.kind = static_cast<ControlKind>(c.type());
+  in.robot_id = c.robot_id();
+  in.x_m = c.pose().x_m();
+  in.y_m = c.pose().y_m();
+  in.heading_rad = c.pose().heading_rad();
+  in.active = c.active();
+  in.game_revision = c.game_revision();
+  return in;
 }
 
 void fill_sensor_frame(const World& world, int wire_id, uint32_t game_revision, const BlobList& blobs, const SensorReadings& s,

@@ -12,6 +12,7 @@
 #include "common/core/blob.h"
 #include "sensor.h"
 #include "world.h"
+#include "worldsim/journal/tick_inputs.h"
 #include "worldsim/physics/world.h"
 #include "worldsim/sensors/robot_sensors.h"
 
@@ -20,7 +21,15 @@ namespace legged::worldsim {
 // The body command carried by an ActuatorCommand: its leg frames (what a
 // world with legs on moves the body by), the walk request as velocities
 // (read only with legs off), head and mouth; or the reason it is refused.
+// The conversion itself is worldsim/journal/tick_inputs.h's, on the
+// command's WireCommand (the values the world journals).
 std::optional<RobotCommand> to_robot_command(const legged::msg::ActuatorCommand& cmd, std::string* why_refused);
+
+// Every value of an ActuatorCommand that to_robot_command() reads.
+WireCommand wire_command_of(const legged::msg::ActuatorCommand& cmd);
+
+// A WorldControl as the plain ControlInput the world applies and journals.
+ControlInput control_input_of(const legged::msg::WorldControl& control);
 
 void fill_sensor_frame(const World& world, int wire_id, uint32_t game_revision, const BlobList& blobs, const SensorReadings& sensors,
                        legged::msg::SensorFrame* out);

@@ -27,6 +27,11 @@ SensorFrameRenderer::SensorFrameRenderer(const World& world, CameraMode mode, co
   }
 }
 
+void SensorFrameRenderer::advance_without_rendering(int robots) {
+  if (mode_ != CameraMode::kImage) return;
+  for (int id = 0; id < robots && id < kMaxRobots; ++id) last_pan_rad_[id] = read_sensors(world_, id).head_pan_rad;
+}
+
 void SensorFrameRenderer::fill(const Scene& scene, int wire_id, uint32_t game_revision,
                                legged::msg::SensorFrame* out) {
   const SensorReadings sensors = read_sensors(world_, wire_id);

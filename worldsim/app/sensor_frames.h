@@ -12,7 +12,10 @@
 //           Image noise is seeded by (match seed, robot, tick), so the same
 //           match gives the same bytes. Motion blur follows the camera's
 //           angular speed: the body's turn rate plus the head pan's rate
-//           since the robot's previous frame (the renderer keeps the pans).
+//           since the robot's previous frame (the renderer keeps the pans;
+//           this is its only state that advances with a rendered frame).
+//           advance_without_rendering() advances it as fill() would, for a
+//           world rebuilt from its journal (worldsim/journal/world_journal.h).
 //
 // Not thread-safe (it keeps the previous head pans): one per world loop.
 #pragma once
@@ -40,6 +43,10 @@ class SensorFrameRenderer {
 
   // Fills the SensorFrame robot `wire_id` gets for the world's current tick.
   void fill(const Scene& scene, int wire_id, uint32_t game_revision, legged::msg::SensorFrame* out);
+
+  // Leaves the renderer as if fill() had rendered the frames of robots
+  // 0..robots-1 for the world's current tick, without rendering them.
+  void advance_without_rendering(int robots);
 
  private:
   const World& world_;

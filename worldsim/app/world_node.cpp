@@ -3,29 +3,33 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
-#include <mutex>
 #include <cstdio>
+#include <fstream>
 #include <map>
+#include <mutex>
+#include <sstream>
 #include <thread>
 #include <vector>
 
 #include "actuatorPubSubTypes.h"
 #include "common/cli/cli_support.h"
 #include "common/config/robot_model.h"
+#include "common/core/hash.h"
 #include "common/dds/bounded_pubsub.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/shutdown.h"
 #include "common/dds/topics.h"
 #include "common/field/field_model.h"
+#include "common/journal/journal.h"
 #include "sensorPubSubTypes.h"
 #include "worldPubSubTypes.h"
+#include "worldsim/app/guarded_write.h"
 #include "worldsim/app/msg_convert.h"
 #include "worldsim/app/sensor_frames.h"
 #include "worldsim/app/tick_timing.h"
-#include "worldsim/camera/blob_camera.h"
 #include "worldsim/camera/world_scene.h"
+#include "worldsim/journal/world_journal.h"
 #include "worldsim/physics/world.h"
-#include "worldsim/sensors/robot_sensors.h"
 
 namespace legged::worldsim {
 
@@ -36,9 +40,10 @@ using std::chrono::milliseconds;
 namespace {
 
 constexpr auto kPollSlice = milliseconds(50);
-// Consecutive unanswered ticks after which the world stops waiting for a
-// robot (the referee marks it inactive after its own count).
-constexpr int kAbsentAfterMisses = 3;
+// How often an unanswered output is published again: WorldTruth while the
+// referee's TICK_DONE is awaited, and after a resume the tick's frames to
+// the robots that have not answered yet.
+constexpr auto kResendPeriod = milliseconds(100);
 
 struct Endpoints {
   std::array<dds::TopicWriter<msg::SensorFrame, dds::Bounded<msg::SensorFramePubSubType>>, kMaxRobots> sensor;
@@ -63,8 +68,8 @@ struct Endpoints {
 
 class WorldLoop {
  public:
-  WorldLoop(const WorldNodeOptions& o, const WorldDef& def, CameraMode camera)
-      : o_(o), world_(def), frames_(world_, camera, o.image_camera) {}
+  WorldLoop(const WorldNodeOptions& o, const WorldDef& def, CameraMode camera, MatchHeader header)
+      : o_(o), header_(std::move(header)), world_(def), renderer_(world_, camera, o.image_camera) {}
   // The callbacks use members declared after ep_: stop them first.
   ~WorldLoop() {
     ep_.command.close_callbacks();
@@ -73,13 +78,29 @@ class WorldLoop {
 
   int run(dds::DdsContext& ctx) {
     if (Status s = ep_.init(ctx, o_.robots); !s.ok()) return cli::fail(s, cli::kExitFailed);
-    if (!wait_for_peers(ctx)) return cli::kExitFailed;
-    const auto start = Clock::now();
-    while (!dds::shutdown_requested()) {
+    truth_guard_.set_name("WorldTruth");
+    for (int id = 0; id < o_.robots; ++id) frame_guard_[id].set_name("the SensorFrame of " + RobotId::from_wire(id)->name());
+    bool resumed = false;
+    if (!o_.journal_path.empty()) {
+      if (const int code = open_journal(&resumed); code >= 0) return code;
+    }
+    ep_.command.set_on_data(ctx, [this] { on_commands(); });
+    ep_.control.set_on_data(ctx, [this] { on_controls(); });
+    on_commands();
+    on_controls();
+    if (resumed) {
+      if (!wait_for_readers_after_resume()) return dds::shutdown_requested() ? cli::kExitOk : cli::kExitFailed;
+    } else {
+      TickInputs prelude;  // tick -1: the controls through TICK_DONE(-1)
+      if (!wait_for_peers(&prelude)) return dds::shutdown_requested() ? cli::kExitOk : cli::kExitFailed;
+      if (!journal_and_apply(prelude)) return cli::kExitFailed;
+    }
+    bool resend_frames = resumed;
+    const auto start = Clock::now() - milliseconds(40 * world_.tick());
+    while (!dds::shutdown_requested() && !state_.ended) {
       const int64_t t = world_.tick();
-      msg::WorldTruth truth;
-      fill_world_truth(world_, answered_, controls_applied_, &truth);
-      if (!ep_.truth.write(truth)) return cli::fail("worldsim: tick " + std::to_string(t) + ": cannot publish WorldTruth", 1);
+      fill_world_truth(world_, state_.presence.answered, state_.controls_applied, &truth_);
+      publish_truth();
 
       // The referee (rules on truth(t)) and the robots (cycle on frame(t))
       // work at the same time; the world waits for both, then applies the
@@ -89,30 +110,92 @@ class WorldLoop {
       expect_commands(t);
       publish_sensor_frames();
       const auto t1 = Clock::now();
-      collect_commands(t);
+      TickInputs inputs;
+      inputs.tick = t;
+      collect_commands(t, resend_frames, &inputs);
+      resend_frames = false;
       const auto t2 = Clock::now();
-      if (!apply_controls_until_tick_done(t)) {
+      if (!wait_for_tick_done(t)) {
         if (dds::shutdown_requested()) break;
         return cli::fail("worldsim: tick " + std::to_string(t) + ": the referee did not answer within " +
-                             std::to_string(o_.referee_timeout_ms) + " ms",
+                             std::to_string(o_.peer_timeout_s) + " s (--peer-timeout-s; " + pending_summary() + ")",
                          cli::kExitFailed);
       }
+      take_controls_through_tick_done(t, &inputs.controls);
+      inputs.presence = state_.presence;
       const auto t3 = Clock::now();
-      if (ended_) {
-        std::fprintf(stderr, "worldsim: match ended by the referee at tick %lld\n", static_cast<long long>(t));
-        return timing_.write(o_.timing_out) ? cli::kExitOk : cli::fail("--timing-out: cannot write " + o_.timing_out, 1);
-      }
-      world_.step(commands_);
+      if (!journal_and_apply(inputs)) return cli::kExitFailed;
       timing_.add(t0, t1, t2, t3, Clock::now());
-      if (o_.realtime) {
-        std::this_thread::sleep_until(start + milliseconds(40 * (world_.tick())));
-      }
+      timing_.add_journal(t3, journaled_at_);
+      if (o_.realtime && !state_.ended) std::this_thread::sleep_until(start + milliseconds(40 * (world_.tick())));
     }
-    std::fprintf(stderr, "worldsim: stopped by signal at tick %lld\n", static_cast<long long>(world_.tick()));
-    return cli::kExitOk;
+    if (!state_.ended) {
+      std::fprintf(stderr, "worldsim: stopped by signal at tick %lld\n", static_cast<long long>(world_.tick()));
+      return cli::kExitOk;
+    }
+    std::fprintf(stderr, "worldsim: match ended by the referee at tick %lld\n", static_cast<long long>(world_.tick()));
+    return timing_.write(o_.timing_out) ? cli::kExitOk : cli::fail("--timing-out: cannot write " + o_.timing_out, 1);
   }
 
  private:
+  // --journal: creates the journal, or with --resume rebuilds the world
+  // from it. Returns an exit code to stop with, or -1 to go on; *resumed
+  // tells whether the world goes on mid-match (a journal with only its
+  // header goes through the start handshake again).
+  int open_journal(bool* resumed) {
+    const std::string& path = o_.journal_path;
+    if (!o_.resume) {
+      auto w = WorldJournalWriter::create(path, header_);
+      if (!w) return cli::fail("--journal: " + w.status().message());
+      journal_ = std::move(*w);
+      return -1;
+    }
+    auto contents = journal::read(path);
+    if (!contents) return cli::fail("--resume: " + contents.status().message());
+    const auto begin = Clock::now();
+    auto replayed = replay_journal(path, *contents, header_, &world_,
+                                   [this](const World&, const TickInputs&) {
+                                     renderer_.advance_without_rendering(o_.robots);
+                                   });
+    if (!replayed) return cli::fail("--resume: " + replayed.status().message());
+    auto w = WorldJournalWriter::append_to(path, *contents, replayed->codec);
+    if (!w) return cli::fail("--resume: " + w.status().message());
+    journal_ = std::move(*w);
+    state_ = replayed->state;
+    taken_seq_ = state_.controls_applied;
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+    if (state_.ended) {
+      std::fprintf(stderr, "worldsim: --resume: %s: the match ended at tick %lld; nothing to resume\n", path.c_str(),
+                   static_cast<long long>(*replayed->last_tick));
+      return cli::kExitOk;
+    }
+    *resumed = replayed->last_tick.has_value();
+    std::fprintf(stderr, "worldsim: --resume: %s: %lld tick records replayed in %.0f ms%s; %s\n", path.c_str(),
+                 static_cast<long long>(replayed->tick_records), ms, contents->torn_tail ? " (torn tail cut)" : "",
+                 *resumed ? ("going on at tick " + std::to_string(world_.tick())).c_str()
+                          : "no tick yet: starting with the handshake");
+    return -1;
+  }
+
+  // Journals the tick's inputs (write-ahead: flushed before anything of the
+  // next tick is stepped or published), then applies them.
+  bool journal_and_apply(const TickInputs& inputs) {
+    if (journal_) {
+      if (Status s = journal_->write(inputs); !s.ok()) {
+        cli::fail("--journal: tick " + std::to_string(inputs.tick) + ": " + s.message(), cli::kExitFailed);
+        return false;
+      }
+    }
+    journaled_at_ = Clock::now();
+    std::vector<std::pair<int, std::string>> refused;
+    apply_tick(inputs, &world_, &state_, &refused);
+    for (const auto& [id, why] : refused) {
+      std::fprintf(stderr, "error: ActuatorCommand from %s at tick %lld: %s; standing still\n",
+                   RobotId::from_wire(id)->name().c_str(), static_cast<long long>(inputs.tick), why.c_str());
+    }
+    return true;
+  }
+
   // The start handshake. Until each peer has answered, the world sends it a
   // probe (tick -1) every kPollSlice: a SensorFrame to each robot, which
   // answers with its hello (ActuatorCommand tick -1), and a WorldTruth to
@@ -121,13 +204,10 @@ class WorldLoop {
   // samples. A reader that has only just matched may miss the first sample
   // its writer sends (Fast DDS sets a data-sharing reader up in its
   // listener thread, after the match is reported), so "matched" alone is
-  // not enough: with probes no sample of tick 0 is lost.
-  bool wait_for_peers(dds::DdsContext& ctx) {
+  // not enough: with probes no sample of tick 0 is lost. The referee's
+  // controls through TICK_DONE(-1) go into `prelude`.
+  bool wait_for_peers(TickInputs* prelude) {
     const auto deadline = Clock::now() + std::chrono::seconds(o_.start_timeout_s);
-    ep_.command.set_on_data(ctx, [this] { on_commands(); });
-    ep_.control.set_on_data(ctx, [this] { on_controls(); });
-    on_commands();
-    on_controls();
     std::array<bool, kMaxRobots> hello{};
     bool referee = false;
     while (Clock::now() < deadline && !dds::shutdown_requested()) {
@@ -135,7 +215,7 @@ class WorldLoop {
         std::lock_guard<std::mutex> lock(mu_);
         hello = hello_;
       }
-      referee = referee || apply_controls_through_tick_done(-1);
+      referee = referee || take_controls_through_tick_done(-1, &prelude->controls);
       const int hellos = static_cast<int>(std::count(hello.begin(), hello.begin() + o_.robots, true));
       if (referee && hellos == o_.robots) {
         std::fprintf(stderr, "worldsim: referee and %d robots ready on domain %d, kick-off\n", hellos, o_.domain_id);
@@ -162,25 +242,58 @@ class WorldLoop {
     if (!referee && ep_.truth.matched() > 0) {
       msg::WorldTruth probe;
       probe.tick(-1);
-      ep_.truth.write(probe);
+      truth_guard_.write(ep_.truth, probe);
     }
     for (int id = 0; id < o_.robots; ++id) {
       if (hello[id] || ep_.sensor[id].matched() < 1) continue;
       msg::SensorFrame probe;
       probe.robot_id(static_cast<uint16_t>(id));
       probe.tick(-1);
-      ep_.sensor[id].write(probe);
+      frame_guard_[id].write(ep_.sensor[id], probe);
     }
+  }
+
+  // After a resume the peers wait mid-match, for this tick's outputs; there
+  // is no handshake, but a sample written before its reader matched would
+  // be lost: wait (bounded by --peer-timeout-s) until the referee's
+  // WorldTruth reader has matched, and then at most one tick timeout more
+  // for the SensorFrame readers of the robots that are waited for.
+  bool wait_for_readers_after_resume() {
+    const auto start = Clock::now();
+    std::optional<Clock::time_point> referee_at;
+    while (!dds::shutdown_requested()) {
+      const auto now = Clock::now();
+      bool robots = true;
+      for (int id = 0; id < o_.robots; ++id) {
+        if (!state_.presence.absent[id] && ep_.sensor[id].matched() < 1) robots = false;
+      }
+      if (!referee_at && ep_.truth.matched() > 0) referee_at = now;
+      if (referee_at && (robots || now - *referee_at > milliseconds(o_.tick_timeout_ms))) {
+        std::fprintf(stderr, "worldsim: --resume: peers matched after %.0f ms\n",
+                     std::chrono::duration<double, std::milli>(now - start).count());
+        return true;
+      }
+      if (now - start > std::chrono::seconds(o_.peer_timeout_s)) {
+        cli::fail("worldsim: --resume: the referee did not appear within " + std::to_string(o_.peer_timeout_s) +
+                      " s (--peer-timeout-s)",
+                  cli::kExitFailed);
+        return false;
+      }
+      std::this_thread::sleep_for(milliseconds(10));
+    }
+    return false;
   }
 
   // DDS thread: files the referee's controls by seq number and wakes the
   // main thread when the TICK_DONE it waits for (or the END) is among the
-  // controls that are next in order.
+  // controls that are next in order. Controls already taken (a restarted
+  // world gets the referee's history again; a referee sent the truth again
+  // publishes that tick's controls again, same seq) are dropped.
   void on_controls() {
     const std::vector<msg::WorldControl> controls = ep_.control.take_samples();  // before mu_: take_all's lock order
     std::lock_guard<std::mutex> lock(mu_);
     for (const msg::WorldControl& c : controls) {
-      if (c.seq() > controls_applied_) pending_[c.seq()] = c;
+      if (c.seq() > taken_seq_) pending_[c.seq()] = c;
     }
     if (controls_ready_locked(collecting_tick_)) cv_.notify_all();
   }
@@ -192,7 +305,7 @@ class WorldLoop {
   bool end_ready_locked() const { return next_controls_reach_locked(0, false); }
 
   bool next_controls_reach_locked(int64_t tick, bool or_tick_done) const {
-    uint32_t next = controls_applied_ + 1;
+    uint32_t next = taken_seq_ + 1;
     for (auto it = pending_.find(next); it != pending_.end() && it->first == next; ++it, ++next) {
       const msg::WorldControl& c = it->second;
       if (c.type() == msg::CONTROL_END) return true;
@@ -201,137 +314,104 @@ class WorldLoop {
     return false;
   }
 
-  // Main thread: applies, in seq order, the controls that have arrived, up
-  // to and including the referee's TICK_DONE for `tick`. True once that
-  // TICK_DONE is applied (or the END is).
-  bool apply_controls_through_tick_done(int64_t tick) {
-    std::vector<msg::WorldControl> next;
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      while (!pending_.empty() && pending_.begin()->first == controls_applied_ + 1) {
-        next.push_back(pending_.begin()->second);
-        pending_.erase(pending_.begin());
-        controls_applied_ = next.back().seq();
-        const auto& c = next.back();
-        if (c.type() == msg::CONTROL_END || (c.type() == msg::CONTROL_TICK_DONE && c.tick() == tick)) break;
-      }
+  // Main thread: moves, in seq order, the controls that have arrived to
+  // `out`, up to and including the referee's TICK_DONE for `tick` (or the
+  // END). True once that TICK_DONE (or the END) is among them.
+  bool take_controls_through_tick_done(int64_t tick, std::vector<ControlInput>* out) {
+    std::lock_guard<std::mutex> lock(mu_);
+    while (!pending_.empty() && pending_.begin()->first == taken_seq_ + 1) {
+      const msg::WorldControl c = pending_.begin()->second;
+      pending_.erase(pending_.begin());
+      taken_seq_ = c.seq();
+      out->push_back(control_input_of(c));
+      if (c.type() == msg::CONTROL_END || (c.type() == msg::CONTROL_TICK_DONE && c.tick() == tick)) return true;
     }
-    bool done = false;
-    for (const msg::WorldControl& c : next) {
-      if (c.type() == msg::CONTROL_TICK_DONE) {
-        game_revision_ = c.game_revision();
-        done = done || c.tick() == tick;
+    return false;
+  }
+
+  // Waits (bounded by --peer-timeout-s) until the controls through the
+  // referee's TICK_DONE for `tick` (or its END) are in. While it waits, it
+  // publishes WorldTruth(tick) again every kResendPeriod: a referee that
+  // restarted asks for it.
+  bool wait_for_tick_done(int64_t tick) {
+    const auto give_up = Clock::now() + std::chrono::seconds(o_.peer_timeout_s);
+    std::unique_lock<std::mutex> lock(mu_);
+    while (!controls_ready_locked(tick) && !dds::shutdown_requested()) {
+      const auto now = Clock::now();
+      if (now >= give_up) return false;
+      if (now >= truth_at_ + kResendPeriod) {
+        lock.unlock();
+        publish_truth();
+        lock.lock();
         continue;
       }
-      apply(c);
-      done = done || ended_;
+      cv_.wait_until(lock, std::min(give_up, truth_at_ + kResendPeriod),
+                     [&] { return controls_ready_locked(tick) || dds::shutdown_requested(); });
     }
-    return done;
+    return controls_ready_locked(tick);
   }
 
-  // Waits (bounded by referee_timeout_ms) for the referee's TICK_DONE for
-  // `tick`, then applies the controls through it.
-  bool apply_controls_until_tick_done(int64_t tick) {
-    {
-      std::unique_lock<std::mutex> lock(mu_);
-      cv_.wait_for(lock, milliseconds(o_.referee_timeout_ms),
-                   [&] { return controls_ready_locked(tick) || dds::shutdown_requested(); });
+  // What the world holds of the referee's controls, for an error message.
+  std::string pending_summary() {
+    std::lock_guard<std::mutex> lock(mu_);
+    std::string out = "controls applied through seq " + std::to_string(taken_seq_) + ", " +
+                      std::to_string(pending_.size()) + " later ones held";
+    if (!pending_.empty()) {
+      const msg::WorldControl& first = pending_.begin()->second;
+      out += ", the first seq " + std::to_string(first.seq()) + " of tick " + std::to_string(first.tick());
     }
-    return apply_controls_through_tick_done(tick);
+    return out;
   }
 
-  void apply(const msg::WorldControl& c) {
-    const bool valid_robot = c.robot_id() < kMaxRobots;
-    const Pose2D pose{c.pose().x_m(), c.pose().y_m(), c.pose().heading_rad()};
-    switch (c.type()) {
-      case msg::CONTROL_PLACE_ROBOT:
-        if (valid_robot) world_.place_robot(c.robot_id(), pose);
-        break;
-      case msg::CONTROL_PLACE_BALL:
-        world_.place_ball(pose.position());
-        break;
-      case msg::CONTROL_PAUSE:
-        world_.set_paused(true);
-        break;
-      case msg::CONTROL_RESUME:
-        world_.set_paused(false);
-        break;
-      case msg::CONTROL_SET_ACTIVE:
-        if (valid_robot) world_.set_active(c.robot_id(), c.active());
-        break;
-      case msg::CONTROL_END:
-        ended_ = true;
-        break;
-      case msg::CONTROL_TICK_DONE:
-        break;
+  void publish_truth() {
+    truth_at_ = Clock::now();
+    if (!truth_guard_.write(ep_.truth, truth_) && !truth_guard_.blocked()) {
+      std::fprintf(stderr, "worldsim: tick %d: cannot publish WorldTruth\n", truth_.tick());
     }
   }
 
+  // Renders every robot's frame of the tick into its own buffer (kept for
+  // the tick: a restarted robot's hello or a resume sends it again).
   void publish_sensor_frames() {
     const Scene scene = scene_of(world_);
     for (int id = 0; id < o_.robots; ++id) {
-      frames_.fill(scene, id, game_revision_, &frame_);
-      if (!ep_.sensor[id].write(frame_)) {
-        std::fprintf(stderr, "worldsim: tick %lld: cannot publish SensorFrame for %s\n",
-                     static_cast<long long>(world_.tick()), RobotId::from_wire(id)->name().c_str());
-      }
+      renderer_.fill(scene, id, state_.game_revision, &frames_[id]);
+      publish_frame(id);
+    }
+  }
+
+  void publish_frame(int id) {
+    if (!frame_guard_[id].write(ep_.sensor[id], frames_[id]) && !frame_guard_[id].blocked()) {
+      std::fprintf(stderr, "worldsim: tick %lld: cannot publish SensorFrame for %s\n",
+                   static_cast<long long>(world_.tick()), RobotId::from_wire(id)->name().c_str());
     }
   }
 
   // DDS thread: files each robot's command for the tick being collected;
-  // wakes the main thread once, when the last one arrives.
+  // wakes the main thread once, when the last one waited for arrives, or
+  // when a robot says hello mid-match (it was restarted: it gets its frame
+  // of this tick again).
   void on_commands() {
     const std::vector<msg::ActuatorCommand> commands = ep_.command.take_samples();  // before mu_: take_all's lock order
     std::lock_guard<std::mutex> lock(mu_);
+    bool wake = false;
     for (const msg::ActuatorCommand& c : commands) {
       const int id = c.robot_id();
       if (id >= o_.robots) continue;
-      if (c.tick() == -1) hello_[id] = true;
-      if (c.tick() != collecting_tick_ || got_[id]) continue;
+      if (c.tick() == -1) {
+        hello_[id] = true;
+        if (collecting_) {
+          hello_again_[id] = true;
+          wake = true;
+        }
+        continue;
+      }
+      if (!collecting_ || c.tick() != collecting_tick_ || got_[id]) continue;
       got_[id] = true;
-      if (!absent_[id]) ++have_present_;
-      std::string why;
-      if (auto rc = to_robot_command(c, &why)) {
-        commands_[id] = *rc;
-      } else {
-        std::fprintf(stderr, "error: ActuatorCommand from %s at tick %d: %s; standing still\n",
-                     RobotId::from_wire(id)->name().c_str(), c.tick(), why.c_str());
-      }
+      wire_[id] = wire_command_of(c);
+      if (waited_[id]) ++have_present_;
     }
-    if (have_present_ >= present_) cv_.notify_all();
-  }
-
-  // Gathers ActuatorCommand(t) from every robot, waiting at most
-  // tick_timeout_ms for the slowest; a missing one stands still. A robot
-  // that missed kAbsentAfterMisses ticks in a row is absent: the world stops
-  // waiting for it (so a hung robot does not cost every tick the timeout)
-  // but still takes its command when it comes with the others', and it is
-  // present again from its first answer.
-  void collect_commands(int64_t t) {
-    std::unique_lock<std::mutex> lock(mu_);
-    cv_.wait_until(lock, Clock::now() + milliseconds(o_.tick_timeout_ms),
-                   [&] {
-                     return have_present_ >= present_ || end_ready_locked() || dds::shutdown_requested();
-                   });
-    // The referee has ended the match: robots that stopped at the final
-    // whistle are not missing.
-    if (end_ready_locked()) return;
-    for (int id = 0; id < o_.robots; ++id) {
-      answered_[id] = got_[id];
-      misses_[id] = got_[id] ? 0 : misses_[id] + 1;
-      if (!got_[id] && !absent_[id]) {
-        std::fprintf(stderr, "worldsim: tick %lld: no command from %s within %d ms; it stands still\n",
-                     static_cast<long long>(t), RobotId::from_wire(id)->name().c_str(), o_.tick_timeout_ms);
-      }
-      const bool absent = misses_[id] >= kAbsentAfterMisses;
-      if (absent != absent_[id]) {
-        std::fprintf(stderr, "worldsim: tick %lld: %s is %s\n", static_cast<long long>(t),
-                     RobotId::from_wire(id)->name().c_str(),
-                     absent ? "absent: not waited for until it answers again" : "answering again");
-      }
-      absent_[id] = absent;
-    }
-    for (int id = o_.robots; id < kMaxRobots; ++id) answered_[id] = false;
+    if (wake || have_present_ >= present_) cv_.notify_all();
   }
 
   // Opens collection for tick t (before its frames go out, so no answer
@@ -339,36 +419,128 @@ class WorldLoop {
   void expect_commands(int64_t t) {
     std::lock_guard<std::mutex> lock(mu_);
     collecting_tick_ = t;
+    collecting_ = true;
     got_ = {};
+    hello_again_ = {};
     have_present_ = 0;
     present_ = 0;
-    for (int id = 0; id < o_.robots; ++id) present_ += absent_[id] ? 0 : 1;
-    for (auto& c : commands_) c = RobotCommand{};
+    for (int id = 0; id < kMaxRobots; ++id) {
+      waited_[id] = id < o_.robots && !state_.presence.absent[id];
+      present_ += waited_[id] ? 1 : 0;
+    }
+  }
+
+  // Gathers ActuatorCommand(t) into inputs->commands, waiting at most
+  // tick_timeout_ms for the slowest robot that is waited for; a missing one
+  // stands still. A robot that missed a tick (kAbsentAfterMisses) is
+  // absent: the world stops waiting for it (so a dead or stopped robot costs
+  // one timeout, not one per tick) but still takes its command when it
+  // comes with the others', and it is waited for again from its first
+  // answer. Collection closes when this returns: a later command for t is
+  // dropped, so what the world steps with is what it journals. While it
+  // waits it serves restarted robots' hellos, publishes WorldTruth(t) again
+  // every kResendPeriod while the referee has not answered, and with
+  // `resend_frames` (the first tick after a resume) the frames of the robots
+  // that have not answered. That first tick waits up to --peer-timeout-s
+  // (if longer than the tick timeout) for the robots that are waited for:
+  // in the undisturbed match a live robot answers, and its answer may be
+  // late here for reasons of the restart alone (discovery; a dead world's
+  // data-sharing reader that the robot's writer still serves until its
+  // lease ends, guarded_write.h), which must not make it miss the tick.
+  void collect_commands(int64_t t, bool resend_frames, TickInputs* inputs) {
+    const int wait_ms = resend_frames ? std::max(o_.tick_timeout_ms, 1000 * o_.peer_timeout_s) : o_.tick_timeout_ms;
+    const auto deadline = Clock::now() + milliseconds(wait_ms);
+    auto resend_at = Clock::now() + kResendPeriod;
+    std::unique_lock<std::mutex> lock(mu_);
+    while (true) {
+      const bool any_hello = std::find(hello_again_.begin(), hello_again_.end(), true) != hello_again_.end();
+      if (have_present_ >= present_ || end_ready_locked() || dds::shutdown_requested()) break;
+      const auto now = Clock::now();
+      if (now >= deadline) break;
+      if (any_hello || now >= resend_at) {
+        std::array<bool, kMaxRobots> again = hello_again_;
+        hello_again_ = {};
+        const bool periodic = now >= resend_at;
+        if (periodic) {
+          resend_at = now + kResendPeriod;
+          for (int id = 0; id < o_.robots; ++id) again[id] = again[id] || (resend_frames && !got_[id]);
+        }
+        const bool truth_again = periodic && !controls_ready_locked(t);
+        lock.unlock();
+        for (int id = 0; id < o_.robots; ++id) {
+          if (again[id]) publish_frame(id);
+        }
+        if (truth_again) publish_truth();
+        lock.lock();
+        continue;
+      }
+      cv_.wait_until(lock, std::min(deadline, resend_at), [&] {
+        return have_present_ >= present_ || end_ready_locked() || dds::shutdown_requested() ||
+               std::find(hello_again_.begin(), hello_again_.end(), true) != hello_again_.end();
+      });
+    }
+    collecting_ = false;
+    // The referee has ended the match: robots that stopped at the final
+    // whistle are not missing.
+    if (end_ready_locked()) return;
+    const Presence before = state_.presence;
+    state_.presence = next_presence(before, got_, o_.robots);
+    for (int id = 0; id < o_.robots; ++id) {
+      if (got_[id]) inputs->commands[id] = wire_[id];
+      if (!got_[id] && !before.absent[id]) {
+        std::fprintf(stderr, "worldsim: tick %lld: no command from %s within %d ms; it stands still\n",
+                     static_cast<long long>(t), RobotId::from_wire(id)->name().c_str(), wait_ms);
+      }
+      if (state_.presence.absent[id] != before.absent[id]) {
+        std::fprintf(stderr, "worldsim: tick %lld: %s is %s\n", static_cast<long long>(t),
+                     RobotId::from_wire(id)->name().c_str(),
+                     state_.presence.absent[id] ? "absent: not waited for until it answers again"
+                                                : "answering again");
+      }
+    }
   }
 
   const WorldNodeOptions& o_;
+  const MatchHeader header_;
   World world_;
-  SensorFrameRenderer frames_;  // blobs or image, per robot
+  SensorFrameRenderer renderer_;  // blobs or image, per robot
   Endpoints ep_;
-  std::array<RobotCommand, kMaxRobots> commands_{};
-  std::array<bool, kMaxRobots> answered_{{true, true, true, true, true, true}};
-  std::map<uint32_t, msg::WorldControl> pending_;
-  // Shared with the DDS thread that files commands (on_commands).
+  std::unique_ptr<WorldJournalWriter> journal_;  // --journal
+  LoopState state_;                               // main thread only
+  msg::WorldTruth truth_;                         // of the current tick
+  Clock::time_point truth_at_{};                  // when truth_ was last published
+  std::array<msg::SensorFrame, kMaxRobots> frames_;  // each robot's frame of the current tick
+  Clock::time_point journaled_at_{};
+  TickTiming timing_;
+  GuardedWriter truth_guard_;
+  std::array<GuardedWriter, kMaxRobots> frame_guard_;
+  // Shared with the DDS threads (on_commands, on_controls), under mu_.
   std::mutex mu_;
   std::condition_variable cv_;
+  std::map<uint32_t, msg::WorldControl> pending_;
+  uint32_t taken_seq_ = 0;  // highest control seq moved out of pending_
   int64_t collecting_tick_ = -2;
+  bool collecting_ = false;
   std::array<bool, kMaxRobots> got_{};
-  std::array<bool, kMaxRobots> absent_{};
-  std::array<int, kMaxRobots> misses_{};
+  std::array<WireCommand, kMaxRobots> wire_{};
+  std::array<bool, kMaxRobots> waited_{};  // this tick waits for the robot
   int present_ = 0;       // robots waited for this tick
   int have_present_ = 0;  // of them, answered
-  std::array<bool, kMaxRobots> hello_{};
-  uint32_t controls_applied_ = 0;
-  uint32_t game_revision_ = 0;
-  bool ended_ = false;
-  msg::SensorFrame frame_;
-  TickTiming timing_;
+  std::array<bool, kMaxRobots> hello_{};        // said hello (the start handshake)
+  std::array<bool, kMaxRobots> hello_again_{};  // said hello mid-match: send its frame again
 };
+
+// FNV-1a over the bytes of the files the WorldDef is built from.
+uint64_t config_hash(const std::vector<std::string>& paths) {
+  Fnv1a64 h;
+  for (const std::string& p : paths) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    h.add(bytes.str());
+  }
+  return h.value();
+}
 
 }  // namespace
 
@@ -383,10 +555,17 @@ int run_world_node(const WorldNodeOptions& o) {
   WorldDef def{*field, *robot, physics, o.seed};
   const auto camera = parse_camera_mode(o.camera_mode);
   if (!camera) return cli::fail("--camera: unknown mode '" + o.camera_mode + "' (image or blobs)");
+  MatchHeader header;
+  header.seed = o.seed;
+  header.camera_mode = o.camera_mode;
+  header.legs = o.legs;
+  header.robots = o.robots;
+  header.image_camera = o.image_camera;
+  header.config_hash = config_hash({o.config_dir + "/field.yaml", o.config_dir + "/robot.yaml"});
 
   auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, "legged worldsim");
   if (!ctx) return cli::fail(ctx.status(), cli::kExitFailed);
-  WorldLoop loop(o, def, *camera);
+  WorldLoop loop(o, def, *camera, header);
   return loop.run(**ctx);
 }
 
