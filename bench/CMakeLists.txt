@@ -52,3 +52,11 @@ target_link_libraries(chaos_soak PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(chaos_soak PRIVATE LEGGED_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 legged_project_target(chaos_soak)
 add_dependencies(chaos_soak legged)
+
+# The world journal: its cost in ticks/s over DDS (matches with and without
+# worldsim --journal) and the replay time of a full match's journal.
+add_executable(journal_replay journal_replay.cpp)
+target_link_libraries(journal_replay PRIVATE legged_worldsim_journal nlohmann_json::nlohmann_json)
+target_compile_definitions(journal_replay PRIVATE LEGGED_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+legged_project_target(journal_replay)
+add_dependencies(journal_replay worldsim referee robot)

@@ -441,16 +441,16 @@ class WorldLoop {
   // waits it serves restarted robots' hellos, publishes WorldTruth(t) again
   // every kResendPeriod while the referee has not answered, and with
   // `resend_frames` (the first tick after a resume) the frames of the robots
-  // that have not answered. That first tick waits up to a third of
+  // that have not answered. That first tick waits up to half of
   // --peer-timeout-s (if longer than the tick timeout) for the robots that
   // are waited for: in the undisturbed match a live robot answers, and its
   // answer may be late here for reasons of the restart alone (discovery; a
   // dead world's data-sharing reader that the robot's writer still serves
-  // until its lease ends, guarded_write.h), which must not make it miss the
-  // tick. A third leaves the peers, who wait --peer-timeout-s since the old
-  // world's last output, time for the restart and the replay.
+  // until its 10 s lease ends, guarded_write.h), which must not make it
+  // miss the tick. The referee, which waits --peer-timeout-s from the
+  // WorldTruth(t) it answered to the next, is not given up on by then.
   void collect_commands(int64_t t, bool resend_frames, TickInputs* inputs) {
-    const int wait_ms = resend_frames ? std::max(o_.tick_timeout_ms, 1000 * o_.peer_timeout_s / 3) : o_.tick_timeout_ms;
+    const int wait_ms = resend_frames ? std::max(o_.tick_timeout_ms, 1000 * o_.peer_timeout_s / 2) : o_.tick_timeout_ms;
     const auto deadline = Clock::now() + milliseconds(wait_ms);
     auto resend_at = Clock::now() + kResendPeriod;
     std::unique_lock<std::mutex> lock(mu_);

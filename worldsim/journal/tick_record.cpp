@@ -129,12 +129,15 @@ void CommandCodec::encode(int wire_id, const WireCommand& command, std::string* 
     r[i] = residual_of(*cur.at[i], reference(i, prev, cur));
     codes[i / 4] |= static_cast<uint8_t>(code_of(r[i]) << (2 * (i % 4)));
   }
-  out->push_back(static_cast<char>(command.walk_type));
-  out->append(reinterpret_cast<const char*>(codes.data()), codes.size());
+  std::array<char, 1 + kCodeBytes + 4 * kFloats> buffer;
+  size_t at = 0;
+  buffer[at++] = static_cast<char>(command.walk_type);
+  for (uint8_t c : codes) buffer[at++] = static_cast<char>(c);
   for (int i = 0; i < kFloats; ++i) {
     const int n = kBytesOfCode[code_of(r[i])];
-    for (int b = 0; b < n; ++b) out->push_back(static_cast<char>((r[i] >> (8 * b)) & 0xFFu));
+    for (int b = 0; b < n; ++b) buffer[at++] = static_cast<char>((r[i] >> (8 * b)) & 0xFFu);
   }
+  out->append(buffer.data(), at);
   previous = command;
 }
 
@@ -251,6 +254,7 @@ std::string encode_tick(const TickInputs& in, CommandCodec* codec) {
   w.put<uint16_t>(static_cast<uint16_t>(in.controls.size()));
   for (const ControlInput& c : in.controls) put_control(c, &w);
   std::string out = w.take();
+  out.reserve(out.size() + kMaxRobots * (1 + kCodeBytes + 4 * kFloats));
   for (int id = 0; id < kMaxRobots; ++id) {
     if (has[id]) codec->encode(id, *in.commands[id], &out);
   }
