@@ -4,27 +4,25 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <mutex>
-#include <sstream>
+#include <optional>
 #include <thread>
 #include <vector>
 
 #include "actuatorPubSubTypes.h"
 #include "common/cli/cli_support.h"
 #include "common/config/robot_model.h"
-#include "common/core/hash.h"
 #include "common/dds/bounded_pubsub.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/shutdown.h"
 #include "common/dds/topics.h"
 #include "common/field/field_model.h"
-#include "common/journal/journal.h"
 #include "sensorPubSubTypes.h"
 #include "worldPubSubTypes.h"
 #include "worldsim/app/guarded_write.h"
 #include "worldsim/app/msg_convert.h"
+#include "worldsim/app/node_journal.h"
 #include "worldsim/app/sensor_frames.h"
 #include "worldsim/app/tick_timing.h"
 #include "worldsim/camera/world_scene.h"
@@ -144,34 +142,23 @@ class WorldLoop {
   // header goes through the start handshake again).
   int open_journal(bool* resumed) {
     const std::string& path = o_.journal_path;
-    if (!o_.resume) {
-      auto w = WorldJournalWriter::create(path, header_);
-      if (!w) return cli::fail("--journal: " + w.status().message());
-      journal_ = std::move(*w);
-      return -1;
-    }
-    auto contents = journal::read(path);
-    if (!contents) return cli::fail("--resume: " + contents.status().message());
-    const auto begin = Clock::now();
-    auto replayed = replay_journal(path, *contents, header_, &world_,
-                                   [this](const World&, const TickInputs&) {
-                                     renderer_.advance_without_rendering(o_.robots);
-                                   });
-    if (!replayed) return cli::fail("--resume: " + replayed.status().message());
-    auto w = WorldJournalWriter::append_to(path, *contents, replayed->codec);
-    if (!w) return cli::fail("--resume: " + w.status().message());
-    journal_ = std::move(*w);
-    state_ = replayed->state;
+    auto opened = open_node_journal(path, o_.resume, header_, &world_, [this](const World&, const TickInputs&) {
+      renderer_.advance_without_rendering(o_.robots);
+    });
+    if (!opened) return cli::fail((o_.resume ? "--resume: " : "--journal: ") + opened.status().message());
+    journal_ = std::move(opened->writer);
+    if (!opened->replayed) return -1;
+    const ReplayedJournal& r = *opened->replayed;
+    state_ = r.state;
     taken_seq_ = state_.controls_applied;
-    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
     if (state_.ended) {
       std::fprintf(stderr, "worldsim: --resume: %s: the match ended at tick %lld; nothing to resume\n", path.c_str(),
-                   static_cast<long long>(*replayed->last_tick));
+                   static_cast<long long>(*r.last_tick));
       return cli::kExitOk;
     }
-    *resumed = replayed->last_tick.has_value();
+    *resumed = r.last_tick.has_value();
     std::fprintf(stderr, "worldsim: --resume: %s: %lld tick records replayed in %.0f ms%s; %s\n", path.c_str(),
-                 static_cast<long long>(replayed->tick_records), ms, contents->torn_tail ? " (torn tail cut)" : "",
+                 static_cast<long long>(r.tick_records), opened->replay_ms, opened->torn_tail ? " (torn tail cut)" : "",
                  *resumed ? ("going on at tick " + std::to_string(world_.tick())).c_str()
                           : "no tick yet: starting with the handshake");
     return -1;
@@ -406,6 +393,7 @@ class WorldLoop {
         }
         continue;
       }
+      if (!collecting_ && c.tick() == collecting_tick_ && !got_[id]) late_[id] = true;  // alive: wait for it next tick
       if (!collecting_ || c.tick() != collecting_tick_ || got_[id]) continue;
       got_[id] = true;
       wire_[id] = wire_command_of(c);
@@ -425,9 +413,10 @@ class WorldLoop {
     have_present_ = 0;
     present_ = 0;
     for (int id = 0; id < kMaxRobots; ++id) {
-      waited_[id] = id < o_.robots && !state_.presence.absent[id];
+      waited_[id] = id < o_.robots && (!state_.presence.absent[id] || late_[id]);
       present_ += waited_[id] ? 1 : 0;
     }
+    late_ = {};
   }
 
   // Gathers ActuatorCommand(t) into inputs->commands, waiting at most
@@ -436,7 +425,7 @@ class WorldLoop {
   // absent: the world stops waiting for it (so a dead or stopped robot costs
   // one timeout, not one per tick) but still takes its command when it
   // comes with the others', and it is waited for again from its first
-  // answer. Collection closes when this returns: a later command for t is
+  // answer, or from the tick after one that came too late. Collection closes when this returns: a later command for t is
   // dropped, so what the world steps with is what it journals. While it
   // waits it serves restarted robots' hellos, publishes WorldTruth(t) again
   // every kResendPeriod while the referee has not answered, and with
@@ -526,23 +515,15 @@ class WorldLoop {
   std::array<bool, kMaxRobots> got_{};
   std::array<WireCommand, kMaxRobots> wire_{};
   std::array<bool, kMaxRobots> waited_{};  // this tick waits for the robot
+  // An absent robot's command for the last tick came after its wait closed:
+  // it is alive, and the next tick waits for it (else a robot whose frame
+  // goes out last could lose the race to the others' answers every tick).
+  std::array<bool, kMaxRobots> late_{};
   int present_ = 0;       // robots waited for this tick
   int have_present_ = 0;  // of them, answered
   std::array<bool, kMaxRobots> hello_{};        // said hello (the start handshake)
   std::array<bool, kMaxRobots> hello_again_{};  // said hello mid-match: send its frame again
 };
-
-// FNV-1a over the bytes of the files the WorldDef is built from.
-uint64_t config_hash(const std::vector<std::string>& paths) {
-  Fnv1a64 h;
-  for (const std::string& p : paths) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    h.add(bytes.str());
-  }
-  return h.value();
-}
 
 }  // namespace
 
@@ -557,17 +538,9 @@ int run_world_node(const WorldNodeOptions& o) {
   WorldDef def{*field, *robot, physics, o.seed};
   const auto camera = parse_camera_mode(o.camera_mode);
   if (!camera) return cli::fail("--camera: unknown mode '" + o.camera_mode + "' (image or blobs)");
-  MatchHeader header;
-  header.seed = o.seed;
-  header.camera_mode = o.camera_mode;
-  header.legs = o.legs;
-  header.robots = o.robots;
-  header.image_camera = o.image_camera;
-  header.config_hash = config_hash({o.config_dir + "/field.yaml", o.config_dir + "/robot.yaml"});
-
   auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, "legged worldsim");
   if (!ctx) return cli::fail(ctx.status(), cli::kExitFailed);
-  WorldLoop loop(o, def, *camera, header);
+  WorldLoop loop(o, def, *camera, match_header(o));
   return loop.run(**ctx);
 }
 
