@@ -1,5 +1,6 @@
 legged_add_unit_test(launch_tests
   SOURCES progress_line_test.cpp fault_schedule_test.cpp restart_policy_test.cpp match_result_test.cpp
+    supervisor_test.cpp
   LIBS legged_launch)
 legged_add_unit_test(tournament_launch_tests
   SOURCES tournament_teams_test.cpp shootout_kick_test.cpp tournament_progress_test.cpp
