@@ -252,10 +252,10 @@ void Supervisor::watch_progress(Clock::time_point now) {
     return;
   }
   if (now - progress_at_ >= o_.stall_limit) {
-    const long long s = std::chrono::duration_cast<std::chrono::seconds>(o_.stall_limit).count();
-    abort("the match made no progress for " + std::to_string(s) + " s (newest tick seen " + std::to_string(tick) +
-              ")",
-          "");
+    std::ostringstream why;
+    why << "the match made no progress for " << std::chrono::duration<double>(o_.stall_limit).count()
+        << " s (newest tick seen " << tick << ")";
+    abort(why.str(), "");
     monitor_.note("match: " + aborted_reason_ + ": the match is aborted");
   }
 }
