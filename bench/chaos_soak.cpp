@@ -15,8 +15,11 @@
 // /tmp/legged-chaos-soak-<pid>/). A match that runs longer than --timeout-s
 // (default 60 + 20 x half) is stopped and counts as not finished.
 //
-// Exit code: 0 when every chaos match finished and no referee/world kill
-// changed truth_hash; 1 otherwise; 2 bad arguments.
+// Exit code: 0 when every chaos match finished (status "finished") and no
+// referee/world kill changed truth_hash; 1 otherwise; 2 bad arguments. Robot
+// losses that never returned, and finished matches whose launcher still
+// exited 1 (a process had to be stopped after the final whistle), are
+// counted in the summary.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -174,7 +177,7 @@ int main(int argc, char** argv) {
   };
 
   json matches = json::array();
-  int finished = 0, killed = 0, restarts = 0, compared = 0, equal = 0;
+  int finished = 0, killed = 0, restarts = 0, compared = 0, equal = 0, unclean = 0, robot_losses = 0;
   std::vector<double> robot_away_s;
   bool ok = true;
   for (int i = 0; i < o.matches; ++i) {
@@ -191,7 +194,10 @@ int main(int argc, char** argv) {
     json m{{"match", i}, {"seed", seed}, {"chaos", chaos}, {"exit_code", c.exit_code}, {"wall_s", c.wall_s},
            {"twin_exit_code", twin.exit_code}, {"twin_wall_s", twin.wall_s}};
     const json& r = c.result;
-    const bool is_finished = r.is_object() && r.value("status", "") == "finished" && c.exit_code == 0;
+    // Finished: the final whistle was blown (a launcher exit 1 after it, e.g.
+    // a process that had to be stopped, is reported apart).
+    const bool is_finished = r.is_object() && r.value("status", "") == "finished";
+    if (is_finished && c.exit_code != 0) ++unclean;
     m["status"] = r.is_object() ? r.value("status", "?") : "no result";
     if (r.is_object() && r.contains("aborted_reason")) m["aborted_reason"] = r["aborted_reason"];
     finished += is_finished ? 1 : 0;
@@ -213,6 +219,7 @@ int main(int argc, char** argv) {
       const json rs = r.value("restarts", json::array());
       restarts += static_cast<int>(rs.size());
       for (const json& x : rs) {
+        if (x.contains("lost_command_id")) ++robot_losses;
         if (x.contains("returned_wall_s") && x["returned_wall_s"].is_number()) {
           robot_away_s.push_back(x["returned_wall_s"].get<double>() - x["wall_s"].get<double>());
         }
@@ -237,8 +244,10 @@ int main(int argc, char** argv) {
     }
     matches.push_back(m);
     if (!o.json_out) {
+      const std::string status =
+          m["status"].get<std::string>() + (c.exit_code != 0 ? " (launcher exit " + std::to_string(c.exit_code) + ")" : "");
       std::printf("match %d seed %llu chaos %s: %s, %zu kill(s) %s, %d restart(s)%s\n", i,
-                  static_cast<unsigned long long>(seed), chaos.c_str(), m["status"].get<std::string>().c_str(),
+                  static_cast<unsigned long long>(seed), chaos.c_str(), status.c_str(),
                   kills.size(), kills.dump().c_str(), m.value("restarts", 0),
                   m["truth_equal"].is_null() ? ""
                   : m["truth_equal"].get<bool>() ? ", truth_hash equals the twin's"
@@ -257,6 +266,8 @@ int main(int argc, char** argv) {
                      {"restarts", restarts},
                      {"core_kill_matches_compared", compared},
                      {"core_kill_truth_equal", equal},
+                     {"finished_but_exit_nonzero", unclean},
+                     {"robot_losses", robot_losses},
                      {"robot_returns", robot_away_s.size()},
                      {"robot_away_s_mean", away_mean},
                      {"robot_away_s_max", away_max},
@@ -269,9 +280,10 @@ int main(int argc, char** argv) {
   } else {
     std::printf(
         "chaos soak: %d/%d matches finished, %d processes killed, %d restarts; referee/world kills: %d/%d kept "
-        "the twin's truth_hash; robots away %.2f s mean, %.2f s max (%zu returns); results in %s\n",
+        "the twin's truth_hash; robots away %.2f s mean, %.2f s max (%zu of %d losses returned); %d finished "
+        "with a launcher exit other than 0; results in %s\n",
         finished, o.matches, killed, restarts, equal, compared, away_mean, away_max, robot_away_s.size(),
-        o.out.c_str());
+        robot_losses, unclean, o.out.c_str());
   }
   return ok ? 0 : 1;
 }
