@@ -94,8 +94,14 @@ void Supervisor::on_death(Slot& s, const ChildProcess& c, Clock::time_point now)
   r.term_signal = c.term_signal;
   r.wall_s = wall_s(now);
   const std::string how = describe_exit(c.exit_code, c.term_signal);
-  const RestartDecision d = decide_restart(o_.policy, s.restarts);
   s.lost_at_end = true;
+  if (state_ != State::kPlaying) {
+    // In the same round as the final whistle or an abort: nothing to restart.
+    r.why_not = "the match had ended";
+    restarts_.push_back(r);
+    return;
+  }
+  const RestartDecision d = decide_restart(o_.policy, s.restarts);
   if (!d.restart) {
     r.why_not = d.why_not;
     restarts_.push_back(r);
