@@ -7,22 +7,25 @@
   plus UDPv4 restricted to 127.0.0.1, discovers peers by unicast to
   127.0.0.1 only (no multicast locator at all), and so never sends a packet
   beyond loopback (DESIGN section 7). User data between processes goes over
-  shared memory.
+  the shared-memory transport.
 
   The topic QoS of DESIGN section 6 lives here too, one data_writer and one
   data_reader profile per topic; common/dds names them.
   The per-tick lockstep topics (SensorFrame, ActuatorCommand, WorldTruth)
-  are BEST_EFFORT with data sharing ON: a sample is written once into the
-  writer's shared-memory pool and the reader is woken once, with no RTPS
-  heartbeats or acknowledgements, which measured about 2x the ticks per
-  second of RELIABLE over the SHM transport (docs/performance.md). Data
-  sharing never reuses a pool slot its reader has not taken, so in the
-  lockstep (one sample per robot per tick, each taken before the next is
-  written) nothing is lost; a reader that stops taking costs the writer at
-  most max_blocking_time (5 ms) per write. ON (not AUTOMATIC) makes a
-  machine without shared memory fail loudly at start instead of silently
-  losing samples. Readers of these topics must take promptly: a monitor
-  that wants WorldTruth should use its own reliable profile.
+  are BEST_EFFORT: one sample per robot per tick, each taken before the
+  next is written, so nothing is lost in the lockstep, and no RTPS
+  heartbeats or acknowledgements are spent on them. Readers of these topics
+  must take promptly: a monitor that wants WorldTruth should use its own
+  reliable profile.
+
+  Data sharing is OFF on every topic, so that a match survives the death of
+  any one process (docs/reliability.md): Fast DDS 2.9's data sharing wakes
+  readers through mutexes in shared memory that a process killed with
+  SIGKILL can leave locked, and its peers then abort from inside Fast DDS.
+  The shared-memory transport detects a dead peer's port instead. This
+  costs about a quarter of the blob camera's ticks/s; the opt-in profile
+  loopback-datasharing.xml has data sharing on for speed where no process
+  is killed (docs/performance.md).
   For several hosts use configs/dds/lan.xml instead (opt-in).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -77,7 +80,7 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind><max_blocking_time><sec>0</sec><nanosec>5000000</nanosec></max_blocking_time></reliability>
-        <data_sharing><kind>ON</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
@@ -85,7 +88,7 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>ON</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
@@ -93,7 +96,7 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind><max_blocking_time><sec>0</sec><nanosec>5000000</nanosec></max_blocking_time></reliability>
-        <data_sharing><kind>ON</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
@@ -101,7 +104,7 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>12</depth></historyQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>ON</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
@@ -109,7 +112,7 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind><max_blocking_time><sec>0</sec><nanosec>5000000</nanosec></max_blocking_time></reliability>
-        <data_sharing><kind>ON</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
@@ -117,7 +120,7 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>ON</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
@@ -130,6 +133,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="game_state_reader">
@@ -137,6 +141,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
     <data_writer profile_name="world_control_writer">
@@ -144,6 +149,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="world_control_reader">
@@ -151,6 +157,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
     <data_writer profile_name="referee_command_writer">
@@ -158,6 +165,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="referee_command_reader">
@@ -165,6 +173,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
     <data_writer profile_name="referee_event_writer">
@@ -172,6 +181,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="referee_event_reader">
@@ -179,6 +189,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
     <!-- TeamMessage: reliable, not best effort as the IDL first said: the
@@ -191,6 +202,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="team_message_reader">
@@ -198,6 +210,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
     <data_writer profile_name="robot_status_writer">
@@ -205,6 +218,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="robot_status_reader">
@@ -212,6 +226,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
   </profiles>
