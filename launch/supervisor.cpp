@@ -149,10 +149,11 @@ void Supervisor::restart_due(Clock::time_point now) {
     ++s.restarts;
     std::vector<std::string> argv = s.spec.argv;
     for (const auto& a : s.spec.restart_args) argv.push_back(a);
-    if (s.spec.robot) {
-      argv.push_back("--incarnation");
-      argv.push_back(std::to_string(s.restarts));
-    }
+    // Every restart says which one it is: a robot starts as a rebooted one,
+    // and each process takes a DDS participant id its dead predecessor
+    // did not hold (dds_context.h, restart_participant_id).
+    argv.push_back("--incarnation");
+    argv.push_back(std::to_string(s.restarts));
     if (!s.spec.log_path.empty()) {
       std::ofstream log(s.spec.log_path, std::ios::app);
       log << "=== legged match: restart " << s.restarts << " of " << s.spec.name << " at tick "

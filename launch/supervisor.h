@@ -12,8 +12,8 @@
 //   with the reason and the failed process).
 // - restarts what is due: the same argv plus `restart_args` (worldsim and
 //   referee: --resume, they rebuild their state from their journals), and
-//   for a robot `--incarnation K` (K = its restarts so far). Its log is
-//   appended to, after a marker line.
+//   `--incarnation K` (K = its restarts so far). Its log is appended to,
+//   after a marker line.
 // - tells the referee of a lost robot at once: RefereeCommand `robot_lost`
 //   [team, player] with reason e.g. "killed by signal 9 (SIGKILL)" and id
 //   "supervisor/<robot>/<K>" (K: the restart it caused), resent every
@@ -51,7 +51,7 @@ struct SupervisedProcess {
   std::vector<std::string> argv;          // the first start
   std::vector<std::string> restart_args;  // appended from the first restart on
   std::string log_path;
-  bool robot = false;                     // restarts add --incarnation K; losses are told to the referee
+  bool robot = false;                     // losses are told to the referee
   std::string team;                       // robots: "red" | "blue"
   int player = 0;                         // robots: 1..3
 };

@@ -57,7 +57,7 @@ Status check_domain_id(int domain_id) {
 }
 
 Expected<std::unique_ptr<DdsContext>> DdsContext::create(int domain_id, const std::string& profile_path,
-                                                         const std::string& participant_name) {
+                                                         const std::string& participant_name, int participant_id) {
   if (Status s = check_domain_id(domain_id); !s.ok()) return s;
   if (!std::filesystem::exists(profile_path)) {
     return Status::Error(profile_path + ": DDS profile file not found");
@@ -77,6 +77,7 @@ Expected<std::unique_ptr<DdsContext>> DdsContext::create(int domain_id, const st
     return Status::Error(profile_path + ": has no participant profile 'legged_participant'");
   }
   qos.name(participant_name);
+  if (participant_id >= 0) qos.wire_protocol().participant_id = participant_id;
   fdds::StatusMask mask = fdds::StatusMask::none();
   ctx->participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos,
                                                   ctx->listener_.get(), mask);

@@ -16,6 +16,8 @@
 #pragma once
 
 #include <chrono>
+#include <cstdio>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -43,6 +45,19 @@ constexpr int kMaxDomainId = 232;
 // The default profile file: $LEGGED_DDS_PROFILE, else configs/dds/loopback.xml.
 std::string default_profile_path(const std::string& config_dir);
 
+// The participant id of a process's restart number `incarnation` (>= 1),
+// `slot` 0..5 for the robots by wire id, 6 the world, 7 the referee. Fast
+// DDS derives a participant's shared-memory port from its id, and a process
+// restarted after a SIGKILL that took the lowest free id would take its
+// predecessor's, whose port segment the dead process left behind and its
+// peers still write into: it would hear nothing. Restarts alternate between
+// two banks of ids above those first starts take (16..23 and 24..31, by
+// slot), below the 32 ids the loopback profile's unicast discovery reaches
+// (maxInitialPeersRange).
+constexpr int kWorldParticipantSlot = 6;
+constexpr int kRefereeParticipantSlot = 7;
+inline int restart_participant_id(int slot, int incarnation) { return 16 + (incarnation % 2) * 8 + slot; }
+
 // "error"-free check of a domain id: Status naming the flag on failure.
 Status check_domain_id(int domain_id);
 
@@ -53,9 +68,17 @@ Status check_domain_id(int domain_id);
 class DataCallbackListener : public eprosima::fastdds::dds::DataReaderListener {
  public:
   explicit DataCallbackListener(std::function<void()> on_data) : on_data_(std::move(on_data)) {}
+  // An exception out of the callback (Fast DDS's shared-memory locks throw
+  // when a peer died holding one: see TopicWriter::write) is reported and
+  // dropped here; it would otherwise end the process from DDS's thread.
   void on_data_available(eprosima::fastdds::dds::DataReader*) override {
     std::lock_guard<std::mutex> lock(gate_);
-    if (open_) on_data_();
+    if (!open_) return;
+    try {
+      on_data_();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "dds: a data callback failed (%s); samples are taken again on the next arrival\n", e.what());
+    }
   }
   void close() {
     std::lock_guard<std::mutex> lock(gate_);
@@ -70,8 +93,11 @@ class DataCallbackListener : public eprosima::fastdds::dds::DataReaderListener {
 
 class DdsContext {
  public:
+  // `participant_id` -1 lets Fast DDS pick the lowest free one; a process
+  // restarted after a SIGKILL passes one its dead predecessor did not use
+  // (see restart_participant_id()).
   static Expected<std::unique_ptr<DdsContext>> create(int domain_id, const std::string& profile_path,
-                                                      const std::string& participant_name);
+                                                      const std::string& participant_name, int participant_id = -1);
   ~DdsContext();
   DdsContext(const DdsContext&) = delete;
   DdsContext& operator=(const DdsContext&) = delete;
@@ -131,7 +157,28 @@ class TopicWriter {
     return Status::Ok();
   }
   // False when DDS refused the sample (the caller reports it).
-  bool write(const T& sample) { return writer_->write(const_cast<T*>(&sample)); }
+  //
+  // Never throws. Fast DDS 2.9's data sharing wakes a reader through a
+  // mutex in that reader's shared memory; a reader process killed while it
+  // held it leaves it locked, and until the dead reader is unmatched (its
+  // lease ends) every write to the topic blocks about 1 s and then throws
+  // boost::interprocess::interprocess_exception. Uncaught, that would end
+  // the writing process with the one that died. Here the write counts as
+  // failed (reported once per writer): the lockstep asks again for what it
+  // misses (docs/reliability.md), and once the dead reader is gone writes
+  // go through again.
+  bool write(const T& sample) {
+    try {
+      return writer_->write(const_cast<T*>(&sample));
+    } catch (const std::exception& e) {
+      if (!write_threw_) {
+        std::fprintf(stderr, "dds: a write to %s failed (%s): a reader died holding its shared-memory lock\n",
+                     writer_->get_topic()->get_name().c_str(), e.what());
+      }
+      write_threw_ = true;
+      return false;
+    }
+  }
   int matched() const {
     eprosima::fastdds::dds::PublicationMatchedStatus st;
     writer_->get_publication_matched_status(st);
@@ -141,6 +188,7 @@ class TopicWriter {
 
  private:
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  bool write_threw_ = false;
 };
 
 // A typed reader with bounded waits, or with a callback on arrival.
@@ -183,12 +231,22 @@ class TopicReader {
   // take_samples while holding a lock that a data callback also takes;
   // take first (take_samples), then lock. take_all holds no lock of its
   // own for the same reason (a sample per call, not a shared scratch).
+  //
+  // A take that throws (a writer process died holding the lock of its
+  // shared-memory pool) ends this call: what was taken so far is kept.
   template <typename F>
   int take_all(F&& on_sample) {
     int n = 0;
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (true) {
+      try {
+        if (reader_->take_next_sample(&sample, &info) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) break;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "dds: a take from %s failed (%s): a writer died holding its shared-memory lock\n",
+                     reader_->get_topicdescription()->get_name().c_str(), e.what());
+        break;
+      }
       if (info.valid_data) {
         on_sample(static_cast<const T&>(sample));
         ++n;

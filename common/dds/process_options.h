@@ -26,6 +26,9 @@ struct ProcessOptions {
   // restart the peer and for the peer to rebuild its state from its journal
   // (docs/reliability.md).
   int peer_timeout_s = 30;
+  // Restarts of this process so far in this match (the launcher sets it);
+  // 0 for the first start.
+  int incarnation = 0;
 };
 
 inline void add_process_options(CLI::App& app, ProcessOptions& o) {
@@ -37,6 +40,16 @@ inline void add_process_options(CLI::App& app, ProcessOptions& o) {
                  "longest wait, mid-match, for a silent peer (a restarted world or referee) before giving up")
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
+  app.add_option("--incarnation", o.incarnation,
+                 "restarts of this process so far in this match (set by the launcher; 0: the first start)")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+}
+
+// The DDS participant id for a process of a match: -1 (Fast DDS picks the
+// lowest free one) for a first start, else restart_participant_id().
+inline int participant_id_for(int slot, int incarnation) {
+  return incarnation > 0 ? restart_participant_id(slot, incarnation) : -1;
 }
 
 // Checks the domain id and fills in the default directories.

@@ -355,7 +355,8 @@ int run_referee_node(const RefereeNodeOptions& o) {
 
   MatchRecord record(o, *rules);
   if (Status s = record.open_log(); !s.ok()) return cli::fail(s);
-  auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, "legged referee");
+  auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, "legged referee",
+                                     dds::participant_id_for(dds::kRefereeParticipantSlot, o.incarnation));
   if (!ctx) return cli::fail(ctx.status(), cli::kExitFailed);
   Endpoints ep;
   if (Status s = ep.init(**ctx); !s.ok()) return cli::fail(s, cli::kExitFailed);

@@ -21,12 +21,6 @@ int main(int argc, char** argv) {
   app.add_option("--team-config", o.team_config, "team config name under configs/teams/")->capture_default_str();
   legged::dds::add_process_options(app, o);
   app.add_option("--timing-out", o.timing_out, "write the mean brain cycle time as JSON here at the end");
-  app.add_option("--incarnation", o.incarnation,
-                 "restarts of this robot so far in this match (the launcher sets it): from 1 on the robot\n"
-                 "is a rebooted one, starts with no pose information, announces itself until the world\n"
-                 "answers, and is not refused as a duplicate of its dead predecessor")
-      ->check(CLI::Range(0, 1000000))
-      ->capture_default_str();
   app.add_option("--colour-table", o.colour_table,
                  "colour table (.lct) for image camera mode (default: the build's colour/default.lct, "
                  "or $LEGGED_COLOUR_TABLE)");

@@ -253,6 +253,11 @@ class RobotLoop {
     }
     to_robot_status(o_.id, t, out, static_cast<uint32_t>(cycle_ns), &status_);
     ep_.status.write(status_);
+    if (last_tick_ < 0 && o_.incarnation > 0) {
+      std::fprintf(stderr, "robot %s: restart %d answers tick %lld, %.0f ms after it started\n", o_.id.name().c_str(),
+                   o_.incarnation, static_cast<long long>(t),
+                   std::chrono::duration<double, std::milli>(Clock::now() - started_).count());
+    }
     last_tick_ = t;
   }
 
@@ -285,6 +290,7 @@ class RobotLoop {
   std::atomic<int64_t> last_tick_{-1};
   Clock::time_point last_frame_{};
   Clock::time_point last_hello_{};
+  const Clock::time_point started_ = Clock::now();
   int64_t cycles_ = 0;
   int64_t brain_ns_ = 0;
   msg::SensorFrame frame_;      // the newest frame; guarded by mu_
@@ -318,10 +324,14 @@ int run_robot_node(const RobotNodeOptions& o) {
   const int64_t start_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                std::chrono::system_clock::now().time_since_epoch())
                                .count();
-  auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, participant_name(o.id, o.incarnation, start_ns));
+  auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, participant_name(o.id, o.incarnation, start_ns),
+                                     dds::participant_id_for(static_cast<int>(o.id.wire()), o.incarnation));
   if (!ctx) return cli::fail(ctx.status(), cli::kExitFailed);
-  // Give discovery a moment to show an older robot with our identity.
-  for (int i = 0; i < 10 && !dds::shutdown_requested(); ++i) {
+  // Give discovery a moment to show an older robot with our identity. A
+  // restart looks only briefly: the launcher saw its predecessor die, and
+  // every millisecond here is a millisecond off the field.
+  const int looks = o.incarnation > 0 ? 2 : 10;
+  for (int i = 0; i < looks && !dds::shutdown_requested(); ++i) {
     std::this_thread::sleep_for(milliseconds(60));
     if (duplicate_running(**ctx, o.id, o.incarnation, start_ns)) {
       return cli::fail("robot " + o.id.name() + ": a robot " + o.id.name() + " is already running on domain " +

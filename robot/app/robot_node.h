@@ -37,7 +37,6 @@ struct RobotNodeOptions : dds::ProcessOptions {
   RobotId id;
   std::string team_config = "unsw";   // configs/teams/<name>.yaml
   int start_timeout_s = 60;
-  int incarnation = 0;                // restarts so far in this match (0: the first start)
   std::string timing_out;             // write {"cycles","brain_us_per_cycle","teamcomm"} here at the end
   bool teamcomm = true;               // publish and read the team's TeamMessage topic (docs/teamcomm.md)
   int teamcomm_wait_ms = 1000;        // longest wait for a teammate's due report before it counts as silent

@@ -29,18 +29,14 @@ constexpr int kBlue2 = 4;
 constexpr int kBlue3 = 5;
 
 json play(const std::string& dir, const std::string& name, int seed, int slot, std::vector<std::string> extra = {},
-          int* exit_code = nullptr) {
+          const std::string& half_s = "20") {
   const std::string result = dir + "/" + name + ".json";
-  std::vector<std::string> argv = {"legged", "match", "--half", "20", "--seed", std::to_string(seed), "--camera",
+  std::vector<std::string> argv = {"legged", "match", "--half", half_s, "--seed", std::to_string(seed), "--camera",
                                    "blobs", "--domain", std::to_string(test_domain(slot)), "--result", result,
                                    "--quiet"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   const RunResult r = run_binary(argv, seconds(240));
-  if (exit_code) {
-    *exit_code = r.exit_code;
-  } else {
-    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  }
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   return read_json(result);
 }
 
@@ -127,9 +123,10 @@ TEST(FaultTolerance, AKilledWorldResumesAndTheMatchIsTheUndisturbedOne) {
 
 TEST(FaultTolerance, TheWorldKeepsTickingWhileARobotIsStopped) {
   const std::string dir = fresh_dir("robot_freeze");
-  // Stopped for 4 s of wall time: at the blob camera's ~500+ ticks/s the
-  // world plays far more than the 25 missed ticks that make it inactive.
-  const json r = play(dir, "r", 5, 3, {"--freeze", "blue-3@200:4000"});
+  // Stopped for 4 s of wall time, in 60 s halves (3,000 ticks): at the
+  // blob camera's pace the world plays far more than the 25 missed ticks
+  // that make it inactive, and the match is still on when it goes on.
+  const json r = play(dir, "r", 5, 3, {"--freeze", "blue-3@200:4000"}, "60");
   ASSERT_FALSE(r.is_discarded());
   EXPECT_EQ(r["status"], "finished");
   const auto inactive = events_of(r, "robot_inactive");
@@ -191,9 +188,9 @@ TEST(FaultTolerance, AnOperatorCommandResentAfterARefereeRestartIsNotAppliedTwic
   const std::string dir = fresh_dir("resent_command");
   const std::string domain = std::to_string(test_domain(5));
   const std::string result = dir + "/r.json";
-  // 120 s halves (6,000 ticks) at the blob camera's pace leave room for
+  // 180 s halves (9,000 ticks) at the blob camera's pace leave room for
   // the commands before and after the kill.
-  const pid_t launcher = start_binary({"legged", "match", "--half", "120", "--seed", "5", "--camera", "blobs",
+  const pid_t launcher = start_binary({"legged", "match", "--half", "180", "--seed", "5", "--camera", "blobs",
                                        "--domain", domain, "--result", result, "--quiet", "--kill", "referee@3000"},
                                       dir + "/launcher.log");
   auto ref = [&](std::vector<std::string> args) {
@@ -212,13 +209,17 @@ TEST(FaultTolerance, AnOperatorCommandResentAfterARefereeRestartIsNotAppliedTwic
   const json a = answer_of(first);
   ASSERT_FALSE(a.is_discarded()) << first.out;
   ASSERT_LT(a["tick"].get<int>(), 3000) << "applied after the referee's kill: the test proves nothing";
-  // Wait for the referee's restart to have happened and the match to go on.
-  for (int i = 0; i < 200; ++i) {
-    const RunResult s = ref({"status"});
-    const json st = answer_of(s);
-    if (!st.is_discarded() && st.contains("tick") && st["tick"].get<int>() > 3100) break;
-    std::this_thread::sleep_for(milliseconds(100));
+  // Wait until the restarted referee has rebuilt its state and goes on
+  // (its log says so), while the launcher still runs the match.
+  const std::string referee_log = dir + "/r.logs/referee.log";
+  bool resumed = false;
+  for (int i = 0; i < 600 && !resumed && pid_alive(launcher); ++i) {
+    std::ifstream in(referee_log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    resumed = text.find("referee: resumed at tick") != std::string::npos;
+    if (!resumed) std::this_thread::sleep_for(milliseconds(50));
   }
+  ASSERT_TRUE(resumed) << "the referee was not restarted and resumed while the match ran";
   const RunResult again = ref({"--id", "operator-1", "penalize", "blue", "2", "--reason", "test of a resend"});
   EXPECT_EQ(again.exit_code, 0) << again.out << again.err;
   const json b = answer_of(again);

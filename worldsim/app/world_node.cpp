@@ -538,7 +538,8 @@ int run_world_node(const WorldNodeOptions& o) {
   WorldDef def{*field, *robot, physics, o.seed};
   const auto camera = parse_camera_mode(o.camera_mode);
   if (!camera) return cli::fail("--camera: unknown mode '" + o.camera_mode + "' (image or blobs)");
-  auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, "legged worldsim");
+  auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, "legged worldsim",
+                                     dds::participant_id_for(dds::kWorldParticipantSlot, o.incarnation));
   if (!ctx) return cli::fail(ctx.status(), cli::kExitFailed);
   WorldLoop loop(o, def, *camera, match_header(o));
   return loop.run(**ctx);

@@ -103,8 +103,8 @@ TEST_F(SupervisorTest, AFailingProcessIsRestartedWithResumeUntilTheLimitThenTheM
   const auto args = args_of("worldsim");
   ASSERT_EQ(args.size(), 3u);
   EXPECT_EQ(args[0], "--first");
-  EXPECT_EQ(args[1], "--first --resume");
-  EXPECT_EQ(args[2], "--first --resume");
+  EXPECT_EQ(args[1], "--first --resume --incarnation 1");
+  EXPECT_EQ(args[2], "--first --resume --incarnation 2");
   ASSERT_EQ(s.restarts().size(), 3u);
   EXPECT_TRUE(s.restarts()[0].restarted);
   EXPECT_EQ(s.restarts()[0].backoff_ms, 20);
