@@ -42,6 +42,14 @@ constexpr auto kPollSlice = milliseconds(50);
 // referee's TICK_DONE is awaited, and after a resume the tick's frames to
 // the robots that have not answered yet.
 constexpr auto kResendPeriod = milliseconds(100);
+// How long after a resume robots are waited for up to half of
+// --peer-timeout-s, not --tick-timeout-ms: until the dead world's readers
+// are unmatched (the profile's 10 s lease, plus margin), a robot's command
+// write can stall on them for a second or two (Fast DDS checks a dead
+// peer's shared-memory port), and in the undisturbed match that robot would
+// have answered. Only how long the world waits changes, never what it does
+// with an answer.
+constexpr auto kPatienceAfterResume = std::chrono::seconds(12);
 
 struct Endpoints {
   std::array<dds::TopicWriter<msg::SensorFrame, dds::Bounded<msg::SensorFramePubSubType>>, kMaxRobots> sensor;
@@ -94,6 +102,7 @@ class WorldLoop {
       if (!journal_and_apply(prelude)) return cli::kExitFailed;
     }
     bool resend_frames = resumed;
+    if (resumed) patient_until_ = Clock::now() + kPatienceAfterResume;
     const auto start = Clock::now() - milliseconds(40 * world_.tick());
     while (!dds::shutdown_requested() && !state_.ended) {
       const int64_t t = world_.tick();
@@ -439,7 +448,8 @@ class WorldLoop {
   // miss the tick. The referee, which waits --peer-timeout-s from the
   // WorldTruth(t) it answered to the next, is not given up on by then.
   void collect_commands(int64_t t, bool resend_frames, TickInputs* inputs) {
-    const int wait_ms = resend_frames ? std::max(o_.tick_timeout_ms, 1000 * o_.peer_timeout_s / 2) : o_.tick_timeout_ms;
+    const bool patient = resend_frames || Clock::now() < patient_until_;
+    const int wait_ms = patient ? std::max(o_.tick_timeout_ms, 1000 * o_.peer_timeout_s / 2) : o_.tick_timeout_ms;
     const auto deadline = Clock::now() + milliseconds(wait_ms);
     auto resend_at = Clock::now() + kResendPeriod;
     std::unique_lock<std::mutex> lock(mu_);
@@ -523,6 +533,9 @@ class WorldLoop {
   int have_present_ = 0;  // of them, answered
   std::array<bool, kMaxRobots> hello_{};        // said hello (the start handshake)
   std::array<bool, kMaxRobots> hello_again_{};  // said hello mid-match: send its frame again
+  // After a resume, until then, robots are waited for as in the first tick
+  // (kPatienceAfterResume).
+  Clock::time_point patient_until_{};
 };
 
 }  // namespace
