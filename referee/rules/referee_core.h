@@ -250,7 +250,8 @@ class RefereeCore {
   void count_down_penalties(RefereeStep* out);
   void penalize(int wire, const std::string& reason, RefereeStep* out);
   void lose(int wire, const std::string& reason, RefereeStep* out);
-  void put_back(int wire, RefereeStep* out);
+  void put_back(int wire, RefereeStep* out);           // on the field at return_pose()
+  void set_on_field(int wire, bool on_field, RefereeStep* out);  // one kSetActive control
   void unpenalize(int wire, const std::string& why, RefereeStep* out);
   void reset_fouls();
   void drop_ball(const Vec2& from, const std::string& why, RefereeStep* out);

@@ -183,11 +183,7 @@ void RefereeCore::penalize(int wire, const std::string& reason, RefereeStep* out
   team.penalized[id.player - 1] = true;
   penalty_ticks_left_[wire] = penalty_ticks_;
   region_entry_tick_[wire] = -1;
-  ControlRequest c;
-  c.kind = ControlKind::kSetActive;
-  c.robot_wire_id = wire;
-  c.active = false;
-  control(out, c);
+  set_on_field(wire, false, out);
   const std::string for_how_long = penalty_ticks_ > 0 ? "for " + seconds_text(rules_.penalty_s) : "until unpenalized";
   emit(out, "penalized", id.name() + " penalized " + for_how_long + ": " + reason, {wire}, id.team);
 }
@@ -207,13 +203,17 @@ void RefereeCore::unpenalize(int wire, const std::string& why, RefereeStep* out)
   emit(out, "unpenalized", id.name() + " returns at the halfway line: " + why, {wire}, id.team);
 }
 
+void RefereeCore::set_on_field(int wire, bool on_field, RefereeStep* out) {
+  ControlRequest c;
+  c.kind = ControlKind::kSetActive;
+  c.robot_wire_id = wire;
+  c.active = on_field;
+  control(out, c);
+}
+
 void RefereeCore::put_back(int wire, RefereeStep* out) {
   const RobotId id = *RobotId::from_wire(static_cast<uint32_t>(wire));
-  ControlRequest on;
-  on.kind = ControlKind::kSetActive;
-  on.robot_wire_id = wire;
-  on.active = true;
-  control(out, on);
+  set_on_field(wire, true, out);
   ControlRequest place;
   place.kind = ControlKind::kPlaceRobot;
   place.robot_wire_id = wire;
@@ -228,11 +228,7 @@ void RefereeCore::lose(int wire, const std::string& reason, RefereeStep* out) {
   missed_[wire] = 0;
   state_.team(id.team).active[id.player - 1] = false;
   region_entry_tick_[wire] = -1;
-  ControlRequest off;
-  off.kind = ControlKind::kSetActive;
-  off.robot_wire_id = wire;
-  off.active = false;
-  control(out, off);
+  set_on_field(wire, false, out);
   emit(out, "robot_lost", id.name() + " lost: " + reason + "; off the field until its restart answers", {wire},
        id.team);
 }
