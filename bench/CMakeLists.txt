@@ -46,7 +46,7 @@ target_link_libraries(recognition_bench PRIVATE legged_robot_core legged_frame_t
 legged_project_target(recognition_bench)
 add_dependencies(recognition_bench default_colour_table)
 
-# The chaos soak (issue 12): chaos matches and their undisturbed twins over DDS.
+# The chaos soak (docs/reliability.md): chaos matches and their undisturbed twins over DDS.
 add_executable(chaos_soak chaos_soak.cpp)
 target_link_libraries(chaos_soak PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(chaos_soak PRIVATE LEGGED_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

@@ -1,4 +1,4 @@
-// The chaos soak (issue 12, item 7): plays a series of matches with random
+// The chaos soak (docs/reliability.md): plays a series of matches with random
 // kills (`legged match --chaos SEED:N`) and each one's undisturbed twin (the
 // same match seed, no faults), and reports how the supervisor coped:
 // matches finished, processes killed, restarts, how long a killed robot was

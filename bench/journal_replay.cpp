@@ -1,4 +1,4 @@
-// The world journal benchmark (issue 12, items 4 and 8; docs/performance.md,
+// The world journal benchmark (docs/performance.md,
 // "Journal and replay"). Two measurements, in one run:
 //
 //  1. Journaling cost: plays `--pairs` pairs of full matches over DDS with

@@ -1,4 +1,4 @@
-// Faults on demand for `legged match` (issue 12, item 7): which process of
+// Faults on demand for `legged match`: which process of
 // a match to kill or freeze, and at which tick. Pure: parsing, checking and
 // the seeded chaos draw; launch/supervisor.h fires them.
 //

@@ -1,4 +1,4 @@
-// The result file of `legged match` (issue 12, item 5): assembled from the
+// The result file of `legged match`: assembled from the
 // referee's own result when it wrote one, else from what the launcher's
 // monitor saw over DDS, plus what the supervisor did; and written
 // atomically, so a reader never sees half a file and no outcome leaves

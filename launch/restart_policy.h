@@ -1,4 +1,4 @@
-// The supervisor's restart rule (issue 12, item 1), pure so it is tested
+// The supervisor's restart rule, pure so it is tested
 // directly: whether a child that failed (exit code != 0, or a signal) before
 // the final whistle is started again, and after how long.
 //

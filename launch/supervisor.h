@@ -1,5 +1,5 @@
-// The supervisor of a match's processes (issue 12, items 1 and 7; DESIGN
-// section 11, "a supervisor, not a kill switch"). `legged match` calls
+// The supervisor of a match's processes (DESIGN section 11, "a
+// supervisor, not a kill switch"; docs/reliability.md). `legged match` calls
 // step() every ~20 ms between monitor polls; it never blocks.
 //
 // What one step does:

@@ -147,7 +147,10 @@ class RefereeLoop {
         return Status::Error("--resume: " + o_.journal_path + ": record " + std::to_string(i) + " is tick " +
                              std::to_string(tick->truth.tick()) + ", expected " + std::to_string(expected_tick_));
       }
-      if (Status s = decide(tick->truth, tick->orders); !s.ok()) return s;
+      bool valid = true;
+      const TruthView truth = to_truth_view(tick->truth, &valid);
+      if (!valid) return Status::Error("--resume: " + o_.journal_path + ": record " + std::to_string(i) + " is malformed");
+      if (Status s = decide(tick->truth, truth, tick->orders); !s.ok()) return s;
     }
     replaying_ = false;
     publisher_.set_live(true);
@@ -203,12 +206,12 @@ class RefereeLoop {
           continue;  // a stale repeat is ignored
         }
         bool valid = true;
-        to_truth_view(m, &valid);
+        const TruthView truth = to_truth_view(m, &valid);
         if (!valid) {
           bad = "WorldTruth at tick " + std::to_string(m.tick()) + " is malformed";
           break;
         }
-        if (Status s = decide(m, std::move(orders_)); !s.ok()) return cli::fail(s, cli::kExitFailed);
+        if (Status s = decide(m, truth, std::move(orders_)); !s.ok()) return cli::fail(s, cli::kExitFailed);
         orders_.clear();
         progressed = true;
       }
@@ -277,9 +280,7 @@ class RefereeLoop {
   // Decides tick m.tick() with `orders`: journals it (write-ahead), then
   // publishes its controls, GameState, TICK_DONE and events (nothing while
   // replaying), and records it.
-  Status decide(const msg::WorldTruth& m, std::vector<RefereeOrder> orders) {
-    bool valid = true;
-    const TruthView truth = to_truth_view(m, &valid);
+  Status decide(const msg::WorldTruth& m, const TruthView& truth, std::vector<RefereeOrder> orders) {
     RefereeStep step = core_.step(truth, orders);
     if (journal_ && !replaying_) {
       journal_->append(static_cast<uint8_t>(JournalRecordType::kTick), encode_tick(m, orders));

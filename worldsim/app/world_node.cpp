@@ -20,7 +20,6 @@
 #include "common/field/field_model.h"
 #include "sensorPubSubTypes.h"
 #include "worldPubSubTypes.h"
-#include "worldsim/app/guarded_write.h"
 #include "worldsim/app/msg_convert.h"
 #include "worldsim/app/node_journal.h"
 #include "worldsim/app/sensor_frames.h"
@@ -84,8 +83,6 @@ class WorldLoop {
 
   int run(dds::DdsContext& ctx) {
     if (Status s = ep_.init(ctx, o_.robots); !s.ok()) return cli::fail(s, cli::kExitFailed);
-    truth_guard_.set_name("WorldTruth");
-    for (int id = 0; id < o_.robots; ++id) frame_guard_[id].set_name("the SensorFrame of " + RobotId::from_wire(id)->name());
     bool resumed = false;
     if (!o_.journal_path.empty()) {
       if (const int code = open_journal(&resumed); code >= 0) return code;
@@ -238,14 +235,14 @@ class WorldLoop {
     if (!referee && ep_.truth.matched() > 0) {
       msg::WorldTruth probe;
       probe.tick(-1);
-      truth_guard_.write(ep_.truth, probe);
+      ep_.truth.write(probe);
     }
     for (int id = 0; id < o_.robots; ++id) {
       if (hello[id] || ep_.sensor[id].matched() < 1) continue;
       msg::SensorFrame probe;
       probe.robot_id(static_cast<uint16_t>(id));
       probe.tick(-1);
-      frame_guard_[id].write(ep_.sensor[id], probe);
+      ep_.sensor[id].write(probe);
     }
   }
 
@@ -361,7 +358,7 @@ class WorldLoop {
 
   void publish_truth() {
     truth_at_ = Clock::now();
-    if (!truth_guard_.write(ep_.truth, truth_) && !truth_guard_.blocked()) {
+    if (!ep_.truth.write(truth_)) {
       std::fprintf(stderr, "worldsim: tick %d: cannot publish WorldTruth\n", truth_.tick());
     }
   }
@@ -377,7 +374,7 @@ class WorldLoop {
   }
 
   void publish_frame(int id) {
-    if (!frame_guard_[id].write(ep_.sensor[id], frames_[id]) && !frame_guard_[id].blocked()) {
+    if (!ep_.sensor[id].write(frames_[id])) {
       std::fprintf(stderr, "worldsim: tick %lld: cannot publish SensorFrame for %s\n",
                    static_cast<long long>(world_.tick()), RobotId::from_wire(id)->name().c_str());
     }
@@ -443,8 +440,8 @@ class WorldLoop {
   // --peer-timeout-s (if longer than the tick timeout) for the robots that
   // are waited for: in the undisturbed match a live robot answers, and its
   // answer may be late here for reasons of the restart alone (discovery; a
-  // dead world's data-sharing reader that the robot's writer still serves
-  // until its 10 s lease ends, guarded_write.h), which must not make it
+  // dead world's reader that the robot's writer still serves until its
+  // 10 s lease ends, common/dds TopicWriter::write), which must not make it
   // miss the tick. The referee, which waits --peer-timeout-s from the
   // WorldTruth(t) it answered to the next, is not given up on by then.
   void collect_commands(int64_t t, bool resend_frames, TickInputs* inputs) {
@@ -513,8 +510,6 @@ class WorldLoop {
   std::array<msg::SensorFrame, kMaxRobots> frames_;  // each robot's frame of the current tick
   Clock::time_point journaled_at_{};
   TickTiming timing_;
-  GuardedWriter truth_guard_;
-  std::array<GuardedWriter, kMaxRobots> frame_guard_;
   // Shared with the DDS threads (on_commands, on_controls), under mu_.
   std::mutex mu_;
   std::condition_variable cv_;

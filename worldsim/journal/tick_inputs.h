@@ -40,8 +40,8 @@
 namespace legged::worldsim {
 
 // A robot is not waited for once it has missed this many ticks in a row
-// (issue 12: a dead or SIGSTOPped robot costs the world one tick timeout,
-// then play goes on without it); it is waited for again from its first
+// (a dead or SIGSTOPped robot costs the world one tick timeout, then play
+// goes on without it); it is waited for again from its first
 // answer.
 constexpr int kAbsentAfterMisses = 1;
 
