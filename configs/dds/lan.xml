@@ -8,6 +8,12 @@
   per-tick topics (SensorFrame, ActuatorCommand, WorldTruth) stay RELIABLE
   and without data sharing: between hosts samples go over the network,
   where best effort would lose some.
+
+  Every RELIABLE writer sends its periodic heartbeat every 100 ms, not
+  Fast DDS's default 3 s: a reader matched late (a restarted robot's
+  GameState reader) whose first exchange with the writer was lost gets the
+  writer's history at the next heartbeat, so a restart waits at most about
+  100 ms for it instead of up to 3 s (docs/reliability.md).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <!-- No intra-process shortcut: a robot writes and reads its team's topic,
@@ -30,6 +36,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="sensor_frame_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
@@ -44,6 +51,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="actuator_command_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>12</depth></historyQos></topic>
@@ -58,6 +66,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="world_truth_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
@@ -76,6 +85,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="game_state_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
@@ -90,6 +100,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="world_control_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
@@ -104,6 +115,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="referee_command_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
@@ -118,6 +130,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="referee_event_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
@@ -137,6 +150,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="team_message_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>

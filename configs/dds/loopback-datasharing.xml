@@ -17,6 +17,12 @@
   killed; select it with --dds-profile configs/dds/loopback-datasharing.xml
   or LEGGED_DDS_PROFILE. Everything else (loopback only, QoS) is as in
   loopback.xml.
+
+  Every RELIABLE writer sends its periodic heartbeat every 100 ms, not
+  Fast DDS's default 3 s: a reader matched late (a restarted robot's
+  GameState reader) whose first exchange with the writer was lost gets the
+  writer's history at the next heartbeat, so a restart waits at most about
+  100 ms for it instead of up to 3 s (docs/reliability.md).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <!-- No intra-process shortcut: a robot writes and reads its team's topic,
@@ -124,6 +130,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="game_state_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
@@ -138,6 +145,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="world_control_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
@@ -152,6 +160,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="referee_command_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
@@ -166,6 +175,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="referee_event_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
@@ -185,6 +195,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="team_message_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>

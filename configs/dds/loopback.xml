@@ -23,10 +23,16 @@
   readers through mutexes in shared memory that a process killed with
   SIGKILL can leave locked, and its peers then abort from inside Fast DDS.
   The shared-memory transport detects a dead peer's port instead. This
-  costs about a quarter of the blob camera's ticks/s; the opt-in profile
+  costs about a sixth of the blob camera's ticks/s; the opt-in profile
   loopback-datasharing.xml has data sharing on for speed where no process
   is killed (docs/performance.md).
   For several hosts use configs/dds/lan.xml instead (opt-in).
+
+  Every RELIABLE writer sends its periodic heartbeat every 100 ms, not
+  Fast DDS's default 3 s: a reader matched late (a restarted robot's
+  GameState reader) whose first exchange with the writer was lost gets the
+  writer's history at the next heartbeat, so a restart waits at most about
+  100 ms for it instead of up to 3 s (docs/reliability.md).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <!-- No intra-process shortcut: a robot writes and reads its team's topic,
@@ -135,6 +141,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="game_state_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
@@ -151,6 +158,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="world_control_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
@@ -167,6 +175,7 @@
         <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="referee_command_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
@@ -183,6 +192,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="referee_event_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
@@ -204,6 +214,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="team_message_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <cstdio>
 #include <fstream>
 #include <thread>
@@ -87,8 +88,10 @@ struct Endpoints {
 class RobotLoop {
  public:
   // `team` is null with --teamcomm off.
-  RobotLoop(const RobotNodeOptions& o, RobotBrain& brain, Endpoints& ep, teamcomm::TeamChannel* team)
-      : o_(o), brain_(brain), ep_(ep), team_(team) {}
+  // `started` is when the process started (the restart's figures count from it).
+  RobotLoop(const RobotNodeOptions& o, RobotBrain& brain, Endpoints& ep, teamcomm::TeamChannel* team,
+            Clock::time_point started)
+      : o_(o), brain_(brain), ep_(ep), team_(team), started_(started) {}
 
   int run(dds::DdsContext& ctx) {
     ep_.game.set_on_data(ctx, [this] { take_game_states(); });
@@ -106,6 +109,9 @@ class RobotLoop {
 
  private:
   int loop() {
+    // What arrived before the callbacks were set (while the robot looked
+    // for a duplicate) is taken now: no callback announces it again.
+    if (team_) take_team_reports();
     take_game_states();
     on_frames();
     const auto start = Clock::now();
@@ -212,6 +218,7 @@ class RobotLoop {
     frame_ = std::move(newest);
     frame_pending_ = true;
     last_frame_ = Clock::now();
+    if (!first_frame_at_) first_frame_at_ = last_frame_;
     try_cycle();
   }
 
@@ -222,6 +229,7 @@ class RobotLoop {
     const uint32_t revision = frame_.game_revision();
     const auto game = recent_games_.find(revision);
     if (game == recent_games_.end()) return;
+    if (!first_game_at_) first_game_at_ = Clock::now();
     const int64_t t = frame_.tick();
     // Determinism: run tick t only with every active teammate's report due
     // before t (or after the bounded wait for it).
@@ -254,9 +262,12 @@ class RobotLoop {
     to_robot_status(o_.id, t, out, static_cast<uint32_t>(cycle_ns), &status_);
     ep_.status.write(status_);
     if (last_tick_ < 0 && o_.incarnation > 0) {
-      std::fprintf(stderr, "robot %s: restart %d answers tick %lld, %.0f ms after it started\n", o_.id.name().c_str(),
-                   o_.incarnation, static_cast<long long>(t),
-                   std::chrono::duration<double, std::milli>(Clock::now() - started_).count());
+      const auto ms = [this](Clock::time_point at) { return std::chrono::duration<double, std::milli>(at - started_).count(); };
+      std::fprintf(stderr,
+                   "robot %s: restart %d answers tick %lld, %.0f ms after it started (ready at %.0f ms, first "
+                   "frame at %.0f ms, its GameState at %.0f ms)\n",
+                   o_.id.name().c_str(), o_.incarnation, static_cast<long long>(t), ms(Clock::now()), ms(looping_at_),
+                   ms(*first_frame_at_), ms(*first_game_at_));
     }
     last_tick_ = t;
   }
@@ -290,7 +301,10 @@ class RobotLoop {
   std::atomic<int64_t> last_tick_{-1};
   Clock::time_point last_frame_{};
   Clock::time_point last_hello_{};
-  const Clock::time_point started_ = Clock::now();
+  const Clock::time_point started_;
+  const Clock::time_point looping_at_ = Clock::now();
+  std::optional<Clock::time_point> first_frame_at_;  // of a pending frame: mu_
+  std::optional<Clock::time_point> first_game_at_;   // a pending frame's GameState first here: mu_
   int64_t cycles_ = 0;
   int64_t brain_ns_ = 0;
   msg::SensorFrame frame_;      // the newest frame; guarded by mu_
@@ -305,6 +319,7 @@ class RobotLoop {
 }  // namespace
 
 int run_robot_node(const RobotNodeOptions& o) {
+  const Clock::time_point started = Clock::now();
   dds::install_shutdown_handlers();
   auto team_path = team_config_path(o.config_dir, o.team_config);
   if (!team_path) return cli::fail("--team-config: " + team_path.status().message());
@@ -327,17 +342,9 @@ int run_robot_node(const RobotNodeOptions& o) {
   auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, participant_name(o.id, o.incarnation, start_ns),
                                      dds::participant_id_for(static_cast<int>(o.id.wire()), o.incarnation));
   if (!ctx) return cli::fail(ctx.status(), cli::kExitFailed);
-  // Give discovery a moment to show an older robot with our identity. A
-  // restart looks only briefly: the launcher saw its predecessor die, and
-  // every millisecond here is a millisecond off the field.
-  const int looks = o.incarnation > 0 ? 2 : 10;
-  for (int i = 0; i < looks && !dds::shutdown_requested(); ++i) {
-    std::this_thread::sleep_for(milliseconds(60));
-    if (duplicate_running(**ctx, o.id, o.incarnation, start_ns)) {
-      return cli::fail("robot " + o.id.name() + ": a robot " + o.id.name() + " is already running on domain " +
-                       std::to_string(o.domain_id) + "; refusing to start a second one");
-    }
-  }
+  // The endpoints come first, so that their discovery runs while this
+  // robot looks for an older one with its identity: they only read until
+  // the loop starts, and a duplicate leaves without having written.
   Endpoints ep;
   if (Status s = ep.init(**ctx, o.id); !s.ok()) return cli::fail(s, cli::kExitFailed);
   RobotBrain brain(o.id, *team, *model, *field, o.seed);
@@ -350,7 +357,18 @@ int run_robot_node(const RobotNodeOptions& o) {
         o.id, teamcomm::MailboxPolicy::from(team->teamcomm, *field), milliseconds(o.teamcomm_wait_ms));
     if (Status s = team_link->init(**ctx); !s.ok()) return cli::fail(s, cli::kExitFailed);
   }
-  RobotLoop loop(o, brain, ep, team_link.get());
+  // Give discovery a moment to show an older robot with our identity. A
+  // restart looks only briefly: the launcher saw its predecessor die, and
+  // every millisecond here is a millisecond off the field.
+  const int looks = o.incarnation > 0 ? 2 : 10;
+  for (int i = 0; i < looks && !dds::shutdown_requested(); ++i) {
+    std::this_thread::sleep_for(milliseconds(60));
+    if (duplicate_running(**ctx, o.id, o.incarnation, start_ns)) {
+      return cli::fail("robot " + o.id.name() + ": a robot " + o.id.name() + " is already running on domain " +
+                       std::to_string(o.domain_id) + "; refusing to start a second one");
+    }
+  }
+  RobotLoop loop(o, brain, ep, team_link.get(), started);
   return loop.run(**ctx);
 }
 
