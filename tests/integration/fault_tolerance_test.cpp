@@ -14,6 +14,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "tests/integration/process_runner.h"
@@ -70,6 +71,16 @@ void expect_same_match(const json& a, const json& b) {
   EXPECT_EQ(a["truth_hash"], b["truth_hash"]);
 }
 
+// The named child logs of the match `name` played in `dir`, for a failure message.
+std::string logs_of(const std::string& dir, const std::string& name, std::initializer_list<const char*> files) {
+  std::string out;
+  for (const char* f : files) {
+    std::ifstream in(dir + "/" + name + ".logs/" + f);
+    out += std::string("--- ") + f + "\n" + std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  return out;
+}
+
 const json* restart_of(const json& result, const std::string& process) {
   for (const json& r : result["restarts"]) {
     if (r["process"] == process) return &r;
@@ -97,7 +108,8 @@ TEST(FaultTolerance, AKilledRobotIsRestartedReturnsAndTheMatchFinishes) {
   EXPECT_NE(lost[0]["detail"].get<std::string>().find("SIGKILL"), std::string::npos) << lost[0].dump();
   // It answered again within 2 s of wall time of its death.
   ASSERT_TRUE((*restart).contains("answered_after_s")) << restart->dump();
-  EXPECT_LT((*restart)["answered_after_s"].get<double>(), 2.0) << restart->dump();
+  EXPECT_LT((*restart)["answered_after_s"].get<double>(), 2.0)
+      << restart->dump() << "\n" << logs_of(dir, "r", {"robot-blue-2.log", "worldsim.log", "referee.log"});
   bool listed = false;
   for (const json& f : r["faults"]) listed = listed || (f["process"] == "blue-2" && f["kind"] == "kill");
   EXPECT_TRUE(listed) << r["faults"].dump();
