@@ -31,7 +31,7 @@ void to_control_msg(const ControlRequest& c, uint32_t seq, int64_t tick, msg::Wo
 
 bool GameStatePublisher::send_control(const msg::WorldControl& m) {
   last_tick_controls_.push_back(m);
-  return !live_ || control_.write(m);
+  return !live_ || sink_.write(m);
 }
 
 bool GameStatePublisher::control(const ControlRequest& c, int64_t tick) {
@@ -64,18 +64,18 @@ bool GameStatePublisher::publish_state(GameState g, int64_t tick) {
   to_msg(g, &m);
   recent_states_.push_back(m);
   while (recent_states_.size() > kRecentStates) recent_states_.pop_front();
-  return !live_ || game_.write(m);
+  return !live_ || sink_.write(m);
 }
 
 bool GameStatePublisher::republish_last_tick() {
   bool ok = true;
-  for (const msg::WorldControl& m : last_tick_controls_) ok = control_.write(m) && ok;
+  for (const msg::WorldControl& m : last_tick_controls_) ok = sink_.write(m) && ok;
   return ok;
 }
 
 bool GameStatePublisher::republish_recent_states() {
   bool ok = true;
-  for (const msg::GameState& m : recent_states_) ok = game_.write(m) && ok;
+  for (const msg::GameState& m : recent_states_) ok = sink_.write(m) && ok;
   return ok;
 }
 

@@ -11,8 +11,9 @@
 // them again with their original numbers: readers drop what they already
 // hold (the world by seq, robots by revision).
 //
-// Not thread-safe: used from the referee's main thread only. The writers
-// are borrowed and must outlive the publisher.
+// Not thread-safe: used from the referee's main thread only. The sink is
+// borrowed and must outlive the publisher: the referee process's writes to
+// DDS, the in-process match (engine/) hands the samples straight on.
 #pragma once
 
 #include <cstdint>
@@ -20,22 +21,28 @@
 #include <vector>
 
 #include "common/core/game_state.h"
-#include "common/dds/dds_context.h"
-#include "gamePubSubTypes.h"
+#include "game.h"
 #include "referee/rules/referee_core.h"
-#include "worldPubSubTypes.h"
+#include "world.h"
 
 namespace legged::referee {
 
+// Where the referee's samples go. Each write returns false when the
+// sample could not be sent (the caller reports it; nothing is retried).
+class DecisionSink {
+ public:
+  virtual ~DecisionSink() = default;
+  virtual bool write(const legged::msg::GameState& m) = 0;
+  virtual bool write(const legged::msg::WorldControl& m) = 0;
+};
+
 class GameStatePublisher {
  public:
-  using GameWriter = dds::TopicWriter<legged::msg::GameState, legged::msg::GameStatePubSubType>;
-  using ControlWriter = dds::TopicWriter<legged::msg::WorldControl, legged::msg::WorldControlPubSubType>;
   static constexpr int64_t kClockRefreshTicks = 25;
   // As many as the GameState topic's history keeps (configs/dds/*.xml).
   static constexpr size_t kRecentStates = 8;
 
-  GameStatePublisher(GameWriter& game, ControlWriter& control) : game_(game), control_(control) {}
+  explicit GameStatePublisher(DecisionSink& sink) : sink_(sink) {}
 
   void set_live(bool live) { live_ = live; }
 
@@ -58,8 +65,7 @@ class GameStatePublisher {
   bool send_control(const legged::msg::WorldControl& m);
   static bool same_except_clock(const GameState& a, const GameState& b);
 
-  GameWriter& game_;
-  ControlWriter& control_;
+  DecisionSink& sink_;
   bool live_ = true;
   uint32_t seq_ = 0;
   uint32_t revision_ = 0;

@@ -22,6 +22,8 @@
 #include "referee/app/game_state_publisher.h"
 #include "referee/app/match_record.h"
 #include "referee/app/referee_journal.h"
+#include "referee/app/referee_msg.h"
+#include "referee/app/referee_tick.h"
 #include "referee/rules/referee_core.h"
 #include "refereePubSubTypes.h"
 #include "worldPubSubTypes.h"
@@ -33,60 +35,6 @@ using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
 namespace {
-
-TruthView to_truth_view(const msg::WorldTruth& m, bool* valid) {
-  TruthView v;
-  v.tick = m.tick();
-  v.ball_m = {m.ball_x_m(), m.ball_y_m()};
-  *valid = std::isfinite(m.ball_x_m()) && std::isfinite(m.ball_y_m());
-  if (m.ball_in_goal() == msg::GOAL_YELLOW) v.ball_in_goal = GoalColour::kYellow;
-  if (m.ball_in_goal() == msg::GOAL_BLUE) v.ball_in_goal = GoalColour::kBlue;
-  for (const auto& r : m.robots()) {
-    if (r.robot_id() >= kMaxRobots) {
-      *valid = false;
-      continue;
-    }
-    auto& rv = v.robots[r.robot_id()];
-    rv.pose = {r.pose().x_m(), r.pose().y_m(), r.pose().heading_rad()};
-    rv.active = r.active();
-    rv.answered = r.answered();
-  }
-  v.state_hash = m.state_hash();
-  return v;
-}
-
-void to_event_msg(const GameEvent& e, msg::RefereeEvent* m) {
-  m->command_id("");
-  m->tick(static_cast<int32_t>(e.tick));
-  m->type(e.type.substr(0, 32));
-  m->accepted(true);
-  m->detail(e.detail.substr(0, 256));
-  m->robot_ids().clear();
-  for (int r : e.robots) {
-    if (m->robot_ids().size() < 6) m->robot_ids().push_back(static_cast<uint16_t>(r));
-  }
-}
-
-void to_answer_msg(const OrderAnswer& a, msg::RefereeEvent* m) {
-  m->command_id(a.command_id.substr(0, 64));
-  m->tick(static_cast<int32_t>(a.tick));
-  m->type(a.applied ? "applied" : "rejected");
-  m->accepted(a.applied);
-  m->detail(a.detail.substr(0, 256));
-  m->robot_ids().clear();
-  for (int r : a.robots) {
-    if (m->robot_ids().size() < 6) m->robot_ids().push_back(static_cast<uint16_t>(r));
-  }
-}
-
-RefereeOrder to_order(const msg::RefereeCommand& c) {
-  RefereeOrder o;
-  o.command_id = c.command_id();
-  o.verb = c.verb();
-  o.args.assign(c.args().begin(), c.args().end());
-  o.reason = c.reason();
-  return o;
-}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);
@@ -112,12 +60,24 @@ struct Endpoints {
   }
 };
 
+// The referee's decisions onto its DDS writers.
+class DdsDecisionSink : public DecisionSink {
+ public:
+  explicit DdsDecisionSink(Endpoints& ep) : ep_(ep) {}
+  bool write(const msg::GameState& m) override { return ep_.game.write(m); }
+  bool write(const msg::WorldControl& m) override { return ep_.control.write(m); }
+
+ private:
+  Endpoints& ep_;
+};
+
 // The referee's loop: one decision per WorldTruth, in tick order.
 class RefereeLoop {
  public:
   RefereeLoop(const RefereeNodeOptions& o, const RulesDef& rules, const FieldModel& field, Endpoints& ep,
               MatchRecord& record)
-      : o_(o), core_(rules, field, o.home, o.away), ep_(ep), publisher_(ep.game, ep.control), record_(record) {}
+      : o_(o), ep_(ep), sink_(ep), tick_(rules, field, o.home, o.away, sink_, record), core_(tick_.core()),
+        publisher_(tick_.publisher()), record_(record) {}
 
   // Rebuilds the state from the journal's tick records (nothing is
   // published), leaving the journal open for appending. Returns the number
@@ -135,8 +95,7 @@ class RefereeLoop {
     replaying_ = true;
     publisher_.set_live(false);
     hello_sent_ = true;
-    publisher_.publish_state(core_.state(), -1);
-    publisher_.tick_done(-1);
+    tick_.start();
     for (size_t i = 1; i < contents.records.size(); ++i) {
       const journal::Record& rec = contents.records[i];
       if (rec.type != static_cast<uint8_t>(JournalRecordType::kTick)) continue;
@@ -271,7 +230,7 @@ class RefereeLoop {
     }
     if (dds::shutdown_requested()) return cli::kExitOk;
     hello_sent_ = true;
-    if (!publisher_.publish_state(core_.state(), -1) || !publisher_.tick_done(-1)) {
+    if (!tick_.start()) {
       return cli::fail("referee: cannot publish GameState", cli::kExitFailed);
     }
     return -1;
@@ -281,16 +240,12 @@ class RefereeLoop {
   // publishes its controls, GameState, TICK_DONE and events (nothing while
   // replaying), and records it.
   Status decide(const msg::WorldTruth& m, const TruthView& truth, std::vector<RefereeOrder> orders) {
-    RefereeStep step = core_.step(truth, orders);
+    RefereeStep step = tick_.rule(truth, orders);
     if (journal_ && !replaying_) {
       journal_->append(static_cast<uint8_t>(JournalRecordType::kTick), encode_tick(m, orders));
       if (Status s = journal_->flush(); !s.ok()) return s;
     }
-    publisher_.begin_tick();
-    bool ok = true;
-    for (const ControlRequest& c : step.controls) ok = publisher_.control(c, truth.tick) && ok;
-    ok = publisher_.maybe_publish_state(step.state, truth.tick) && ok;
-    ok = publisher_.tick_done(truth.tick) && ok;
+    const bool ok = tick_.publish(m, truth, step);
     if (!ok) std::fprintf(stderr, "referee: tick %lld: a control or GameState was refused by DDS\n",
                           static_cast<long long>(truth.tick));
     if (!replaying_) {
@@ -305,15 +260,16 @@ class RefereeLoop {
         ep_.event.write(em);
       }
     }
-    record_.on_tick(m, step);
     ++expected_tick_;
     return Status::Ok();
   }
 
   const RefereeNodeOptions& o_;
-  RefereeCore core_;
   Endpoints& ep_;
-  GameStatePublisher publisher_;
+  DdsDecisionSink sink_;
+  RefereeTick tick_;
+  RefereeCore& core_;
+  GameStatePublisher& publisher_;
   MatchRecord& record_;
   std::unique_ptr<journal::Writer> journal_;
   int64_t expected_tick_ = 0;

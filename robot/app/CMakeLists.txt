@@ -1,6 +1,6 @@
 # robot process: the thin DDS adapter around legged_robot_core. The sample
 # conversions are a library of their own so unit tests reach them.
-add_library(legged_robot_adapter STATIC robot_msg.cpp)
+add_library(legged_robot_adapter STATIC robot_msg.cpp robot_tick.cpp)
 target_include_directories(legged_robot_adapter PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(legged_robot_adapter PUBLIC legged_robot_core legged_idl)
 legged_project_target(legged_robot_adapter)

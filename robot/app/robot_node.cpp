@@ -24,6 +24,7 @@
 #include "common/field/field_model.h"
 #include "gamePubSubTypes.h"
 #include "robot/app/robot_msg.h"
+#include "robot/app/robot_tick.h"
 #include "robot/core/robot_brain.h"
 #include "robot/perception/figure/frame_dumper.h"
 #include "robot/vision/default_colour_table.h"
@@ -235,26 +236,23 @@ class RobotLoop {
     // before t (or after the bounded wait for it).
     if (team_ && !team_->ready_for(t, game->second.team(o_.id.team).active, Clock::now())) return;
     frame_pending_ = false;
-    RobotInputs in;
+    std::vector<teamcomm::TeamReport> teammates;
+    if (team_) teammates = team_->deliver(t);
+    const auto t0 = Clock::now();
     std::string why;
-    if (!from_sensor_frame(frame_, &in, &why)) {
+    const RobotTickResult tick = run_robot_tick(o_.id, brain_, frame_, game->second, std::move(teammates), &command_, &why);
+    const RobotOutputs& out = tick.outputs;
+    const auto cycle_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
+    if (!why.empty()) {
       std::fprintf(stderr, "error: SensorFrame for %s at tick %lld: %s; frame ignored\n", o_.id.name().c_str(),
                    static_cast<long long>(t), why.c_str());
-      in = RobotInputs{};
-      in.tick = t;
     }
-    in.game = game->second;
-    if (team_) in.teammates = team_->deliver(t);
-    const auto t0 = Clock::now();
-    const RobotOutputs out = brain_.step(in);
-    if (dumper_) dumper_->after_step(t, frame_.camera().width_px(), frame_.camera().height_px(), in.image, brain_);
-    const auto cycle_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
+    if (dumper_) dumper_->after_step(t, frame_.camera().width_px(), frame_.camera().height_px(), tick.inputs.image, brain_);
     ++cycles_;
     brain_ns_ += cycle_ns;
     // The report goes out before the command: the world sends frame t+1
     // only after every command of t, so teammates normally hold it by then.
     if (team_) team_->publish_if_due(last_tick_, t, out.team_report);
-    to_actuator_command(o_.id, t, out, &command_);
     if (!ep_.command.write(command_)) {
       std::fprintf(stderr, "robot %s: tick %lld: cannot publish ActuatorCommand\n", o_.id.name().c_str(),
                    static_cast<long long>(t));
