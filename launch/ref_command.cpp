@@ -31,6 +31,7 @@ CLI::App* add_ref_command(CLI::App& app, RefOptions& o) {
       "  commands: pause | resume | status | dropball | goal <team> | kickoff <team> |\n"
       "            penalize <team> <player> [--reason R] | unpenalize <team> <player> |\n"
       "            state initial|ready|set|playing|finished\n"
+      "            place ball X_M Y_M | place <team> <player> X_M Y_M HEADING_RAD\n"
       "  <team>: red, blue or a team config name; <player>: 1..3\n"
       "  exit: 0 applied, 1 rejected or no answer, 2 bad arguments");
   sub->add_option("--domain", o.domain_id, "DDS domain id of the match (0..232)")->capture_default_str();
@@ -67,7 +68,13 @@ std::string check_ref_arguments(const RefOptions& o) {
     if (!kStates.count(o.args[0])) return "state must be initial, ready, set, playing or finished, not " + o.args[0];
     return "";
   }
-  return "unknown command " + v + " (pause, resume, goal, penalize, unpenalize, state, dropball, kickoff, status)";
+  if (v == "place") {
+    // The referee checks the numbers and the field; here only the shape.
+    if (n >= 1 && o.args[0] == "ball") return count(3, "ball X_M Y_M");
+    return count(5, "ball X_M Y_M or <team> <player> X_M Y_M HEADING_RAD");
+  }
+  return "unknown command " + v +
+         " (pause, resume, goal, penalize, unpenalize, state, dropball, kickoff, place, status)";
 }
 
 namespace {

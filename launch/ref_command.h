@@ -12,6 +12,8 @@
 //   goal <team> | kickoff <team>
 //   penalize <team> <player> [--reason R] | unpenalize <team> <player>
 //   state initial|ready|set|playing|finished
+//   place ball X_M Y_M | place <team> <player> X_M Y_M HEADING_RAD (field
+//   frame; the referee rejects a point off the field or a penalised robot)
 //
 // Output: one line "applied: <detail> (tick T)" or "rejected: <reason> (tick
 // T)"; for `status` also the latest GameState in readable form; --json adds

@@ -151,7 +151,7 @@ struct GameEvent {
   int64_t tick = 0;
   // kickoff, goal, half_time, second_half, finished, robot_inactive,
   // robot_active, dropball, penalized, unpenalized, robots_separated, paused,
-  // resumed, state, robot_lost, robot_returned
+  // resumed, state, robot_lost, robot_returned, placed
   std::string type;
   std::string detail;       // human-readable
   std::vector<int> robots;  // wire ids involved
@@ -163,6 +163,12 @@ struct GameEvent {
 //   goal <team> | kickoff <team>
 //   penalize <team> <player> (reason in `reason`) | unpenalize <team> <player>
 //   state <initial|ready|set|playing|finished>
+//   place ball <x_m> <y_m> | place <team> <player> <x_m> <y_m> <heading_rad>
+//   (one kPlaceBall / kPlaceRobot control and a "placed" event; the point
+//   must lie within the field's walls, |x| <= length/2, |y| <= width/2; a
+//   penalised or lost robot cannot be placed; illegal once FINISHED; legal
+//   in every other state, paused too; a placed ball restarts the stuck-ball
+//   count)
 //   robot_lost <team> <player> (the launcher's report that the robot's
 //   process died; `reason` says how, e.g. "killed by signal 9 (SIGKILL)")
 // <team> is red, blue, or a team's config name; <player> is 1..3.
@@ -260,6 +266,9 @@ class RefereeCore {
   // Orders (referee_orders.cpp).
   OrderAnswer apply(const RefereeOrder& order, RefereeStep* out);
   OrderAnswer apply_state(const std::string& target, RefereeStep* out);
+  OrderAnswer apply_place(const RefereeOrder& order, RefereeStep* out);  // referee_place.cpp
+  // "red"/"blue"/a team name and "1".."3" to a wire id; empty, or why not.
+  std::string resolve_robot(const std::string& team, const std::string& player, int* wire) const;
   void score(TeamColour scorer, const std::string& how, RefereeStep* out);
   void finish(RefereeStep* out);
 

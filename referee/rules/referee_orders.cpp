@@ -53,12 +53,9 @@ OrderAnswer RefereeCore::apply(const RefereeOrder& order, RefereeStep* out) {
   };
   auto parse_robot = [&](std::optional<int>* wire) -> std::string {
     if (args.size() != 2) return "bad arguments: " + verb + " takes <team> <player>";
-    const auto team = parse_team(args[0]);
-    if (!team) return team_error;
-    if (args[1].size() != 1 || args[1][0] < '1' || args[1][0] > '0' + kPlayersPerTeam) {
-      return "unknown robot: player " + args[1] + " (players are 1.." + std::to_string(kPlayersPerTeam) + ")";
-    }
-    *wire = RobotId{*team, args[1][0] - '0'}.wire();
+    int w = 0;
+    if (std::string e = resolve_robot(args[0], args[1], &w); !e.empty()) return e;
+    *wire = w;
     return "";
   };
   const bool finished = phase_ == Phase::kFinished;
@@ -137,8 +134,9 @@ OrderAnswer RefereeCore::apply(const RefereeOrder& order, RefereeStep* out) {
     enter_ready(out);
     return applied(std::string(team_colour_name(*team)) + " kicks off");
   }
+  if (verb == "place") return apply_place(order, out);
   return rejected("unknown verb: " + verb +
-                  " (pause, resume, goal, penalize, unpenalize, state, dropball, kickoff, status, robot_lost)");
+                  " (pause, resume, goal, penalize, unpenalize, state, dropball, kickoff, place, status, robot_lost)");
 }
 
 OrderAnswer RefereeCore::apply_state(const std::string& target, RefereeStep* out) {

@@ -8,3 +8,4 @@ legged_add_unit_test(referee_kickoff_test SOURCES kickoff_test.cpp LIBS legged_r
 add_subdirectory(tournament)
 legged_add_unit_test(referee_robot_lost_test SOURCES referee_robot_lost_test.cpp LIBS legged_referee_core)
 legged_add_unit_test(referee_journal_test SOURCES referee_journal_test.cpp LIBS legged_referee_journal)
+legged_add_unit_test(referee_place_test SOURCES referee_place_test.cpp LIBS legged_referee_core)
