@@ -37,3 +37,12 @@ target_link_libraries(legged PRIVATE legged_vision_eval_command legged_view_fram
 legged_project_target(legged)
 # The processes a match launches sit beside `legged`.
 add_dependencies(legged worldsim referee robot default_colour_table)
+
+# `legged keys init` (keys/keys_command.h): the DDS-Security keys and documents.
+find_package(OpenSSL REQUIRED)
+add_library(legged_keys_command STATIC keys/keys_command.cpp keys/security_policy.cpp keys/security_documents.cpp
+  keys/pki.cpp)
+target_include_directories(legged_keys_command PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_keys_command PUBLIC legged_dds legged_common OpenSSL::Crypto)
+legged_project_target(legged_keys_command)
+target_link_libraries(legged PRIVATE legged_keys_command)

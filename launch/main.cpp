@@ -13,6 +13,7 @@
 #include "launch/eval/vision_eval_command.h"
 #include "launch/eval/walk_eval_command.h"
 #include "launch/eval/walk_optimise_command.h"
+#include "launch/keys/keys_command.h"
 #include "launch/match_command.h"
 #include "launch/ref_command.h"
 #include "launch/tournament_command.h"
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
       "  legged match [--home unsw --away cmu] [--half 600] [--seed N] [--camera image|blobs] [--realtime]\n"
       "  legged tournament [configs/tournaments/robocup2000.yaml] [--jobs N] [--half S] [--out DIR] [--resume]\n"
       "  legged ref [--domain N] <command> [args]   (pause, resume, goal red, penalize blue 2, status, ...)\n"
+      "  legged keys init [--dir DIR]                (DDS-Security keys for --secure: docs/security.md)\n"
       "  legged loc-eval [--localiser seed|mcl|all] [--seed N] [--camera blobs] [--json]\n"
       "  legged match-eval [--home unsw --away simple] [--matches N] [--half S] [--teamcomm-home on|off] [--json]\n"
       "  legged challenge striker|collaboration|obstacles [--trials N] [--seed S] [--json]\n"
@@ -90,6 +92,7 @@ int main(int argc, char** argv) {
       launch::add_view_frame_options, launch::run_view_frame);
   add(app, commands, launch::add_tournament_command, launch::run_tournament);
   add(app, commands, launch::add_ref_command, launch::run_ref);
+  add(app, commands, launch::add_keys_command, launch::run_keys);
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   for (const Subcommand& c : commands) {
     if (c.app->parsed()) return c.run();

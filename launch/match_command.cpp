@@ -94,6 +94,10 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
   sub.add_option("--chaos", o.chaos,
                  "faults: N kills (default 1) of processes and at ticks drawn from SEED over the match's span")
       ->type_name("SEED[:N]");
+  dds::add_secure_options(sub, o.security);
+  sub.add_option("--identity", o.identity, "with --secure: the launcher's own identity (operator or tournament)")
+      ->check(CLI::IsMember({"operator", "tournament"}))
+      ->capture_default_str();
   sub.add_flag("--keep-journals", o.keep_journals,
                "keep the world's and the referee's journals (<logs>/*.journal) after a finished match");
   sub.add_flag("--manual", o.manual,
@@ -139,8 +143,14 @@ Status validate(MatchOptions& o, std::string* home_display, std::string* away_di
 }
 
 std::vector<std::string> common_args(const MatchOptions& o) {
-  return {"--domain", std::to_string(o.domain_id), "--seed", std::to_string(o.seed), "--config-dir", o.config_dir,
-          "--dds-profile", o.dds_profile, "--peer-timeout-s", std::to_string(o.peer_timeout_s)};
+  std::vector<std::string> args{"--domain", std::to_string(o.domain_id), "--seed", std::to_string(o.seed),
+                                "--config-dir", o.config_dir, "--dds-profile", o.dds_profile,
+                                "--peer-timeout-s", std::to_string(o.peer_timeout_s)};
+  if (o.security.secure) {
+    for (const char* a : {"--secure", "--keys-dir"}) args.push_back(a);
+    args.push_back(o.security.keys_dir);
+  }
+  return args;
 }
 
 // robot --teamcomm for a team: its own flag, else --teamcomm.
@@ -223,6 +233,14 @@ int run_match(MatchOptions o) {
   RestartPolicy policy;
   std::vector<Fault> faults;
   if (Status s = validate(o, &home_display, &away_display, &policy, &faults); !s.ok()) return cli::fail(s);
+  o.security.secure = o.security.secure || dds::secure_from_env();
+  if (o.security.secure) {
+    if (o.security.keys_dir.empty()) o.security.keys_dir = dds::default_keys_dir(o.config_dir);
+    o.security.keys_dir = std::filesystem::absolute(o.security.keys_dir).string();
+    auto identity = dds::parse_identity(o.identity);
+    if (!identity) return cli::fail("--identity: " + identity.status().message());
+    if (Status s = dds::configure_security(o.security, o.config_dir, *identity); !s.ok()) return cli::fail(s);
+  }
   if (o.domain_id == -1) o.domain_id = 1 + static_cast<int>(getpid() % 200);
   if (o.result_path.empty()) {
     o.result_path = "results/match-" + o.home + "-" + o.away + "-seed" + std::to_string(o.seed) + ".json";

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "common/dds/security_settings.h"
+
 namespace CLI {
 class App;
 }
@@ -57,6 +59,8 @@ struct MatchOptions {
   std::vector<std::string> freezes;     // NAME@TICK:MS
   std::string chaos;                    // SEED[:N]
   bool keep_journals = false;
+  dds::SecureOptions security;          // --secure, --keys-dir: passed to every process
+  std::string identity = "operator";    // --identity: the launcher's own keys (operator or tournament)
 };
 
 // Adds the `match` subcommand's options to `sub`, bound to `o`.

@@ -43,6 +43,9 @@ CLI::App* add_ref_command(CLI::App& app, RefOptions& o) {
   sub->add_option("--reason", o.reason, "why (penalize)");
   sub->add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub->add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
+  dds::add_secure_options(*sub, o.security);
+  sub->add_option("--identity", o.identity, "with --secure: the identity whose keys send the command")
+      ->capture_default_str();
   sub->add_option("command", o.verb, "the command (see above)")->required();
   sub->add_option("args", o.args, "its arguments");
   return sub;
@@ -140,6 +143,11 @@ int run_ref(RefOptions o) {
   if (!(o.timeout_s > 0.0)) return cli::fail("ref: --timeout-s must be positive");
   o.config_dir = config_dir(o.config_dir);
   if (o.dds_profile.empty()) o.dds_profile = dds::default_profile_path(o.config_dir);
+  {
+    auto identity = dds::parse_identity(o.identity);
+    if (!identity) return cli::fail("ref: --identity: " + identity.status().message());
+    if (Status s = dds::configure_security(o.security, o.config_dir, *identity); !s.ok()) return cli::fail("ref: " + s.message());
+  }
   if (o.command_id.empty()) o.command_id = fresh_command_id();
   if (o.command_id.size() > 64) return cli::fail("ref: --id: at most 64 characters");
   if (o.reason.size() > 128) return cli::fail("ref: --reason: at most 128 characters");

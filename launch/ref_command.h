@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "common/dds/security_settings.h"
+
 namespace CLI {
 class App;
 }
@@ -42,6 +44,8 @@ struct RefOptions {
   std::string verb;
   std::vector<std::string> args;
   std::string reason;
+  dds::SecureOptions security;     // --secure, --keys-dir
+  std::string identity = "operator";  // --identity: whose keys (security_identity.h)
 };
 
 // Adds the `ref` subcommand to `app`, bound to `o`; returns it.

@@ -58,6 +58,7 @@ CLI::App* add_tournament_command(CLI::App& app, TournamentOptions& o) {
       ->capture_default_str();
   sub->add_option("--max-restarts", o.max_restarts, "each match's `legged match --max-restarts`")
       ->capture_default_str();
+  dds::add_secure_options(*sub, o.security);
   sub->add_option("--bin-dir", o.bin_dir, "each match's `legged match --bin-dir` (default: beside legged)");
   return sub;
 }
@@ -251,6 +252,12 @@ std::vector<std::string> match_argv(const Context& c, const tour::Fixture& f, do
   if (!c.o.bin_dir.empty()) {
     argv.push_back("--bin-dir");
     argv.push_back(c.o.bin_dir);
+  }
+  if (c.o.security.secure) {
+    for (const std::string& a : {std::string("--secure"), std::string("--keys-dir"), c.o.security.keys_dir,
+                                 std::string("--identity"), std::string("tournament")}) {
+      argv.push_back(a);
+    }
   }
   return argv;
 }
@@ -492,6 +499,15 @@ int run_tournament(TournamentOptions o) {
   Context c;
   o.config_dir = config_dir(o.config_dir);
   if (o.dds_profile.empty()) o.dds_profile = dds::default_profile_path(o.config_dir);
+  o.security.secure = o.security.secure || dds::secure_from_env();
+  if (o.security.secure) {
+    if (o.security.keys_dir.empty()) o.security.keys_dir = dds::default_keys_dir(o.config_dir);
+    o.security.keys_dir = std::filesystem::absolute(o.security.keys_dir).string();
+    // Refused here, once, rather than by every match.
+    if (Status s = dds::configure_security(o.security, o.config_dir, dds::SecurityIdentity::tournament()); !s.ok()) {
+      return cli::fail(s);
+    }
+  }
   c.out = o.out_dir;
   c.o = o;
   tour::TournamentDef def;

@@ -34,6 +34,8 @@
 #include <optional>
 #include <string>
 
+#include "common/dds/security_settings.h"
+
 namespace CLI {
 class App;
 }
@@ -56,6 +58,7 @@ struct TournamentOptions {
   std::string restart = "on-failure";  // each `legged match --restart`
   int max_restarts = 3;                // each `legged match --max-restarts`
   std::string bin_dir;                 // each `legged match --bin-dir` (empty: its default)
+  dds::SecureOptions security;         // each `legged match --secure --keys-dir`, as the tournament runner
 };
 
 // Adds the `tournament` subcommand to `app`, bound to `o`; returns it.

@@ -3,11 +3,18 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+#include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
+#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
+
+#include "common/dds/security_settings.h"
 
 namespace legged::dds {
 
@@ -37,11 +44,40 @@ class DdsContext::Listener : public fdds::DomainParticipantListener {
     std::lock_guard<std::mutex> lock(mu_);
     return names_;
   }
+  // Remote writers' partitions, by writer GUID: Fast DDS reports a writer
+  // here before it matches it with a local reader, so a sample is never
+  // taken from a writer not yet listed.
+  void on_publisher_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+    const eprosima::fastrtps::rtps::InstanceHandle_t handle(info.info.guid());
+    std::lock_guard<std::mutex> lock(mu_);
+    if (info.status == Status::REMOVED_WRITER) {
+      writer_partitions_.erase(handle);
+      return;
+    }
+    writer_partitions_[handle] = info.info.m_qos.m_partition.getNames();
+  }
+  bool writer_in_partition(const eprosima::fastrtps::rtps::InstanceHandle_t& writer, const std::string& partition) const {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = writer_partitions_.find(writer);
+    return it != writer_partitions_.end() && it->second.size() == 1 && it->second.front() == partition;
+  }
 
  private:
   mutable std::mutex mu_;
   std::vector<std::string> names_;
+  std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::vector<std::string>> writer_partitions_;
 };
+
+namespace {
+
+std::string partition_key(const std::vector<std::string>& partitions) {
+  std::string key;
+  for (const auto& p : partitions) key += p + "\n";
+  return key;
+}
+
+}  // namespace
 
 std::string default_profile_path(const std::string& config_dir) {
   if (const char* env = std::getenv("LEGGED_DDS_PROFILE"); env && *env) return env;
@@ -78,9 +114,16 @@ Expected<std::unique_ptr<DdsContext>> DdsContext::create(int domain_id, const st
   }
   qos.name(participant_name);
   if (participant_id >= 0) qos.wire_protocol().participant_id = participant_id;
+  const SecuritySettings& security = process_security();
+  if (security.enabled) add_security_properties(qos, security);
+  ctx->secure_ = security.enabled;
   fdds::StatusMask mask = fdds::StatusMask::none();
   ctx->participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos,
                                                   ctx->listener_.get(), mask);
+  if (!ctx->participant_ && security.enabled) {
+    return Status::Error("dds: the DDS-Security plugins refused the credentials of identity '" +
+                         security.identity.name() + "' (" + security.paths.certificate + ")");
+  }
   if (!ctx->participant_) return Status::Error("dds: cannot create a participant on domain " + std::to_string(domain_id));
   ctx->publisher_ = ctx->participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   ctx->subscriber_ = ctx->participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -90,8 +133,10 @@ Expected<std::unique_ptr<DdsContext>> DdsContext::create(int domain_id, const st
 
 DdsContext::~DdsContext() {
   if (!participant_) return;
-  for (auto* w : writers_) publisher_->delete_datawriter(w);
-  for (auto* r : readers_) subscriber_->delete_datareader(r);
+  for (auto& [p, w] : writers_) p->delete_datawriter(w);
+  for (auto& [s, r] : readers_) s->delete_datareader(r);
+  for (auto& [key, p] : partition_publishers_) participant_->delete_publisher(p);
+  for (auto& [key, s] : partition_subscribers_) participant_->delete_subscriber(s);
   if (publisher_) participant_->delete_publisher(publisher_);
   if (subscriber_) participant_->delete_subscriber(subscriber_);
   for (auto* t : topics_) participant_->delete_topic(t);
@@ -114,20 +159,70 @@ Expected<fdds::Topic*> DdsContext::topic_for(const std::string& name, fdds::Type
   return t;
 }
 
+Expected<fdds::Publisher*> DdsContext::publisher_for(const std::vector<std::string>& partitions) {
+  if (partitions.empty()) return publisher_;
+  auto& slot = partition_publishers_[partition_key(partitions)];
+  if (!slot) {
+    fdds::PublisherQos qos = fdds::PUBLISHER_QOS_DEFAULT;
+    for (const auto& p : partitions) qos.partition().push_back(p.c_str());
+    slot = participant_->create_publisher(qos);
+    if (!slot) return Status::Error("dds: cannot create a publisher for partition " + partitions.front());
+  }
+  return slot;
+}
+
+Expected<fdds::Subscriber*> DdsContext::subscriber_for(const std::vector<std::string>& partitions) {
+  if (partitions.empty()) return subscriber_;
+  auto& slot = partition_subscribers_[partition_key(partitions)];
+  if (!slot) {
+    fdds::SubscriberQos qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+    for (const auto& p : partitions) qos.partition().push_back(p.c_str());
+    slot = participant_->create_subscriber(qos);
+    if (!slot) return Status::Error("dds: cannot create a subscriber for partitions " + partitions.front() + "...");
+  }
+  return slot;
+}
+
 Expected<fdds::DataWriter*> DdsContext::create_writer(fdds::Topic* topic, const std::string& profile) {
-  fdds::DataWriter* w = publisher_->create_datawriter_with_profile(topic, profile);
+  // Under DDS-Security a robot writes its topics in its own partition; any
+  // other writer of them stays in the default one (and the permissions
+  // refuse it).
+  std::vector<std::string> partitions;
+  const SecurityIdentity& who = process_security().identity;
+  if (secure_ && who.robot && is_robot_written_topic(topic->get_name())) partitions = {robot_partition(*who.robot)};
+  auto publisher = publisher_for(partitions);
+  if (!publisher) return publisher.status();
+  fdds::DataWriter* w = (*publisher)->create_datawriter_with_profile(topic, profile);
+  if (!w && secure_) {
+    return Status::Error("dds: identity '" + who.name() + "' may not write " + topic->get_name() +
+                         " (refused by the DDS-Security permissions)");
+  }
   if (!w) return Status::Error("dds: cannot create writer for " + topic->get_name() + " with QoS profile '" + profile + "'");
-  writers_.push_back(w);
+  writers_.emplace_back(*publisher, w);
   return w;
 }
 
 Expected<fdds::DataReader*> DdsContext::create_reader(fdds::TopicDescription* topic, const std::string& profile) {
-  fdds::DataReader* r = subscriber_->create_datareader_with_profile(topic, profile);
+  std::vector<std::string> partitions;
+  if (secure_ && is_robot_written_topic(topic->get_name())) partitions = all_robot_partitions();
+  auto subscriber = subscriber_for(partitions);
+  if (!subscriber) return subscriber.status();
+  fdds::DataReader* r = (*subscriber)->create_datareader_with_profile(topic, profile);
+  if (!r && secure_) {
+    return Status::Error("dds: identity '" + process_security().identity.name() + "' may not read " +
+                         topic->get_name() + " (refused by the DDS-Security permissions)");
+  }
   if (!r) {
     return Status::Error("dds: cannot create reader for " + topic->get_name() + " with QoS profile '" + profile + "'");
   }
-  readers_.push_back(r);
+  readers_.emplace_back(*subscriber, r);
   return r;
+}
+
+bool DdsContext::sender_is_robot(const eprosima::fastrtps::rtps::InstanceHandle_t& writer, uint32_t robot_wire_id) const {
+  if (!secure_) return true;
+  const auto id = RobotId::from_wire(robot_wire_id);
+  return id && listener_->writer_in_partition(writer, robot_partition(*id));
 }
 
 std::vector<std::string> DdsContext::participant_names_seen() const { return listener_->names(); }

@@ -12,6 +12,12 @@
 //   participant_names_seen() lists the names of the peers discovered so far
 //   (used to refuse a second robot with the same team and player).
 //
+// - DDS-Security: when the process configured it (security_settings.h),
+//   the participant authenticates, is access-controlled and protects its
+//   traffic; writers of the topics robots write go into the robot's own
+//   partition, their readers listen on all six, and a sample whose
+//   robot_id is not its writer's partition is dropped (security_identity.h).
+//
 // Destruction deletes all entities in reverse order of creation.
 #pragma once
 
@@ -19,9 +25,12 @@
 #include <cstdio>
 #include <exception>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -37,6 +46,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "common/core/status.h"
+#include "common/dds/security_identity.h"
 
 namespace legged::dds {
 
@@ -124,21 +134,36 @@ class DdsContext {
   const std::string& name() const { return name_; }
   int domain_id() const { return domain_id_; }
 
+  // True when this participant runs with DDS-Security.
+  bool secure() const { return secure_; }
+  // Under DDS-Security, whether a sample of a robot-written topic that
+  // claims robot `robot_wire_id` came from a writer in that robot's
+  // partition (`writer` is SampleInfo::publication_handle). Always true
+  // without security.
+  bool sender_is_robot(const eprosima::fastrtps::rtps::InstanceHandle_t& writer, uint32_t robot_wire_id) const;
+
  private:
   class Listener;
   DdsContext() = default;
   Expected<eprosima::fastdds::dds::Topic*> topic_for(const std::string& name,
                                                      eprosima::fastdds::dds::TypeSupport& type);
 
+  // The publisher or subscriber for a partition list (created on first use).
+  Expected<eprosima::fastdds::dds::Publisher*> publisher_for(const std::vector<std::string>& partitions);
+  Expected<eprosima::fastdds::dds::Subscriber*> subscriber_for(const std::vector<std::string>& partitions);
+
   std::string name_;
   int domain_id_ = 0;
+  bool secure_ = false;
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Publisher*> partition_publishers_;
+  std::map<std::string, eprosima::fastdds::dds::Subscriber*> partition_subscribers_;
   std::vector<eprosima::fastdds::dds::Topic*> topics_;
-  std::vector<eprosima::fastdds::dds::DataWriter*> writers_;
-  std::vector<eprosima::fastdds::dds::DataReader*> readers_;
+  std::vector<std::pair<eprosima::fastdds::dds::Publisher*, eprosima::fastdds::dds::DataWriter*>> writers_;
+  std::vector<std::pair<eprosima::fastdds::dds::Subscriber*, eprosima::fastdds::dds::DataReader*>> readers_;
   // Declared last, destroyed after the readers that may call them are gone
   // (the destructor deletes every DDS entity first).
   std::vector<std::unique_ptr<DataCallbackListener>> listeners_;
@@ -218,6 +243,9 @@ class TopicReader {
     auto reader = ctx.create_reader(*topic, profile);
     if (!reader) return reader.status();
     reader_ = *reader;
+    if constexpr (kHasRobotId) {
+      if (ctx.secure() && is_robot_written_topic(topic_name)) sender_check_ = &ctx;
+    }
     return Status::Ok();
   }
   // Takes every available sample and calls on_sample(const T&) for each one
@@ -248,6 +276,7 @@ class TopicReader {
         break;
       }
       if (info.valid_data) {
+        if (!sender_matches(sample, info)) continue;
         on_sample(static_cast<const T&>(sample));
         ++n;
       }
@@ -275,8 +304,34 @@ class TopicReader {
   }
 
  private:
+  template <typename U, typename = void>
+  struct HasRobotId : std::false_type {};
+  template <typename U>
+  struct HasRobotId<U, std::void_t<decltype(std::declval<const U&>().robot_id())>> : std::true_type {};
+  static constexpr bool kHasRobotId = HasRobotId<T>::value;
+
+  // Under DDS-Security a robot-written sample must come from the partition
+  // of the robot it names; one that does not is dropped (reported once).
+  bool sender_matches(const T& sample, const eprosima::fastdds::dds::SampleInfo& info) {
+    if constexpr (kHasRobotId) {
+      if (sender_check_ && !sender_check_->sender_is_robot(info.publication_handle, sample.robot_id())) {
+        if (!spoof_reported_) {
+          std::fprintf(stderr, "dds: %s: dropped a sample for robot %u from a writer outside that robot's partition\n",
+                       reader_->get_topicdescription()->get_name().c_str(), static_cast<unsigned>(sample.robot_id()));
+        }
+        spoof_reported_ = true;
+        return false;
+      }
+    }
+    (void)sample;
+    (void)info;
+    return true;
+  }
+
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   DataCallbackListener* listener_ = nullptr;  // owned by the DdsContext
+  const DdsContext* sender_check_ = nullptr;  // set when samples must come from their robot's partition
+  bool spoof_reported_ = false;
 };
 
 }  // namespace legged::dds

@@ -12,6 +12,7 @@
 #include "common/config/config_paths.h"
 #include "common/core/status.h"
 #include "common/dds/dds_context.h"
+#include "common/dds/security_settings.h"
 
 namespace legged::dds {
 
@@ -29,6 +30,8 @@ struct ProcessOptions {
   // Restarts of this process so far in this match (the launcher sets it);
   // 0 for the first start.
   int incarnation = 0;
+  // DDS-Security (--secure, --keys-dir; security_settings.h).
+  SecureOptions security;
 };
 
 inline void add_process_options(CLI::App& app, ProcessOptions& o) {
@@ -44,6 +47,7 @@ inline void add_process_options(CLI::App& app, ProcessOptions& o) {
                  "restarts of this process so far in this match (set by the launcher; 0: the first start)")
       ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
+  add_secure_options(app, o.security);
 }
 
 // The DDS participant id for a process of a match: -1 (Fast DDS picks the
@@ -58,6 +62,13 @@ inline Status resolve_process_options(ProcessOptions& o) {
   o.config_dir = config_dir(o.config_dir);
   if (o.dds_profile.empty()) o.dds_profile = default_profile_path(o.config_dir);
   return Status::Ok();
+}
+
+// With --secure (or LEGGED_DDS_SECURE=1): checks `identity`'s credentials
+// and makes them this process's (security_settings.h). Call after
+// resolve_process_options and before the participant is created.
+inline Status configure_process_security(const ProcessOptions& o, const SecurityIdentity& identity) {
+  return configure_security(o.security, o.config_dir, identity);
 }
 
 }  // namespace legged::dds

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   app.add_flag("--manual", o.manual, "stay in INITIAL until `legged ref state ready` (or kickoff) starts the game");
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   if (auto s = legged::dds::resolve_process_options(o); !s.ok()) return legged::cli::fail(s);
+  if (auto s = legged::dds::configure_process_security(o, legged::dds::SecurityIdentity::referee()); !s.ok())
+    return legged::cli::fail(s);
   if (o.rules_path.empty()) o.rules_path = o.config_dir + "/rules/robocup2000.yaml";
   return legged::referee::run_referee_node(o);
 }

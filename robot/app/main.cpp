@@ -42,5 +42,7 @@ int main(int argc, char** argv) {
   o.teamcomm = teamcomm == "on";
   if (auto s = legged::dds::resolve_process_options(o); !s.ok()) return legged::cli::fail(s);
   o.id = legged::RobotId{*legged::parse_team_colour(team), player};
+  if (auto s = legged::dds::configure_process_security(o, legged::dds::SecurityIdentity::of_robot(o.id)); !s.ok())
+    return legged::cli::fail(s);
   return legged::robot::run_robot_node(o);
 }

@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   if (o.resume && o.journal_path.empty()) return legged::cli::fail("--resume: needs --journal FILE");
   if (auto s = legged::dds::resolve_process_options(o); !s.ok()) return legged::cli::fail(s);
+  if (auto s = legged::dds::configure_process_security(o, legged::dds::SecurityIdentity::world()); !s.ok())
+    return legged::cli::fail(s);
   o.legs = legs == "on";
   return legged::worldsim::run_world_node(o);
 }

@@ -1,0 +1,106 @@
+# Who may write and read which DDS topic, and how each topic is protected
+# (docs/security.md). `legged keys init` turns this file into the signed
+# governance document and one signed permissions document per identity.
+#
+# Identities: world, referee, robot-red-1 .. robot-blue-3, operator (runs
+# `legged ref` and `legged match`), tournament (runs `legged tournament`),
+# monitor (a viewer: reads, never writes). Anything not granted is denied.
+
+# Certificates and grants are valid this many days from `keys init`;
+# running it again makes new keys (rotation).
+validity_days: 90
+domains: {min: 0, max: 232}
+
+# The partitions of the robot-written topics: a robot writes only in its
+# own (red-1), readers listen on all six.
+robots: &robots [red-1, red-2, red-3, blue-1, blue-2, blue-3]
+
+# Discovery (which endpoints exist, their topics) is encrypted: an
+# outsider learns nothing about the match. Liveliness is signed.
+discovery_protection: encrypt
+liveliness_protection: sign
+
+# Protection per topic, first match wins. `data` protects each sample's
+# payload; `metadata` each RTPS submessage (heartbeats, acknacks, gaps).
+# encrypt: AES-GCM (confidential and authentic); sign: AES-GMAC (authentic,
+# readable on the wire); none.
+topics:
+  - topic: legged/TeamMessage/*
+    data: encrypt
+    metadata: sign
+    why: a team's plans are its own; the other team's robots must not read them, on the wire either
+  - topic: legged/WorldTruth
+    data: encrypt
+    metadata: none
+    why: ground truth (every pose, the ball) is what robots must never see; per tick, so the payload alone is protected
+  - topic: legged/SensorFrame/*
+    data: encrypt
+    metadata: none
+    why: a robot's camera is private to it; per tick, so the payload alone is protected
+  - topic: legged/RobotStatus
+    data: encrypt
+    metadata: none
+    why: a robot's belief (pose, ball, intention) would tell the other team as much as its team messages
+  - topic: legged/ActuatorCommand
+    data: sign
+    metadata: none
+    why: what a robot does is seen on the field anyway; it must come from that robot; per tick
+  - topic: legged/GameState
+    data: sign
+    metadata: sign
+    why: public (everyone reads the score and the state) but only the referee may set it
+  - topic: legged/WorldControl
+    data: sign
+    metadata: sign
+    why: the referee's orders to the world (place, pause, end) must be the referee's
+  - topic: legged/RefereeCommand
+    data: sign
+    metadata: sign
+    why: an operator's command is public, but only the operator and the tournament runner may give one
+  - topic: legged/RefereeEvent
+    data: sign
+    metadata: sign
+    why: public answers and events, from the referee only
+  - topic: "*"
+    data: encrypt
+    metadata: sign
+    why: any other topic is protected; no grant below names one, so nobody may use it
+
+identities:
+  world:
+    publish:
+      - topics: [legged/SensorFrame/*, legged/WorldTruth]
+    subscribe:
+      - topics: [legged/ActuatorCommand]
+        partitions: *robots
+      - topics: [legged/GameState, legged/WorldControl]
+  referee:
+    publish:
+      - topics: [legged/GameState, legged/WorldControl, legged/RefereeEvent]
+    subscribe:
+      - topics: [legged/WorldTruth, legged/RefereeCommand]
+  # One identity per robot, robot-${robot}: ${robot} is its partition
+  # (red-1), ${team} its team (red).
+  robot:
+    publish:
+      - topics: [legged/ActuatorCommand, legged/RobotStatus, "legged/TeamMessage/${team}"]
+        partitions: ["${robot}"]
+    subscribe:
+      - topics: ["legged/SensorFrame/${robot}", legged/GameState]
+      - topics: ["legged/TeamMessage/${team}"]
+        partitions: *robots
+  operator:
+    publish:
+      - topics: [legged/RefereeCommand]
+    subscribe:
+      - topics: [legged/RefereeEvent, legged/GameState]
+  tournament:
+    publish:
+      - topics: [legged/RefereeCommand]
+    subscribe:
+      - topics: [legged/RefereeEvent, legged/GameState]
+  monitor:
+    subscribe:
+      - topics: [legged/GameState, legged/RefereeEvent, legged/WorldTruth]
+      - topics: [legged/RobotStatus]
+        partitions: *robots
