@@ -26,7 +26,10 @@ add_library(legged_ref_command STATIC ref_command.cpp)
 target_link_libraries(legged_ref_command PUBLIC legged_launch)
 legged_project_target(legged_ref_command)
 
+add_subdirectory(scenario)
+
 add_executable(legged main.cpp)
+target_link_libraries(legged PRIVATE legged_scenario_command)
 target_link_libraries(legged PRIVATE legged_ref_command)
 target_link_libraries(legged PRIVATE legged_launch legged_loc_eval_command legged_walk_eval_command
   legged_walk_optimise_command)

@@ -16,6 +16,7 @@
 #include "launch/keys/keys_command.h"
 #include "launch/match_command.h"
 #include "launch/ref_command.h"
+#include "launch/scenario/scenario_command.h"
 #include "launch/tournament_command.h"
 #include "tools/view_frame/view_frame_command.h"
 
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
       "  legged match [--home unsw --away cmu] [--half 600] [--seed N] [--camera image|blobs] [--realtime]\n"
       "  legged tournament [configs/tournaments/robocup2000.yaml] [--jobs N] [--half S] [--out DIR] [--resume]\n"
       "  legged ref [--domain N] <command> [args]   (pause, resume, goal red, penalize blue 2, status, ...)\n"
+      "  legged scenario FILE.yaml... [--junit OUT.xml] [--json]   (scenario tests: docs/scenarios.md)\n"
       "  legged keys init [--dir DIR]                (DDS-Security keys for --secure: docs/security.md)\n"
       "  legged loc-eval [--localiser seed|mcl|all] [--seed N] [--camera blobs] [--json]\n"
       "  legged match-eval [--home unsw --away simple] [--matches N] [--half S] [--teamcomm-home on|off] [--json]\n"
@@ -92,6 +94,7 @@ int main(int argc, char** argv) {
       launch::add_view_frame_options, launch::run_view_frame);
   add(app, commands, launch::add_tournament_command, launch::run_tournament);
   add(app, commands, launch::add_ref_command, launch::run_ref);
+  add(app, commands, launch::add_scenario_command, launch::run_scenarios);
   add(app, commands, launch::add_keys_command, launch::run_keys);
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   for (const Subcommand& c : commands) {

@@ -21,6 +21,7 @@
 #include "common/dds/shutdown.h"
 #include "launch/child_processes.h"
 #include "launch/fault_schedule.h"
+#include "launch/match_driver.h"
 #include "launch/match_monitor.h"
 #include "launch/match_result.h"
 #include "launch/restart_policy.h"
@@ -178,6 +179,7 @@ std::vector<SupervisedProcess> match_processes(const MatchOptions& o, const std:
                                        std::to_string(o.half_s), "--result", referee_result, "--camera", o.camera,
                                        "--journal", logs_dir + "/referee.journal"});
   if (o.manual) ref.push_back("--manual");
+  if (o.driver) ref.push_back("--gated");
   if (!o.log_path.empty()) {
     ref.push_back("--log");
     ref.push_back(o.log_path);
@@ -280,7 +282,11 @@ int run_match(MatchOptions o) {
     }
     if (sup.step() != Supervisor::State::kPlaying) break;
     monitor.poll();
-    std::this_thread::sleep_for(milliseconds(20));
+    if (o.driver) {
+      o.driver->drive(sup);
+    } else {
+      std::this_thread::sleep_for(milliseconds(20));
+    }
   }
   const bool referee_done = sup.state() == Supervisor::State::kRefereeDone;
   // A Ctrl-C on the terminal stops the referee too; its exit is then no final whistle.

@@ -30,6 +30,8 @@ class App;
 
 namespace legged::launch {
 
+class MatchDriver;
+
 struct MatchOptions {
   std::string home = "unsw";
   std::string away = "cmu";
@@ -59,6 +61,8 @@ struct MatchOptions {
   std::vector<std::string> freezes;     // NAME@TICK:MS
   std::string chaos;                    // SEED[:N]
   bool keep_journals = false;
+  // Drives the running match (match_driver.h; not owned); the referee then runs --gated.
+  MatchDriver* driver = nullptr;
   dds::SecureOptions security;          // --secure, --keys-dir: passed to every process
   std::string identity = "operator";    // --identity: the launcher's own keys (operator or tournament)
 };

@@ -9,6 +9,7 @@
 #include "common/dds/topics.h"
 #include "gamePubSubTypes.h"
 #include "launch/progress_line.h"
+#include "referee/app/tick_gate.h"
 #include "refereePubSubTypes.h"
 
 namespace legged::launch {
@@ -78,6 +79,7 @@ void MatchMonitor::note(const std::string& line) {
 void MatchMonitor::poll() {
   if (impl_->events_ok) {
     impl_->events.take_all([&](const legged::msg::RefereeEvent& m) {
+      if (m.type() == referee::kHeldEvent) return;  // a gated referee's marker, no decision
       SeenEvent e;
       e.tick = m.tick();
       e.command_id = m.command_id();

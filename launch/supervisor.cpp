@@ -39,6 +39,14 @@ Supervisor::Supervisor(ChildProcesses& procs, MatchMonitor& monitor, SupervisorO
   continue_at_.resize(faults_.size());
 }
 
+void Supervisor::inject(Fault f) {
+  f.tick = monitor_.latest().tick;  // reached already: fires at the next step()
+  FaultRecord r;
+  r.fault = std::move(f);
+  faults_.push_back(r);
+  continue_at_.emplace_back();
+}
+
 Status Supervisor::start_all() {
   for (const Slot& s : slots_) {
     if (Status st = procs_.spawn(s.spec.label, s.spec.argv, s.spec.log_path); !st.ok()) return st;

@@ -73,6 +73,10 @@ class Supervisor {
   // Starts every process once, in the given order.
   Status start_all();
   State step();
+  // Adds a fault that fires at the next step() (its tick is set to the
+  // newest GameState tick seen; a scenario's kill or stop action), recorded
+  // in faults() like the others.
+  void inject(Fault f);
   // Ends the match as aborted now (e.g. "interrupted"); `failed` may be empty.
   void abort(const std::string& reason, const std::string& failed);
   // After the final whistle: continues frozen processes, drops pending

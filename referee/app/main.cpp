@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   app.add_flag("--resume", o.resume,
                "rebuild the state from --journal first (the match goes on where this referee's predecessor died)");
   app.add_flag("--manual", o.manual, "stay in INITIAL until `legged ref state ready` (or kickoff) starts the game");
+  app.add_flag("--gated", o.gated,
+               "decide tick T only after a RefereeCommand `gate T` (referee/app/tick_gate.h; `legged scenario`)");
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   if (auto s = legged::dds::resolve_process_options(o); !s.ok()) return legged::cli::fail(s);
   if (auto s = legged::dds::configure_process_security(o, legged::dds::SecurityIdentity::referee()); !s.ok())

@@ -24,6 +24,7 @@
 #include "referee/app/referee_journal.h"
 #include "referee/app/referee_msg.h"
 #include "referee/app/referee_tick.h"
+#include "referee/app/tick_gate.h"
 #include "referee/rules/referee_core.h"
 #include "refereePubSubTypes.h"
 #include "worldPubSubTypes.h"
@@ -145,7 +146,10 @@ class RefereeLoop {
     while (!dds::shutdown_requested()) {
       bool progressed = false;
       std::string bad;
-      ep_.command.take_all([&](const msg::RefereeCommand& c) { orders_.push_back(to_order(c)); });
+      ep_.command.take_all([&](const msg::RefereeCommand& c) {
+        if (!gate_.take(c, expected_tick_ - 1)) orders_.push_back(to_order(c));
+      });
+      for (const msg::RefereeEvent& e : gate_.pending()) ep_.event.write(e);
       std::vector<msg::WorldTruth> truths = ep_.truth.take_samples();
       if (early_truth_) {
         truths.insert(truths.begin(), *early_truth_);
@@ -164,6 +168,10 @@ class RefereeLoop {
           }
           continue;  // a stale repeat is ignored
         }
+        if (!gate_.may_decide(m.tick())) {
+          early_truth_ = m;  // kept until its gate comes
+          break;
+        }
         bool valid = true;
         const TruthView truth = to_truth_view(m, &valid);
         if (!valid) {
@@ -172,6 +180,7 @@ class RefereeLoop {
         }
         if (Status s = decide(m, truth, std::move(orders_)); !s.ok()) return cli::fail(s, cli::kExitFailed);
         orders_.clear();
+        for (const msg::RefereeEvent& e : gate_.after(m.tick())) ep_.event.write(e);
         progressed = true;
       }
       if (!bad.empty()) return cli::fail("referee: " + bad, cli::kExitFailed);
@@ -186,7 +195,11 @@ class RefereeLoop {
                                std::to_string(limit.count()) + " s (is worldsim running?)",
                            cli::kExitFailed);
         }
-        ep_.truth.wait(milliseconds(50));
+        if (gate_.holding(expected_tick_)) {
+          ep_.command.wait(milliseconds(50));
+        } else {
+          ep_.truth.wait(milliseconds(50));
+        }
       }
     }
     const bool finished = core_.finished();
@@ -277,6 +290,7 @@ class RefereeLoop {
   bool replaying_ = false;  // resume() is running the journal through decide()
   std::vector<RefereeOrder> orders_;  // arrived since the last step; applied at the next
   std::optional<msg::WorldTruth> early_truth_;
+  TickGate gate_{o_.gated};
 };
 
 }  // namespace

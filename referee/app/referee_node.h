@@ -38,6 +38,7 @@ struct RefereeNodeOptions : dds::ProcessOptions {
   bool resume = false;           // rebuild from journal_path first
   int start_timeout_s = 60;
   bool manual = false;           // stay in INITIAL until a command moves on (rules auto_start false)
+  bool gated = false;            // decide a tick only once granted (tick_gate.h)
 };
 
 int run_referee_node(const RefereeNodeOptions& options);
