@@ -19,6 +19,7 @@
 #include "common/field/field_model.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/shutdown.h"
+#include "launch/in_process_match.h"
 #include "launch/child_processes.h"
 #include "launch/fault_schedule.h"
 #include "launch/match_driver.h"
@@ -101,6 +102,9 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
       ->capture_default_str();
   sub.add_flag("--keep-journals", o.keep_journals,
                "keep the world's and the referee's journals (<logs>/*.journal) after a finished match");
+  sub.add_flag("--in-process", o.in_process,
+               "play the same match in this one process with the lockstep engine (no DDS): same result,\n"
+               "score, events and truth_hash as the eight processes, faster; no --kill/--freeze/--chaos/--manual");
   sub.add_flag("--manual", o.manual,
                "the referee starts in INITIAL and waits for commands (`legged ref --domain N state ready`)");
 }
@@ -243,6 +247,9 @@ int run_match(MatchOptions o) {
     if (!identity) return cli::fail("--identity: " + identity.status().message());
     if (Status s = dds::configure_security(o.security, o.config_dir, *identity); !s.ok()) return cli::fail(s);
   }
+  if (o.in_process) {
+    if (Status s = check_in_process_options(o); !s.ok()) return cli::fail(s);
+  }
   if (o.domain_id == -1) o.domain_id = 1 + static_cast<int>(getpid() % 200);
   if (o.result_path.empty()) {
     o.result_path = "results/match-" + o.home + "-" + o.away + "-seed" + std::to_string(o.seed) + ".json";
@@ -255,6 +262,7 @@ int run_match(MatchOptions o) {
   const std::string referee_result = logs_dir + "/referee-result.json";
   std::filesystem::remove(referee_result, ec);
   remove_journals(logs_dir);  // a previous match's must not be resumed
+  if (o.in_process) return run_match_in_process(o, home_display, away_display);
 
   if (o.manual) {
     // The operator needs the domain to drive the match.

@@ -65,6 +65,7 @@ struct MatchOptions {
   MatchDriver* driver = nullptr;
   dds::SecureOptions security;          // --secure, --keys-dir: passed to every process
   std::string identity = "operator";    // --identity: the launcher's own keys (operator or tournament)
+  bool in_process = false;              // one process, the lockstep engine (in_process_match.h)
 };
 
 // Adds the `match` subcommand's options to `sub`, bound to `o`.

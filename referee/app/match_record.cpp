@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -30,7 +31,7 @@ json game_json(const GameState& g) {
 
 }  // namespace
 
-MatchRecord::MatchRecord(const RefereeNodeOptions& options, const RulesDef& rules) : o_(options), rules_(rules) {}
+MatchRecord::MatchRecord(MatchRecordDef def, const RulesDef& rules) : o_(std::move(def)), rules_(rules) {}
 
 Status MatchRecord::open_log() {
   if (o_.log_path.empty()) return Status::Ok();

@@ -19,15 +19,24 @@
 
 #include "common/core/hash.h"
 #include "common/core/status.h"
-#include "referee/app/referee_node.h"
 #include "referee/rules/referee_core.h"
 #include "world.h"
 
 namespace legged::referee {
 
+// What the record states of the match, and where it writes.
+struct MatchRecordDef {
+  std::string home = "unsw";
+  std::string away = "cmu";
+  uint64_t seed = 1;
+  std::string camera_mode = "blobs";
+  std::string result_path;  // empty: no result file
+  std::string log_path;     // empty: no log
+};
+
 class MatchRecord {
  public:
-  MatchRecord(const RefereeNodeOptions& options, const RulesDef& rules);
+  MatchRecord(MatchRecordDef def, const RulesDef& rules);
 
   Status open_log();
   // Called once per tick with the truth and the referee's answer to it.
@@ -37,7 +46,7 @@ class MatchRecord {
   uint64_t truth_hash() const { return hash_.value(); }
 
  private:
-  const RefereeNodeOptions& o_;
+  MatchRecordDef o_;
   RulesDef rules_;
   Fnv1a64 hash_;
   std::ofstream log_;

@@ -324,7 +324,7 @@ int run_referee_node(const RefereeNodeOptions& o) {
     }
   }
 
-  MatchRecord record(o, *rules);
+  MatchRecord record({o.home, o.away, o.seed, o.camera_mode, o.result_path, o.log_path}, *rules);
   if (Status s = record.open_log(); !s.ok()) return cli::fail(s);
   auto ctx = dds::DdsContext::create(o.domain_id, o.dds_profile, "legged referee",
                                      dds::participant_id_for(dds::kRefereeParticipantSlot, o.incarnation));

@@ -12,7 +12,8 @@ add_executable(integration_tests
   teamcomm_test.cpp
   vision_test.cpp
   dds_lock_order_test.cpp
-  fault_tolerance_test.cpp)
+  fault_tolerance_test.cpp
+  one_engine_test.cpp)
 target_link_libraries(integration_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   legged_dds)  # teamcomm_test injects TeamMessages itself
 target_include_directories(integration_tests PRIVATE ${CMAKE_SOURCE_DIR})
@@ -29,7 +30,7 @@ else()
   set(_wrap)
 endif()
 
-foreach(suite DdsGlue ShortMatch Determinism Lifecycle BadInput RefCommand Tournament Teamcomm Vision FaultTolerance)
+foreach(suite DdsGlue ShortMatch Determinism Lifecycle BadInput RefCommand Tournament Teamcomm Vision FaultTolerance OneEngine)
   add_test(NAME integration.${suite}
            COMMAND ${_wrap} $<TARGET_FILE:integration_tests> --gtest_filter=${suite}.*
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

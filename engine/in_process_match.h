@@ -1,0 +1,102 @@
+// One whole match in one process: the lockstep of worldsim, the referee and
+// the six robots, tick for tick as the eight processes play it over DDS
+// (docs/architecture.md, one engine), so that for the same definition the
+// result (score, events, truth hash) is the DDS match's.
+//
+// Each tick t runs the processes' own parts of the tick function, with the
+// same samples between them as the wire carries:
+//   world:   WorldTruth(t) (fill_world_truth) and every SensorFrame(t)
+//            (SensorFrameRenderer), naming the GameState revision of the
+//            last TICK_DONE applied;
+//   referee: RefereeTick::rule() and publish() on WorldTruth(t): the
+//            controls through TICK_DONE(t), a GameState when it changed;
+//   robots:  run_robot_tick() on SensorFrame(t) with the GameState of the
+//            revision it names and the teammates' reports made before t;
+//            the reports due at t go, as TeamMessages, to the teammates'
+//            mailboxes (teamcomm/team_mailbox.h) for later ticks;
+//   world:   apply_tick() with the robots' ActuatorCommand(t) as wire
+//            values and the referee's controls (worldsim/journal/tick_inputs.h).
+// Every robot answers every tick here, as every robot of an undisturbed DDS
+// match does. Operator commands and faults are the processes' business: an
+// in-process match has none.
+//
+// Observers: after each tick's robot cycles and before the world steps, the
+// observer (if any) gets a TickView: the world, the referee's step and each
+// robot's inputs and outputs of that tick.
+//
+// Ownership: InProcessMatch owns everything it runs; the definition is
+// copied. Not thread-safe: one thread runs a match.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "common/config/robot_model.h"
+#include "common/config/team_config.h"
+#include "common/core/status.h"
+#include "common/field/field_model.h"
+#include "referee/rules/referee_core.h"
+#include "robot/core/robot_brain.h"
+#include "robot/vision/colour_table.h"
+#include "worldsim/camera/camera_mode.h"
+#include "worldsim/camera/image_camera.h"
+#include "worldsim/physics/world.h"
+
+namespace legged::engine {
+
+// What a match is: everything the eight processes would be started with.
+struct MatchDef {
+  FieldModel field;
+  RobotModel robot;
+  referee::RulesDef rules;                  // half_s and auto_start as the referee would run them
+  std::string home = "unsw";         // team config names (red, blue), as in the result
+  std::string away = "cmu";
+  std::array<TeamConfig, 2> teams;   // red (home), blue (away)
+  std::array<bool, 2> teamcomm{{true, true}};  // red, blue: robot --teamcomm on
+  uint64_t seed = 1;
+  worldsim::CameraMode camera = worldsim::CameraMode::kImage;
+  worldsim::ImageCameraDef image_camera;
+  bool legs = true;                  // PhysicsDef::legs_move_bodies (worldsim --legs)
+  std::shared_ptr<const robot::vision::ColourTable> colour_table;  // every robot's, as the robot process loads it
+  std::string result_path;           // the referee's result JSON (match_record.h); empty: none
+  std::string log_path;              // the referee's JSON-lines log; empty: none
+};
+
+// One tick as the observer sees it; valid during the callback only.
+struct TickView {
+  int64_t tick = 0;
+  const worldsim::World* world = nullptr;    // before it steps to tick + 1
+  const referee::RefereeStep* step = nullptr;  // the referee's decision on WorldTruth(tick)
+  std::array<const robot::RobotInputs*, kMaxRobots> inputs{};
+  std::array<const robot::RobotOutputs*, kMaxRobots> outputs{};
+  std::array<const robot::RobotBrain*, kMaxRobots> brains{};
+};
+using TickObserver = std::function<void(const TickView&)>;
+
+struct MatchSummary {
+  int64_t ticks = 0;
+  std::array<int, 2> score{};
+  uint64_t truth_hash = 0;
+  bool finished = false;
+};
+
+class InProcessMatch {
+ public:
+  explicit InProcessMatch(MatchDef def);
+  ~InProcessMatch();
+  InProcessMatch(const InProcessMatch&) = delete;
+  InProcessMatch& operator=(const InProcessMatch&) = delete;
+
+  // Plays the match to its end (the referee's END); writes the result and
+  // log when the definition names them. An error only for an unwritable
+  // result or log.
+  Expected<MatchSummary> run(const TickObserver& observer = nullptr);
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace legged::engine

@@ -1,0 +1,124 @@
+#include "launch/in_process_match.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/cli/cli_support.h"
+#include "common/config/config_paths.h"
+#include "engine/in_process_match.h"
+#include "launch/match_result.h"
+#include "launch/progress_line.h"
+#include "robot/vision/default_colour_table.h"
+
+namespace legged::launch {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// robot --teamcomm of a team: its own flag, else --teamcomm.
+bool teamcomm_on(const MatchOptions& o, TeamColour team) {
+  const std::string& own = team == TeamColour::kRed ? o.teamcomm_home : o.teamcomm_away;
+  return (own.empty() ? o.teamcomm : own) == "on";
+}
+
+Expected<engine::MatchDef> match_def(const MatchOptions& o, const std::string& referee_result) {
+  engine::MatchDef d;
+  auto field = FieldModel::load(o.config_dir + "/field.yaml");
+  if (!field) return field.status();
+  d.field = *field;
+  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
+  if (!robot) return robot.status();
+  d.robot = *robot;
+  auto rules = referee::RulesDef::load(o.config_dir + "/rules/robocup2000.yaml");
+  if (!rules) return rules.status();
+  rules->half_s = o.half_s;
+  d.rules = *rules;
+  d.home = o.home;
+  d.away = o.away;
+  for (auto [name, team] : {std::pair{&o.home, &d.teams[0]}, std::pair{&o.away, &d.teams[1]}}) {
+    auto path = team_config_path(o.config_dir, *name);
+    if (!path) return path.status();
+    auto loaded = TeamConfig::load(*path);
+    if (!loaded) return loaded.status();
+    *team = *loaded;
+  }
+  d.teamcomm = {teamcomm_on(o, TeamColour::kRed), teamcomm_on(o, TeamColour::kBlue)};
+  d.seed = o.seed;
+  const auto camera = worldsim::parse_camera_mode(o.camera);
+  if (!camera) return Status::Error("--camera: unknown mode '" + o.camera + "' (image or blobs)");
+  d.camera = *camera;
+  d.legs = o.legs == "on";
+  auto table = robot::vision::load_colour_table(robot::vision::default_colour_table_path());
+  if (!table) return Status::Error("colour table: " + table.status().message());
+  d.colour_table = *table;
+  d.result_path = referee_result;
+  d.log_path = o.log_path;
+  return d;
+}
+
+}  // namespace
+
+Status check_in_process_options(const MatchOptions& o) {
+  if (!o.kills.empty()) return Status::Error("--kill: an --in-process match has no processes to kill");
+  if (!o.freezes.empty()) return Status::Error("--freeze: an --in-process match has no processes to stop");
+  if (!o.chaos.empty()) return Status::Error("--chaos: an --in-process match has no processes to kill");
+  if (o.manual) return Status::Error("--manual: an --in-process match takes no operator commands");
+  if (o.realtime) return Status::Error("--realtime: an --in-process match runs as fast as it can");
+  return Status::Ok();
+}
+
+int run_match_in_process(const MatchOptions& o, const std::string& home_display, const std::string& away_display) {
+  const std::filesystem::path result(o.result_path);
+  const std::string logs_dir = (result.parent_path() / (result.stem().string() + ".logs")).string();
+  std::error_code ec;
+  std::filesystem::create_directories(logs_dir, ec);
+  if (ec) return cli::fail("--result: cannot create " + logs_dir + ": " + ec.message());
+  const std::string referee_result = logs_dir + "/referee-result.json";
+  std::filesystem::remove(referee_result, ec);
+  auto def = match_def(o, referee_result);
+  if (!def) return cli::fail(def.status());
+
+  const auto wall_start = Clock::now();
+  const int64_t total_ticks = static_cast<int64_t>(2.0 * o.half_s / 0.04);
+  int64_t shown = -1;
+  engine::InProcessMatch match(std::move(*def));
+  auto summary = match.run([&](const engine::TickView& v) {
+    if (o.quiet || v.tick - shown < 250) return;
+    shown = v.tick;
+    const GameState& g = v.step->state;
+    std::fprintf(stderr, "\rin-process: tick %lld (~%lld) | %s %d - %d %s   ", static_cast<long long>(v.tick),
+                 static_cast<long long>(total_ticks), home_display.c_str(), g.teams[0].score, g.teams[1].score,
+                 away_display.c_str());
+  });
+  if (!o.quiet) std::fprintf(stderr, "\n");
+  if (!summary) return cli::fail("match: " + summary.status().message(), cli::kExitFailed);
+  const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+
+  std::ifstream in(referee_result);
+  const nlohmann::json referee = nlohmann::json::parse(in, nullptr, false);
+  MatchFacts f;
+  f.home = o.home;
+  f.away = o.away;
+  f.camera = o.camera;
+  f.seed = o.seed;
+  f.half_s = o.half_s;
+  f.wall_s = wall_s;
+  f.finished = summary->finished;
+  if (!f.finished) f.aborted_reason = "the in-process match ended before the final whistle";
+  nlohmann::json r = assemble_result(referee, f);
+  r["domain"] = nullptr;
+  r["engine"] = "in-process";
+  if (Status s = write_file_atomically(o.result_path, r.dump(2) + "\n"); !s.ok()) return cli::fail(s, 1);
+  std::printf("final: %s %d - %d %s  (%lld ticks, %.1f s wall, seed %llu, in-process)\n", home_display.c_str(),
+              summary->score[0], summary->score[1], away_display.c_str(), static_cast<long long>(summary->ticks),
+              wall_s, static_cast<unsigned long long>(o.seed));
+  std::printf("result: %s\n", o.result_path.c_str());
+  return f.finished ? cli::kExitOk : cli::kExitFailed;
+}
+
+}  // namespace legged::launch
