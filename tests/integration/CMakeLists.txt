@@ -30,6 +30,8 @@ else()
   set(_wrap)
 endif()
 
+include(${CMAKE_SOURCE_DIR}/tests/scenarios/scenarios.cmake)  # one test per tests/scenarios/*.yaml
+
 foreach(suite DdsGlue ShortMatch Determinism Lifecycle BadInput RefCommand Tournament Teamcomm Vision FaultTolerance OneEngine)
   add_test(NAME integration.${suite}
            COMMAND ${_wrap} $<TARGET_FILE:integration_tests> --gtest_filter=${suite}.*
