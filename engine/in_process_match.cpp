@@ -118,7 +118,7 @@ struct InProcessMatch::State {
       }
       teamcomm::TeamReport r;
       teamcomm::MessageFault fault;
-      if (teamcomm::from_team_message(m, &r, &fault)) mailboxes[mate]->accept(r);
+      if (!teamcomm::from_team_message(m, &r, &fault) || !mailboxes[mate]->accept(r)) ++refused_reports[mate];
     }
   }
 
@@ -132,6 +132,7 @@ struct InProcessMatch::State {
   std::array<std::unique_ptr<robot::RobotBrain>, kMaxRobots> brains;
   std::array<std::optional<teamcomm::TeamMailbox>, kMaxRobots> mailboxes;
   std::array<int64_t, kMaxRobots> last_cycled{{-1, -1, -1, -1, -1, -1}};
+  std::array<int64_t, kMaxRobots> refused_reports{};
 };
 
 InProcessMatch::InProcessMatch(MatchDef def) : s_(std::make_unique<State>(std::move(def))) {}
@@ -196,6 +197,7 @@ Expected<MatchSummary> InProcessMatch::run(const TickObserver& observer) {
       v.tick = t;
       v.world = &s.world;
       v.step = &step;
+      v.referee = &s.referee.core();
       for (int w = 0; w < kMaxRobots; ++w) {
         v.inputs[w] = &cycles[w].inputs;
         v.outputs[w] = &cycles[w].outputs;
@@ -211,6 +213,7 @@ Expected<MatchSummary> InProcessMatch::run(const TickObserver& observer) {
   const GameState& g = s.referee.core().state();
   summary.score = {g.teams[0].score, g.teams[1].score};
   summary.truth_hash = s.record.truth_hash();
+  summary.refused_reports = s.refused_reports;
   if (Status st = s.record.write_result(s.referee.core(), summary.finished); !st.ok()) return st;
   return summary;
 }

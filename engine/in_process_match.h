@@ -69,6 +69,7 @@ struct TickView {
   int64_t tick = 0;
   const worldsim::World* world = nullptr;    // before it steps to tick + 1
   const referee::RefereeStep* step = nullptr;  // the referee's decision on WorldTruth(tick)
+  const referee::RefereeCore* referee = nullptr;  // after that decision
   std::array<const robot::RobotInputs*, kMaxRobots> inputs{};
   std::array<const robot::RobotOutputs*, kMaxRobots> outputs{};
   std::array<const robot::RobotBrain*, kMaxRobots> brains{};
@@ -80,6 +81,8 @@ struct MatchSummary {
   std::array<int, 2> score{};
   uint64_t truth_hash = 0;
   bool finished = false;
+  // Per receiving robot (wire id): teammates' reports its mailbox refused.
+  std::array<int64_t, kMaxRobots> refused_reports{};
 };
 
 class InProcessMatch {

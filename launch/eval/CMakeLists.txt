@@ -31,11 +31,11 @@ add_library(legged_walk_optimise_command STATIC walk_optimise_command.cpp)
 target_link_libraries(legged_walk_optimise_command PUBLIC legged_walk_optimise nlohmann_json::nlohmann_json)
 legged_project_target(legged_walk_optimise_command)
 
-# legged_match_eval: whole matches in one process (match_eval.h): world,
-# six brains, referee core, teammates' reports through teamcomm's mailbox.
+# legged_match_eval: whole matches of the real system in one process
+# (match_eval.h), observed on the lockstep engine.
 add_library(legged_match_eval STATIC match_eval.cpp)
 target_include_directories(legged_match_eval PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_match_eval PUBLIC legged_sim_bridge legged_referee_core legged_teamcomm legged_common)
+target_link_libraries(legged_match_eval PUBLIC legged_engine legged_common)
 legged_project_target(legged_match_eval)
 
 add_library(legged_match_eval_command STATIC match_eval_command.cpp)

@@ -371,7 +371,7 @@ ScenarioResult run_chase(const LocEvalSetup& setup, LocalisationMethod method, c
           robot::WorldState state;
           state.pose = out.belief.pose;
           state.pose_confidence = out.belief.pose_confidence;
-          trace.push_back(trace_row(t_s, wire, truth, state, brains[k]->last_percepts(), setup.field));
+          trace.push_back(trace_row(t_s, wire, truth, state, out.trace.percepts, setup.field));
         }
       }
       commands[wire] = sim::body_command(out);  // leg frames: a world with legs on moves the body by them

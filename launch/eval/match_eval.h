@@ -1,28 +1,19 @@
-// The match harness behind `legged match-eval`: whole matches played in ONE
-// process with the real cores (DESIGN section 3 allows hosting them
-// together for evaluation): a worldsim::World with bodies moved by their
-// legs, six robot::RobotBrain (each with its team's config, PWalk), and the
-// referee::RefereeCore with the RoboCup 2000 rules.
+// The match harness behind `legged match-eval`: whole matches of the real
+// system played by the one lockstep engine (engine/in_process_match.h), the
+// blob camera and bodies moved by their legs: for the same seed and configs
+// each match is the one `legged match --camera blobs` plays over DDS, and
+// this harness only observes it (a TickView per tick).
 //
-// Why in process: the product path (`legged match`, separate processes
-// over DDS) runs ~560 ticks/s; in one process the same cores are not
-// slowed by the lockstep round trips, and many matches fit in minutes. The
-// tick's order is the lockstep one: WorldTruth(t) -> referee -> controls
-// applied -> GameState(t) and SensorFrame(t) -> the six brains ->
-// ActuatorCommand(t) -> world step.
-//
-// Team messages (teamcomm on for a side): every brain's
-// RobotOutputs::team_report is posted at its send ticks
-// (teamcomm::is_send_tick, the team's TeamcommDef) to each teammate's
-// teamcomm::TeamMailbox, the same delivery policy the DDS link uses; a
-// report made at tick t is delivered from t+1 (one tick late, as over the
-// wire). Teamcomm off: RobotInputs::teammates stays empty.
+// Team messages go through each robot's teamcomm::TeamMailbox as over the
+// wire (a report made at tick t is delivered from t+1); teamcomm off for a
+// side: its robots get no teammates' reports.
 //
 // REQUIRES: MatchEvalSetup (field, robot model, rules, the two team
 //           configs, teamcomm per side, the match seed, half length).
 // PROVIDES: MatchOutcome: goals per side, ticks played, possession (the
 //           share of clock-running ticks in which the robot nearest the
-//           ball, within kPossessionRangeM, was of that side; ticks with
+//           ball at the start of the tick, within kPossessionRangeM, was of
+//           that side; ticks with
 //           nobody that close count for neither), kicks, penalties and
 //           refused teammates' reports per side, goals per half, the
 //           robot-ticks the ball was in view but not recognised, the ticks

@@ -247,7 +247,10 @@ class RobotLoop {
       std::fprintf(stderr, "error: SensorFrame for %s at tick %lld: %s; frame ignored\n", o_.id.name().c_str(),
                    static_cast<long long>(t), why.c_str());
     }
-    if (dumper_) dumper_->after_step(t, frame_.camera().width_px(), frame_.camera().height_px(), tick.inputs.image, brain_);
+    if (dumper_) {
+      dumper_->after_step(t, frame_.camera().width_px(), frame_.camera().height_px(), tick.inputs.image, brain_,
+                          out.trace);
+    }
     ++cycles_;
     brain_ns_ += cycle_ns;
     // The report goes out before the command: the world sends frame t+1

@@ -50,15 +50,14 @@ struct RobotBrain::Impl {
   // resolution (same field of view) for perception.
   std::unique_ptr<vision::FrameVision> vision;
   RobotModel image_model;
-  BlobList last_blobs;
-  Percepts last_percepts;
+  BlobList no_blobs;  // image mode without a colour table
   bool have_labels = false;
 
   // The blobs to perceive from, and the camera model they are measured in.
   const BlobList& blobs_of(const RobotInputs& in, const RobotModel** camera_model) {
     *camera_model = &model;
     if (in.image.empty()) return in.blobs;
-    if (!vision) return last_blobs = BlobList{};
+    if (!vision) return no_blobs;
     image_model = model;
     image_model.camera.width_px = in.image.width_px;
     image_model.camera.height_px = in.image.height_px;
@@ -81,10 +80,10 @@ RobotBrain::~RobotBrain() = default;
 RobotOutputs RobotBrain::step(const RobotInputs& in) {
   Impl& s = *impl_;
   const RobotModel* camera_model = nullptr;
-  const BlobList& blobs = s.blobs_of(in, &camera_model);
-  if (&blobs != &s.last_blobs) s.last_blobs = blobs;
-  s.last_percepts = perceive(blobs, in.joints, in.ir_range_m, *camera_model, s.field);
-  s.pending.push_back(s.last_percepts);
+  RobotOutputs out;
+  out.trace.blobs = s.blobs_of(in, &camera_model);
+  out.trace.percepts = perceive(out.trace.blobs, in.joints, in.ir_range_m, *camera_model, s.field);
+  s.pending.push_back(out.trace.percepts);
   // Until the delay line has filled, the robot has seen nothing yet.
   Percepts percepts;
   if (s.pending.size() > s.reaction_ticks) {
@@ -97,7 +96,6 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
       s.pwalk ? s.pwalk->step(decision.walk) : run_motion(decision.walk, in.joints, s.model, s.team);
   s.last_odometry = motion.odometry;
 
-  RobotOutputs out;
   out.frames = motion.frames;
   out.walk = decision.walk;
   out.odometry = motion.odometry;
@@ -118,9 +116,5 @@ void RobotBrain::set_colour_table(std::shared_ptr<const vision::ColourTable> tab
 vision::LabelImageView RobotBrain::last_labels() const {
   return impl_->have_labels && impl_->vision ? impl_->vision->labels() : vision::LabelImageView{};
 }
-
-const BlobList& RobotBrain::last_blobs() const { return impl_->last_blobs; }
-
-const Percepts& RobotBrain::last_percepts() const { return impl_->last_percepts; }
 
 }  // namespace legged::robot

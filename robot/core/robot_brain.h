@@ -98,6 +98,14 @@ struct Belief {
   double ball_confidence = 0.0;   // 0..1000
 };
 
+// What the brain saw in one step, for observers (evaluation tools,
+// monitors): the blobs it perceived from (given, or formed from the image)
+// and what recognition made of them, before any reaction delay.
+struct RobotTrace {
+  BlobList blobs;
+  Percepts percepts;
+};
+
 struct RobotOutputs {
   std::array<JointAngles, 5> frames;  // 5 x 8 ms effector frames
   WalkCommand walk;
@@ -105,6 +113,7 @@ struct RobotOutputs {
   Belief belief;
   std::string skill;                  // what the behaviour is doing, for monitors
   teamcomm::TeamReport team_report;   // what this robot would tell its teammates now
+  RobotTrace trace;                   // what this step perceived (no effect on the robot)
 };
 
 // The motion stage that turns the WalkCommand into effector frames follows
@@ -136,10 +145,6 @@ class RobotBrain {
   // The classified image of the last step() that had an image (for --dump);
   // empty (null data) before.
   vision::LabelImageView last_labels() const;
-  // The blobs the last step() perceived from (given or formed), and what
-  // recognition made of them (before any reaction delay).
-  const BlobList& last_blobs() const;
-  const Percepts& last_percepts() const;
 
  private:
   struct Impl;

@@ -21,7 +21,7 @@ Status FrameDumper::open() {
 }
 
 void FrameDumper::after_step(int64_t tick, int width_px, int height_px, const CameraImage& image,
-                             const RobotBrain& brain) {
+                             const RobotBrain& brain, const RobotTrace& trace) {
   if (failed_ || tick < 0 || tick % every_ != 0) return;
   FrameFigureInput in;
   const vision::LabelImageView labels = brain.last_labels();
@@ -31,8 +31,8 @@ void FrameDumper::after_step(int64_t tick, int width_px, int height_px, const Ca
     in.image = vision::YuvImageView{image.yuv.data(), image.width_px, image.height_px};
     in.labels = labels;
   }
-  in.blobs = &brain.last_blobs();
-  in.percepts = &brain.last_percepts();
+  in.blobs = &trace.blobs;
+  in.percepts = &trace.percepts;
   char file[96];
   std::snprintf(file, sizeof file, "/%s-tick%06lld.png", name_.c_str(), static_cast<long long>(tick));
   if (Status s = write_png_rgb(dir_ + file, frame_figure(in)); !s.ok()) {

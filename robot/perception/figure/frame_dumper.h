@@ -24,7 +24,9 @@ class FrameDumper {
 
   // Creates the directory; an error names it.
   Status open();
-  void after_step(int64_t tick, int width_px, int height_px, const CameraImage& image, const RobotBrain& brain);
+  // `trace` is the step's RobotOutputs::trace (its blobs and percepts).
+  void after_step(int64_t tick, int width_px, int height_px, const CameraImage& image, const RobotBrain& brain,
+                  const RobotTrace& trace);
   int written() const { return written_; }
 
  private:

@@ -174,16 +174,15 @@ TEST(CameraImage, BrainFormsBlobsFromTheImageOnlyWithATable) {
   const TeamConfig team;
   robot::RobotBrain brain(RobotId{TeamColour::kRed, 1}, team, s.robot, s.field, 1);
 
-  brain.step(in);
-  EXPECT_TRUE(brain.last_blobs().empty()) << "no table: the image is not looked at";
+  EXPECT_TRUE(brain.step(in).trace.blobs.empty()) << "no table: the image is not looked at";
   EXPECT_EQ(brain.last_labels().data, nullptr);
 
   brain.set_colour_table(default_table());
-  brain.step(in);
+  const robot::RobotOutputs out = brain.step(in);
   ASSERT_NE(brain.last_labels().data, nullptr);
   EXPECT_EQ(brain.last_labels().width, in.image.width_px);
-  EXPECT_NE(largest(brain.last_blobs(), ColourClass::kOrange), nullptr);
-  EXPECT_NE(largest(brain.last_blobs(), ColourClass::kFieldGreen), nullptr);
+  EXPECT_NE(largest(out.trace.blobs, ColourClass::kOrange), nullptr);
+  EXPECT_NE(largest(out.trace.blobs, ColourClass::kFieldGreen), nullptr);
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ TEST(MatchEval, PlaysBothHalvesAndSomebodyReachesTheBall) {
 }
 
 TEST(MatchEval, GoalsByHalfAddUpToTheScoreAndUnseenBallsAreInView) {
-  MatchEvalSetup s = short_match("unsw", "simple", 3);
+  MatchEvalSetup s = short_match("unsw", "simple", 6);  // 2-1: goals for both sides
   s.rules.half_s = 90.0;
   // The goal events, split at the referee's "second_half" event.
   std::array<std::array<int, 2>, 2> goals_seen{};  // [red, blue][half]

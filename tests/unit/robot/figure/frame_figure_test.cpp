@@ -150,8 +150,8 @@ TEST(FrameDumper, WritesEveryNthFrame) {
   RobotInputs in;
   for (int64_t t = 0; t < 7; ++t) {
     in.tick = t;
-    brain.step(in);
-    dumper.after_step(t, 88, 60, in.image, brain);
+    const RobotOutputs out = brain.step(in);
+    dumper.after_step(t, 88, 60, in.image, brain, out.trace);
   }
   EXPECT_EQ(dumper.written(), 3);  // ticks 0, 3, 6
   EXPECT_TRUE(std::filesystem::exists(dir + "/red-2-tick000000.png"));
