@@ -21,9 +21,13 @@ discovery_protection: encrypt
 liveliness_protection: sign
 
 # Protection per topic, first match wins. `data` protects each sample's
-# payload; `metadata` each RTPS submessage (heartbeats, acknacks, gaps).
-# encrypt: AES-GCM (confidential and authentic); sign: AES-GMAC (authentic,
-# readable on the wire); none.
+# payload; `metadata` each RTPS submessage: the DATA submessage with its
+# payload, and the heartbeats, acknacks and gaps. encrypt: AES-GCM
+# (confidential and authentic); sign: AES-GMAC (authentic, readable on the
+# wire); none. A public topic is signed at the submessage (metadata: sign,
+# data: none): that authenticates every sample's bytes too, and Fast DDS
+# 2.9.1's payload signing made the launcher fail to decode RefereeEvent
+# samples again and again (docs/security.md).
 topics:
   - topic: legged/TeamMessage/*
     data: encrypt
@@ -42,23 +46,23 @@ topics:
     metadata: none
     why: a robot's belief (pose, ball, intention) would tell the other team as much as its team messages
   - topic: legged/ActuatorCommand
-    data: sign
-    metadata: none
+    data: none
+    metadata: sign
     why: what a robot does is seen on the field anyway; it must come from that robot; per tick
   - topic: legged/GameState
-    data: sign
+    data: none
     metadata: sign
     why: public (everyone reads the score and the state) but only the referee may set it
   - topic: legged/WorldControl
-    data: sign
+    data: none
     metadata: sign
     why: the referee's orders to the world (place, pause, end) must be the referee's
   - topic: legged/RefereeCommand
-    data: sign
+    data: none
     metadata: sign
     why: an operator's command is public, but only the operator and the tournament runner may give one
   - topic: legged/RefereeEvent
-    data: sign
+    data: none
     metadata: sign
     why: public answers and events, from the referee only
   - topic: "*"
