@@ -52,7 +52,9 @@ void ScenarioDriver::run_actions(const std::vector<Action>& actions, Supervisor&
     f.kind = a.kind == ActionKind::kKill ? FaultKind::kKill : FaultKind::kFreeze;
     f.process = a.process;
     f.freeze_ms = a.stop_ms;
-    f.origin = "scenario " + scenario_.file + ":" + std::to_string(a.line);
+    // The supervisor's own tick is its newest GameState's, which lags the hold.
+    f.origin = "scenario " + scenario_.file + ":" + std::to_string(a.line) + " (held after tick " +
+               std::to_string(hold_) + ")";
     sup.inject(f);
     faults_pending_ = true;
   }
