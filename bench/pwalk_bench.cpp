@@ -5,10 +5,13 @@
 
 #include <array>
 
+#include "common/body/body_geometry.h"
+#include "common/body/leg_kinematics.h"
 #include "robot/motion/pwalk/pwalk.h"
 
 namespace {
 
+using namespace legged::body;          // NOLINT: benchmark file, not a header
 using namespace legged::robot::pwalk;  // NOLINT: benchmark file, not a header
 
 void BM_LocusAndIkFourLegsOneFrame(benchmark::State& state) {

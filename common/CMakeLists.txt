@@ -13,4 +13,5 @@ target_include_directories(legged_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(legged_common PUBLIC yaml-cpp)
 legged_project_target(legged_common)
 
+add_subdirectory(body)
 add_subdirectory(dds)

@@ -12,8 +12,8 @@ add_library(legged_worldsim_core STATIC
   camera/image_camera.cpp
   camera/image_palette.cpp
   sensors/robot_sensors.cpp)
-# legged_pwalk: the leg model (leg_fk, body geometry) that moves bodies by their legs.
-target_link_libraries(legged_worldsim_core PUBLIC legged_common legged_pwalk box2d::box2d)
+# legged_body: the leg model (leg_fk, body geometry) that moves bodies by their legs.
+target_link_libraries(legged_worldsim_core PUBLIC legged_common legged_body box2d::box2d)
 legged_project_target(legged_worldsim_core)
 
 add_subdirectory(journal)

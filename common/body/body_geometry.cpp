@@ -1,9 +1,9 @@
-#include "robot/motion/pwalk/body_geometry.h"
+#include "common/body/body_geometry.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace legged::robot::pwalk {
+namespace legged::body {
 
 PlanPointMm leg_joint_plan_mm(int leg) {
   return {is_front(leg) ? kLegForwardMm : -kLegForwardMm, side_sign(leg) * kLegLateralMm};
@@ -25,4 +25,4 @@ GroundPointMm leg_to_ground(const LegPointMm& p, double joint_height_mm, double 
   return {p.x_mm * c - p.y_mm * s, p.z_mm, joint_height_mm - below};
 }
 
-}  // namespace legged::robot::pwalk
+}  // namespace legged::body

@@ -1,6 +1,6 @@
 // Body geometry and the ground-to-leg transform (seed appendix "Co-ordinate
 // Transformation for Robot front and back height", "Projection on Ground
-// Plane"; derivation in robot/motion/pwalk/GEOMETRY.md).
+// Plane"; derivation in common/body/GEOMETRY.md).
 //
 // BODY (DESIGN section 8): 240 mm long, 120 mm wide. The legs join the body
 // sides (|lateral| = 60 mm) at 65 mm ahead of (shoulders) and behind (hips)
@@ -22,9 +22,9 @@
 // with H = hF for a front leg and hB for a rear leg. Pure.
 #pragma once
 
-#include "robot/motion/pwalk/leg_kinematics.h"
+#include "common/body/leg_kinematics.h"
 
-namespace legged::robot::pwalk {
+namespace legged::body {
 
 constexpr double kLegForwardMm = 65.0;  // shoulders ahead of, hips behind the centre
 constexpr double kLegLateralMm = 60.0;  // joints on the body sides
@@ -59,4 +59,4 @@ LegPointMm ground_to_leg(const GroundPointMm& g, double joint_height_mm, double 
 // point (h = height above the ground).
 GroundPointMm leg_to_ground(const LegPointMm& p, double joint_height_mm, double pitch_rad);
 
-}  // namespace legged::robot::pwalk
+}  // namespace legged::body

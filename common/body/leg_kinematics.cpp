@@ -1,9 +1,9 @@
-#include "robot/motion/pwalk/leg_kinematics.h"
+#include "common/body/leg_kinematics.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace legged::robot::pwalk {
+namespace legged::body {
 namespace {
 
 // Rounding slack: a target this close to the workspace boundary is treated
@@ -141,4 +141,4 @@ LegIkResult leg_ik(const LegPointMm& target, const LegModel& leg) {
   return out;
 }
 
-}  // namespace legged::robot::pwalk
+}  // namespace legged::body

@@ -1,6 +1,6 @@
 // Leg kinematics of the ERS-110 leg model (DESIGN section 8; seed appendix
 // "Inverse Kinematics", "Limb Plane", "A3", "A1", "A2"). Geometry derivation:
-// robot/motion/pwalk/GEOMETRY.md.
+// common/body/GEOMETRY.md.
 //
 // LEG FRAME (per leg, mm): origin at the shoulder or hip joint; x forward
 // along the top of the body, y down along the body's back-to-belly
@@ -36,7 +36,7 @@
 // Pure, no allocation.
 #pragma once
 
-namespace legged::robot::pwalk {
+namespace legged::body {
 
 enum LegId : int { kFrontLeft = 0, kFrontRight = 1, kRearLeft = 2, kRearRight = 3 };
 constexpr int kNumLegs = 4;
@@ -94,4 +94,4 @@ double straight_knee_rad(const LegModel& leg);
 double max_reach_mm(const LegModel& leg);
 double min_reach_mm(const LegModel& leg);
 
-}  // namespace legged::robot::pwalk
+}  // namespace legged::body

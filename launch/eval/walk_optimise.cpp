@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/body/body_geometry.h"
 #include "common/core/geometry.h"
-#include "robot/motion/pwalk/body_geometry.h"
 
 namespace legged::eval {
 
@@ -53,12 +53,12 @@ pw::ParaWalkParams from_search_vector(const std::vector<double>& x, const pw::Pa
 std::string static_violation(const pw::ParaWalkParams& p, const WalkOptimiseSpec& spec) {
   const Status valid = pw::validate(p);
   if (!valid.ok()) return "invalid: " + valid.message();
-  const double pitch_deg = rad_to_deg(pw::body_pitch_rad(p.hf_mm, p.hb_mm));
+  const double pitch_deg = rad_to_deg(body::body_pitch_rad(p.hf_mm, p.hb_mm));
   if (std::abs(pitch_deg) > spec.max_pitch_deg) return fmt("pitch %.1f deg beyond %.1f", pitch_deg, spec.max_pitch_deg);
   if (std::min(p.hf_mm, p.hb_mm) < spec.min_height_mm) {
     return fmt("body height %.1f mm below %.1f", std::min(p.hf_mm, p.hb_mm), spec.min_height_mm);
   }
-  const double gap_mm = pw::kShoulderToHipMm + p.ffo_mm - p.bfo_mm - std::abs(p.forward_cm) * 10.0;
+  const double gap_mm = body::kShoulderToHipMm + p.ffo_mm - p.bfo_mm - std::abs(p.forward_cm) * 10.0;
   if (gap_mm < spec.min_leg_gap_mm) return fmt("front and rear paws %.1f mm apart, below %.1f", gap_mm, spec.min_leg_gap_mm);
   return "";
 }

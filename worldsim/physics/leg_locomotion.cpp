@@ -3,26 +3,24 @@
 #include <algorithm>
 #include <cmath>
 
-#include "robot/motion/pwalk/body_geometry.h"
-#include "robot/motion/pwalk/leg_kinematics.h"
+#include "common/body/body_geometry.h"
+#include "common/body/leg_kinematics.h"
 
 namespace legged::worldsim {
 namespace {
-
-namespace pw = legged::robot::pwalk;
 
 constexpr double kFrameS = 0.008;
 
 }  // namespace
 
 Paws paws_in_body(const LegJoints& joints) {
-  static const std::array<pw::LegModel, 2> kModels = {pw::front_leg_model(), pw::rear_leg_model()};
+  static const std::array<body::LegModel, 2> kModels = {body::front_leg_model(), body::rear_leg_model()};
   Paws paws;
-  for (int leg = 0; leg < pw::kNumLegs; ++leg) {
-    const pw::LegAngles a{joints[3 * leg], joints[3 * leg + 1], joints[3 * leg + 2]};
-    const pw::LegPointMm p = pw::leg_fk(a, kModels[pw::is_front(leg) ? 0 : 1]);
-    const pw::PlanPointMm j = pw::leg_joint_plan_mm(leg);
-    paws[leg] = {j.x_mm + p.x_mm, j.y_mm + pw::side_sign(leg) * p.z_mm, -p.y_mm};
+  for (int leg = 0; leg < body::kNumLegs; ++leg) {
+    const body::LegAngles a{joints[3 * leg], joints[3 * leg + 1], joints[3 * leg + 2]};
+    const body::LegPointMm p = body::leg_fk(a, kModels[body::is_front(leg) ? 0 : 1]);
+    const body::PlanPointMm j = body::leg_joint_plan_mm(leg);
+    paws[leg] = {j.x_mm + p.x_mm, j.y_mm + body::side_sign(leg) * p.z_mm, -p.y_mm};
   }
   return paws;
 }
@@ -34,8 +32,8 @@ GroundContact ground_contact(const Paws& paws, double tolerance_mm) {
   // on a pitched body: of two paws on the ground the further forward one
   // sits higher in body axes.
   double best_a = 0.0, best_b = 0.0, best_violation = 1e300;
-  for (int front : {pw::kFrontLeft, pw::kFrontRight}) {
-    for (int rear : {pw::kRearLeft, pw::kRearRight}) {
+  for (int front : {body::kFrontLeft, body::kFrontRight}) {
+    for (int rear : {body::kRearLeft, body::kRearRight}) {
       const double run = paws[front].x_mm - paws[rear].x_mm;
       const double b = std::abs(run) > 1e-6 ? (paws[front].z_mm - paws[rear].z_mm) / run : 0.0;
       const double a = paws[rear].z_mm - b * paws[rear].x_mm;
@@ -52,7 +50,7 @@ GroundContact ground_contact(const Paws& paws, double tolerance_mm) {
   const double norm = std::sqrt(1.0 + b * b);
   GroundContact c;
   c.pitch_rad = std::atan(b);
-  for (int leg = 0; leg < pw::kNumLegs; ++leg) {
+  for (int leg = 0; leg < body::kNumLegs; ++leg) {
     const BodyPointMm& p = paws[leg];
     c.height_mm[leg] = (p.z_mm - a - b * p.x_mm) / norm;
     c.x_mm[leg] = (p.x_mm + b * p.z_mm) / norm;  // along the ground line

@@ -14,12 +14,12 @@
 // MODEL. Motors: each joint moves toward its target by at most
 // joint_max_speed_radps x 8 ms per frame, so a gait that asks for more
 // than the motors give arrives late at touchdown and loses stride. Paws:
-// legged_pwalk's leg_fk() gives each paw in its leg frame, placed on the
-// body at the joints of body_geometry.h (x along the body top, y down
-// through it, z out of the side). Ground: the body rests on its lowest
-// front paw and its lowest rear paw; the line through them (side view)
-// is the ground, which fixes the body's pitch; every paw within
-// ground_tolerance_mm of that line stands on the ground. Motion: the
+// leg_fk() (common/body/leg_kinematics.h) gives each paw in its leg frame,
+// placed on the body at the joints of common/body/body_geometry.h (x
+// along the body top, y down through it, z out of the side). Ground: the
+// body rests on its lowest front paw and its lowest rear paw; the line
+// through them (side view) is the ground, which fixes the body's pitch;
+// every paw within ground_tolerance_mm of that line stands on the ground. Motion: the
 // paws on the ground in both the previous and this frame stay put on the
 // carpet, so the body moves by the least-squares planar rigid transform
 // (2D Kabsch) that maps their new body-frame ground positions onto their

@@ -10,7 +10,7 @@
 //   set 1 "strike": front legs swung down and back together (A2 +20, knee
 //                   10), driving the ball forward; rear legs unchanged.
 // Both sets keep A1 at +10 deg (paws slightly out, clear of the ball's
-// sides). All values are inside the joint limits of leg_kinematics.h.
+// sides). All values are inside the joint limits of common/body/leg_kinematics.h.
 // Servo speed does the smoothing, as on the robot. Pure data.
 #pragma once
 

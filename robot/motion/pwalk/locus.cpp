@@ -15,17 +15,17 @@ double fold(int pg, double t) {
   return u - 0.5 * pg;
 }
 
-GroundPointMm lerp(const GroundPointMm& a, const GroundPointMm& b, double w) {
+body::GroundPointMm lerp(const body::GroundPointMm& a, const body::GroundPointMm& b, double w) {
   return {a.f_mm + (b.f_mm - a.f_mm) * w, a.s_mm + (b.s_mm - a.s_mm) * w, a.h_mm + (b.h_mm - a.h_mm) * w};
 }
 
 }  // namespace
 
 PawLocus make_paw_locus(int leg, const StepMotion& motion, double home_f_mm, double home_s_mm, double lift_mm) {
-  const PlanPointMm j = leg_joint_plan_mm(leg);
+  const body::PlanPointMm j = body::leg_joint_plan_mm(leg);
   const double d_forward = motion.forward_mm - motion.turn_ccw_rad * j.y_mm;
   const double d_left = motion.left_mm + motion.turn_ccw_rad * j.x_mm;
-  const double d_out = side_sign(leg) * d_left;  // sideways, out of this leg's side
+  const double d_out = body::side_sign(leg) * d_left;  // sideways, out of this leg's side
   PawLocus locus;
   locus.touchdown = {home_f_mm + 0.5 * d_forward, home_s_mm + 0.5 * d_out, 0.0};
   locus.liftoff = {home_f_mm - 0.5 * d_forward, home_s_mm - 0.5 * d_out, 0.0};
@@ -42,7 +42,7 @@ LocusEdge locus_edge(int pg, double t_frames) {
   return LocusEdge::kDown;
 }
 
-GroundPointMm locus_point(const PawLocus& locus, int pg, double t_frames) {
+body::GroundPointMm locus_point(const PawLocus& locus, int pg, double t_frames) {
   const double t = fold(pg, t_frames);
   const double half = 0.5 * pg;
   const double up = frames_up(pg), back = frames_back(pg);
@@ -50,7 +50,7 @@ GroundPointMm locus_point(const PawLocus& locus, int pg, double t_frames) {
     // Ground: touchdown at -PG/2, home at 0, liftoff at +PG/2.
     return lerp(locus.touchdown, locus.liftoff, (t + half) / pg);
   }
-  GroundPointMm top_liftoff = locus.liftoff, top_touchdown = locus.touchdown;
+  body::GroundPointMm top_liftoff = locus.liftoff, top_touchdown = locus.touchdown;
   top_liftoff.h_mm = top_touchdown.h_mm = locus.lift_mm;
   double e = t - half;
   if (e < up) return lerp(locus.liftoff, top_liftoff, e / up);

@@ -1,6 +1,6 @@
 // The rectangular paw locus (seed section 6.2.2-6.2.4; appendix "Locus of
 // Paw Positions", "Start & End Positions of Locus on Ground", "Positions
-// Around Paw Locus", "Source Code Outline"). Derivation: GEOMETRY.md.
+// Around Paw Locus", "Source Code Outline"). Derivation: LOCUS.md.
 //
 // STROKE: in one step (half a locus cycle, PG frames) the body moves
 // forward F, left S and turns T. A leg's joint then moves, in the body frame,
@@ -28,7 +28,7 @@
 // home positions: 10 mm peak to peak, in step with the trot. Pure.
 #pragma once
 
-#include "robot/motion/pwalk/body_geometry.h"
+#include "common/body/body_geometry.h"
 
 namespace legged::robot::pwalk {
 
@@ -44,8 +44,8 @@ struct StepMotion {
 // A leg's locus: the ground stroke's ends in the leg's ground frame (h = 0)
 // and the lift height of the top edge.
 struct PawLocus {
-  GroundPointMm touchdown;
-  GroundPointMm liftoff;
+  body::GroundPointMm touchdown;
+  body::GroundPointMm liftoff;
   double lift_mm = 0.0;
 };
 
@@ -61,7 +61,7 @@ PawLocus make_paw_locus(int leg, const StepMotion& motion, double home_f_mm, dou
 LocusEdge locus_edge(int pg, double t_frames);
 
 // The paw's ground point at counter t.
-GroundPointMm locus_point(const PawLocus& locus, int pg, double t_frames);
+body::GroundPointMm locus_point(const PawLocus& locus, int pg, double t_frames);
 
 // The canter's height offset at counter t.
 double canter_offset_mm(int pg, double t_frames);

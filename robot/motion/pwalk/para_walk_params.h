@@ -28,7 +28,7 @@
 //   tilt_deg, pan_deg [-360, 360] (targets are clamped to the head limits)
 //   mouth_deg   [-90, 90]
 // The stroke these ask for may still be out of a leg's reach; IK clamps it
-// (leg_kinematics.h), it is not refused here.
+// (common/body/leg_kinematics.h), it is not refused here.
 #pragma once
 
 #include "common/core/status.h"

@@ -7,19 +7,20 @@ namespace legged::robot::pwalk {
 namespace {
 
 // FL and RR share the counter; FR and RL run half a cycle (PG frames) later.
-bool leads(int leg) { return leg == kFrontLeft || leg == kRearRight; }
+bool leads(int leg) { return leg == body::kFrontLeft || leg == body::kRearRight; }
 
 }  // namespace
 
 PWalk::PWalk(const PWalkConfig& config) : config_(config), active_(default_params(kTrot)) {
   // Start standing: every paw at its home on the ground, body level at the
   // trot stance.
-  const double pitch = body_pitch_rad(active_.hf_mm, active_.hb_mm);
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const bool front = is_front(leg);
-    const GroundPointMm home{front ? active_.ffo_mm : active_.bfo_mm, front ? active_.fso_mm : active_.bso_mm, 0.0};
-    const LegPointMm p = ground_to_leg(home, front ? active_.hf_mm : active_.hb_mm, pitch);
-    const LegAngles a = leg_ik(p, front ? config_.front_leg : config_.rear_leg).angles;
+  const double pitch = body::body_pitch_rad(active_.hf_mm, active_.hb_mm);
+  for (int leg = 0; leg < body::kNumLegs; ++leg) {
+    const bool front = body::is_front(leg);
+    const body::GroundPointMm home{front ? active_.ffo_mm : active_.bfo_mm, front ? active_.fso_mm : active_.bso_mm,
+                                   0.0};
+    const body::LegPointMm p = body::ground_to_leg(home, front ? active_.hf_mm : active_.hb_mm, pitch);
+    const body::LegAngles a = body::leg_ik(p, front ? config_.front_leg : config_.rear_leg).angles;
     legs_rad_[3 * leg] = a.a1_rad;
     legs_rad_[3 * leg + 1] = a.a2_rad;
     legs_rad_[3 * leg + 2] = a.a3_rad;
@@ -52,8 +53,8 @@ void PWalk::start_half_cycle() {
   stepping_ = true;
   frame_in_half_ = 0;
   step_motion_ = {p.forward_cm * 10.0, p.left_cm * 10.0, deg_to_rad(p.turn_ccw_deg)};
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const bool front = is_front(leg);
+  for (int leg = 0; leg < body::kNumLegs; ++leg) {
+    const bool front = body::is_front(leg);
     locus_[leg] = make_paw_locus(leg, step_motion_, front ? p.ffo_mm : p.bfo_mm, front ? p.fso_mm : p.bso_mm,
                                  front ? p.hdf_mm : p.hdb_mm);
   }
@@ -65,17 +66,17 @@ void PWalk::walk_frame(FrameTrace* trace) {
   const int t = half_ * p.pg + frame_in_half_;  // 1..2PG
   const double canter = p.walk_type == kFastTrot ? canter_offset_mm(p.pg, t) : 0.0;
   const double hf = p.hf_mm + canter, hb = p.hb_mm + canter;
-  const double pitch = body_pitch_rad(p.hf_mm, p.hb_mm);  // the canter lifts both ends alike
+  const double pitch = body::body_pitch_rad(p.hf_mm, p.hb_mm);  // the canter lifts both ends alike
   trace->walking = true;
   trace->step = t;
   trace->pg = p.pg;
   trace->hf_mm = hf;
   trace->hb_mm = hb;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const bool front = is_front(leg);
-    const GroundPointMm g = locus_point(locus_[leg], p.pg, leads(leg) ? t : t + p.pg);
-    const LegIkResult ik =
-        leg_ik(ground_to_leg(g, front ? hf : hb, pitch), front ? config_.front_leg : config_.rear_leg);
+  for (int leg = 0; leg < body::kNumLegs; ++leg) {
+    const bool front = body::is_front(leg);
+    const body::GroundPointMm g = locus_point(locus_[leg], p.pg, leads(leg) ? t : t + p.pg);
+    const body::LegIkResult ik =
+        body::leg_ik(body::ground_to_leg(g, front ? hf : hb, pitch), front ? config_.front_leg : config_.rear_leg);
     legs_rad_[3 * leg] = ik.angles.a1_rad;
     legs_rad_[3 * leg + 1] = ik.angles.a2_rad;
     legs_rad_[3 * leg + 2] = ik.angles.a3_rad;

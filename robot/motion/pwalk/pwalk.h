@@ -17,8 +17,8 @@
 // type 2 (kick.h) plays its two poses (kKickFrames) and then holds the last;
 // walk type 1000 (make_para_head) never touches the legs: a walk in
 // progress finishes its half cycle and the legs then hold their last home
-// pose. Paw targets go through the ground-to-leg transform (body_geometry.h)
-// and IK (leg_kinematics.h); an unreachable target is clamped and flagged
+// pose. Paw targets go through the ground-to-leg transform
+// (common/body/body_geometry.h) and IK (common/body/leg_kinematics.h); an unreachable target is clamped and flagged
 // in the trace, never NaN.
 //
 // HEAD. Every request with head_type != 0 (head-only ones included) is
@@ -40,6 +40,8 @@
 
 #include <array>
 
+#include "common/body/body_geometry.h"
+#include "common/body/leg_kinematics.h"
 #include "common/config/robot_model.h"
 #include "common/core/status.h"
 #include "robot/motion/pwalk/head_motion.h"
@@ -70,8 +72,8 @@ struct Odometry {
 using legged::OdometryCalibration;
 
 struct PWalkConfig {
-  LegModel front_leg = front_leg_model();
-  LegModel rear_leg = rear_leg_model();
+  body::LegModel front_leg = body::front_leg_model();
+  body::LegModel rear_leg = body::rear_leg_model();
   HeadDef head;  // only the tilt and pan limits are used
   // By walk type: [0] fast trot, [1] trot (RobotModel::odometry_calibration,
   // or a walk profile's); identity by default.
@@ -83,8 +85,8 @@ struct FrameTrace {
   bool walking = false;  // the legs followed the locus this frame
   int step = 0;          // the seed's step_ (1..2PG) of FL/RR, 0 when not walking
   int pg = 0;
-  std::array<GroundPointMm, kNumLegs> paw{};  // locus targets, leg ground frames
-  std::array<bool, kNumLegs> clamped{};       // IK had to clamp the target
+  std::array<body::GroundPointMm, body::kNumLegs> paw{};  // locus targets, leg ground frames
+  std::array<bool, body::kNumLegs> clamped{};             // IK had to clamp the target
   double hf_mm = 0.0;                         // joint heights used (canter included)
   double hb_mm = 0.0;
 };
@@ -123,7 +125,7 @@ class PWalk {
   int half_ = 0;
   int frame_in_half_ = 0;
   int kick_frame_ = -1;  // >= 0 while kicking
-  std::array<PawLocus, kNumLegs> locus_{};
+  std::array<PawLocus, body::kNumLegs> locus_{};
   StepMotion step_motion_;  // the step the loci were built from
 
   std::array<double, 12> legs_rad_{};

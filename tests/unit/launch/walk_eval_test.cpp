@@ -42,7 +42,7 @@ TEST(WalkEval, TurningOnTheSpotTurnsAndOdometryOverstatesIt) {
   setup.measure_s = 4.0;
   const WalkTrialResult r = run_walk_trial(setup, find("trot_turn"));
   EXPECT_GT(r.turn_deg_per_s, 20.0);
-  EXPECT_GT(r.odometry_heading_error_deg, 0.0);  // PWalk strokes paws on the joint circle (GEOMETRY.md)
+  EXPECT_GT(r.odometry_heading_error_deg, 0.0);  // PWalk strokes paws on the joint circle (LOCUS.md)
 }
 
 }  // namespace

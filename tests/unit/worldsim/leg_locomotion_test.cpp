@@ -8,7 +8,7 @@
 #include <cmath>
 #include <memory>
 
-#include "robot/motion/pwalk/body_geometry.h"
+#include "common/body/body_geometry.h"
 #include "robot/motion/pwalk/pwalk.h"
 #include "worldsim/physics/world.h"
 
@@ -49,16 +49,16 @@ TEST(LegLocomotion, StandingPosePutsEveryPawOnTheGroundAtItsHome) {
   const auto frames = copy.next_tick();
   const GroundContact c = ground_contact(paws_in_body(frames[0].leg_rad), 1.0);
   const pw::ParaWalkParams p = pw::default_params(pw::kTrot);
-  EXPECT_NEAR(c.pitch_rad, pw::body_pitch_rad(p.hf_mm, p.hb_mm), 1e-6);
+  EXPECT_NEAR(c.pitch_rad, body::body_pitch_rad(p.hf_mm, p.hb_mm), 1e-6);
   for (int leg = 0; leg < 4; ++leg) {
     EXPECT_TRUE(c.on_ground[leg]) << leg;
     EXPECT_NEAR(c.height_mm[leg], 0.0, 1e-6) << leg;
-    EXPECT_NEAR(std::abs(c.y_mm[leg]), pw::kLegLateralMm + 20.0, 1e-6) << leg;
+    EXPECT_NEAR(std::abs(c.y_mm[leg]), body::kLegLateralMm + 20.0, 1e-6) << leg;
   }
   // Front and rear homes are 25 mm ahead of / behind their joints' ground
   // points, which the pitch brings 130 cos(pitch) mm apart.
-  EXPECT_NEAR(c.x_mm[pw::kFrontLeft] - c.x_mm[pw::kRearLeft],
-              pw::kShoulderToHipMm * std::cos(c.pitch_rad) + p.ffo_mm - p.bfo_mm, 1e-6);
+  EXPECT_NEAR(c.x_mm[body::kFrontLeft] - c.x_mm[body::kRearLeft],
+              body::kShoulderToHipMm * std::cos(c.pitch_rad) + p.ffo_mm - p.bfo_mm, 1e-6);
 }
 
 TEST(LegLocomotion, LiftedPawIsNotOnTheGround) {

@@ -1,16 +1,16 @@
 // Leg FK/IK and the ground-to-leg transform.
-#include "robot/motion/pwalk/leg_kinematics.h"
+#include "common/body/leg_kinematics.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
+#include "common/body/body_geometry.h"
 #include "common/core/geometry.h"
 #include "common/core/rng.h"
-#include "robot/motion/pwalk/body_geometry.h"
 
-namespace legged::robot::pwalk {
+namespace legged::body {
 namespace {
 
 double distance_mm(const LegPointMm& a, const LegPointMm& b) {
@@ -184,4 +184,4 @@ TEST(GroundTransform, LegToGroundInvertsGroundToLeg) {
 }
 
 }  // namespace
-}  // namespace legged::robot::pwalk
+}  // namespace legged::body

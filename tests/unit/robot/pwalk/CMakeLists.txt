@@ -2,7 +2,6 @@
 legged_add_unit_test(pwalk_tests
   SOURCES
     para_walk_params_test.cpp
-    leg_kinematics_test.cpp
     locus_test.cpp
     pwalk_test.cpp
   LIBS legged_pwalk)

@@ -5,13 +5,14 @@
 
 #include <cmath>
 
+#include "common/body/body_geometry.h"
 #include "common/core/geometry.h"
 
 namespace legged::robot::pwalk {
 namespace {
 
 TEST(PawLocus, ForwardStrokeRunsFromAheadOfHomeToBehindIt) {
-  const PawLocus l = make_paw_locus(kFrontLeft, {40, 0, 0}, 33, 20, 16);
+  const PawLocus l = make_paw_locus(body::kFrontLeft, {40, 0, 0}, 33, 20, 16);
   EXPECT_DOUBLE_EQ(l.touchdown.f_mm, 53);
   EXPECT_DOUBLE_EQ(l.liftoff.f_mm, 13);
   EXPECT_DOUBLE_EQ(l.touchdown.s_mm, 20);
@@ -21,8 +22,8 @@ TEST(PawLocus, ForwardStrokeRunsFromAheadOfHomeToBehindIt) {
 TEST(PawLocus, LeftStrokeMovesLeftPawsInwardAndRightPawsOutward) {
   // Walking left, paws move right relative to the body on the ground: in
   // for a left leg, out for a right leg.
-  const PawLocus left = make_paw_locus(kFrontLeft, {0, 30, 0}, 25, 20, 15);
-  const PawLocus right = make_paw_locus(kRearRight, {0, 30, 0}, -25, 20, 18);
+  const PawLocus left = make_paw_locus(body::kFrontLeft, {0, 30, 0}, 25, 20, 15);
+  const PawLocus right = make_paw_locus(body::kRearRight, {0, 30, 0}, -25, 20, 18);
   EXPECT_GT(left.touchdown.s_mm, left.liftoff.s_mm);
   EXPECT_LT(right.touchdown.s_mm, right.liftoff.s_mm);
   EXPECT_DOUBLE_EQ(left.touchdown.s_mm - left.liftoff.s_mm, 30);
@@ -30,14 +31,14 @@ TEST(PawLocus, LeftStrokeMovesLeftPawsInwardAndRightPawsOutward) {
 
 TEST(PawLocus, TurnIsATangentialStrokeOfArcLengthTurnTimesRadius) {
   const double turn = deg_to_rad(20);
-  for (int leg = 0; leg < kNumLegs; ++leg) {
+  for (int leg = 0; leg < body::kNumLegs; ++leg) {
     const PawLocus l = make_paw_locus(leg, {0, 0, turn}, 0, 0, 15);
     const double df = l.touchdown.f_mm - l.liftoff.f_mm;
     const double ds = l.touchdown.s_mm - l.liftoff.s_mm;
-    EXPECT_NEAR(std::hypot(df, ds), turn * std::hypot(kLegForwardMm, kLegLateralMm), 1e-9);
+    EXPECT_NEAR(std::hypot(df, ds), turn * std::hypot(body::kLegForwardMm, body::kLegLateralMm), 1e-9);
     // Tangential: perpendicular to the joint's radius (in the body frame).
-    const PlanPointMm j = leg_joint_plan_mm(leg);
-    EXPECT_NEAR(df * j.x_mm + side_sign(leg) * ds * j.y_mm, 0.0, 1e-9);
+    const body::PlanPointMm j = body::leg_joint_plan_mm(leg);
+    EXPECT_NEAR(df * j.x_mm + body::side_sign(leg) * ds * j.y_mm, 0.0, 1e-9);
   }
 }
 
@@ -57,12 +58,12 @@ TEST(PawLocus, GroundStrokeTakesAsLongAsTheOtherThreeEdgesTogether) {
 
 TEST(PawLocus, GroundPointsAreEquallySpacedInAStraightLine) {
   const int pg = 65;
-  const PawLocus l = make_paw_locus(kFrontRight, {40, 10, 0.1}, 33, 20, 16);
-  const GroundPointMm first = locus_point(l, pg, -32);
-  const GroundPointMm second = locus_point(l, pg, -31);
+  const PawLocus l = make_paw_locus(body::kFrontRight, {40, 10, 0.1}, 33, 20, 16);
+  const body::GroundPointMm first = locus_point(l, pg, -32);
+  const body::GroundPointMm second = locus_point(l, pg, -31);
   const double step_f = second.f_mm - first.f_mm, step_s = second.s_mm - first.s_mm;
   for (int t = -32; t <= 32; ++t) {
-    const GroundPointMm g = locus_point(l, pg, t);
+    const body::GroundPointMm g = locus_point(l, pg, t);
     EXPECT_EQ(g.h_mm, 0.0) << t;
     EXPECT_NEAR(g.f_mm, first.f_mm + (t + 32) * step_f, 1e-9) << t;
     EXPECT_NEAR(g.s_mm, first.s_mm + (t + 32) * step_s, 1e-9) << t;
@@ -74,9 +75,9 @@ TEST(PawLocus, GroundPointsAreEquallySpacedInAStraightLine) {
 
 TEST(PawLocus, HomePositionsAreTheMiddlesOfBottomAndTopEdges) {
   const int pg = 80;
-  const PawLocus l = make_paw_locus(kRearLeft, {30, -10, 0.2}, -25, 20, 18);
-  const GroundPointMm bottom = locus_point(l, pg, 0);
-  const GroundPointMm top = locus_point(l, pg, pg);
+  const PawLocus l = make_paw_locus(body::kRearLeft, {30, -10, 0.2}, -25, 20, 18);
+  const body::GroundPointMm bottom = locus_point(l, pg, 0);
+  const body::GroundPointMm top = locus_point(l, pg, pg);
   EXPECT_NEAR(bottom.f_mm, -25, 1e-9);
   EXPECT_NEAR(bottom.s_mm, 20, 1e-9);
   EXPECT_EQ(bottom.h_mm, 0.0);
@@ -87,12 +88,12 @@ TEST(PawLocus, HomePositionsAreTheMiddlesOfBottomAndTopEdges) {
 
 TEST(PawLocus, IsClosedAndContinuousAroundTheCycle) {
   const int pg = 65;
-  const PawLocus l = make_paw_locus(kFrontLeft, {40, 0, 0}, 33, 20, 16);
+  const PawLocus l = make_paw_locus(body::kFrontLeft, {40, 0, 0}, 33, 20, 16);
   for (double t = 0; t < 2 * pg; t += 0.25) {
-    const GroundPointMm a = locus_point(l, pg, t), b = locus_point(l, pg, t + 0.25);
+    const body::GroundPointMm a = locus_point(l, pg, t), b = locus_point(l, pg, t + 0.25);
     EXPECT_LT(std::abs(a.f_mm - b.f_mm) + std::abs(a.h_mm - b.h_mm), 2.0) << t;
   }
-  const GroundPointMm start = locus_point(l, pg, 0), wrapped = locus_point(l, pg, 2 * pg);
+  const body::GroundPointMm start = locus_point(l, pg, 0), wrapped = locus_point(l, pg, 2 * pg);
   EXPECT_NEAR(start.f_mm, wrapped.f_mm, 1e-9);
 }
 

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <vector>
 
+#include "common/body/body_geometry.h"
+#include "common/body/leg_kinematics.h"
 #include "common/core/geometry.h"
 #include "robot/motion/pwalk/kick.h"
 
@@ -32,13 +34,14 @@ std::vector<Sample> run(PWalk& walk, const ParaWalkParams& p, int ticks) {
 
 // The paw of one leg, from the output joints through FK and back to the
 // leg's ground frame with the stance the request asked for.
-GroundPointMm paw_from_joints(const JointFrame& j, int leg, const ParaWalkParams& p, double canter_mm = 0.0) {
-  const LegAngles a{j.leg_rad[3 * leg], j.leg_rad[3 * leg + 1], j.leg_rad[3 * leg + 2]};
-  const LegPointMm q = leg_fk(a, leg_model(leg));
-  return leg_to_ground(q, (is_front(leg) ? p.hf_mm : p.hb_mm) + canter_mm, body_pitch_rad(p.hf_mm, p.hb_mm));
+body::GroundPointMm paw_from_joints(const JointFrame& j, int leg, const ParaWalkParams& p, double canter_mm = 0.0) {
+  const body::LegAngles a{j.leg_rad[3 * leg], j.leg_rad[3 * leg + 1], j.leg_rad[3 * leg + 2]};
+  const body::LegPointMm q = body::leg_fk(a, body::leg_model(leg));
+  return body::leg_to_ground(q, (body::is_front(leg) ? p.hf_mm : p.hb_mm) + canter_mm,
+                             body::body_pitch_rad(p.hf_mm, p.hb_mm));
 }
 
-bool on_ground(const GroundPointMm& g) { return std::abs(g.h_mm) < 1e-6; }
+bool on_ground(const body::GroundPointMm& g) { return std::abs(g.h_mm) < 1e-6; }
 
 TEST(PWalk, ForwardGroundStrokeMovesThePawBackAtConstantSpeed) {
   PWalk walk;
@@ -47,7 +50,7 @@ TEST(PWalk, ForwardGroundStrokeMovesThePawBackAtConstantSpeed) {
   std::vector<double> f;
   // FL's second cycle, ground frames only, measured from the joints.
   for (size_t i = 160; i < s.size(); ++i) {
-    const GroundPointMm g = paw_from_joints(s[i].joints, kFrontLeft, p);
+    const body::GroundPointMm g = paw_from_joints(s[i].joints, body::kFrontLeft, p);
     if (on_ground(g)) f.push_back(g.f_mm);
   }
   ASSERT_GE(f.size(), 80u);
@@ -62,7 +65,7 @@ TEST(PWalk, GroundStrokeLastsAsLongAsTheAirReturn) {
   const ParaWalkParams p = make_para_walk(kFastTrot, 4, 0, 0, 73, 97, 16, 19, 33, 20, -35, 20);  // PG 65
   const std::vector<Sample> s = run(walk, p, 26);  // 130 frames = one cycle
   int ground = 0, air = 0;
-  for (const Sample& x : s) (on_ground(x.trace.paw[kRearLeft]) ? ground : air)++;
+  for (const Sample& x : s) (on_ground(x.trace.paw[body::kRearLeft]) ? ground : air)++;
   EXPECT_EQ(ground, 65);
   EXPECT_EQ(air, 65);
 }
@@ -73,13 +76,13 @@ TEST(PWalk, DiagonalLegsAreOnTheGroundTogetherWhileTheOtherPairIsInTheAir) {
   const std::vector<Sample> s = run(walk, p, 64);
   int checked = 0;
   for (const Sample& x : s) {
-    std::array<GroundPointMm, kNumLegs> g;
-    for (int leg = 0; leg < kNumLegs; ++leg) g[leg] = paw_from_joints(x.joints, leg, p);
-    EXPECT_EQ(on_ground(g[kFrontLeft]), on_ground(g[kRearRight]));
-    EXPECT_EQ(on_ground(g[kFrontRight]), on_ground(g[kRearLeft]));
+    std::array<body::GroundPointMm, body::kNumLegs> g;
+    for (int leg = 0; leg < body::kNumLegs; ++leg) g[leg] = paw_from_joints(x.joints, leg, p);
+    EXPECT_EQ(on_ground(g[body::kFrontLeft]), on_ground(g[body::kRearRight]));
+    EXPECT_EQ(on_ground(g[body::kFrontRight]), on_ground(g[body::kRearLeft]));
     // Corners (liftoff/touchdown) are the only frames with both pairs down.
-    if (!(on_ground(g[kFrontLeft]) && on_ground(g[kFrontRight]))) {
-      EXPECT_NE(on_ground(g[kFrontLeft]), on_ground(g[kFrontRight]));
+    if (!(on_ground(g[body::kFrontLeft]) && on_ground(g[body::kFrontRight]))) {
+      EXPECT_NE(on_ground(g[body::kFrontLeft]), on_ground(g[body::kFrontRight]));
       ++checked;
     }
   }
@@ -110,12 +113,12 @@ TEST(PWalk, TurnOnlyMovesLeftAndRightPawsOppositeWaysForeAndAft) {
   // Frames 1..40: FL and RR on the ground; 40..80: FR and RL. Turning CCW,
   // the body rotates over the stance paws, so relative to the body a left
   // paw moves forward and a right paw back.
-  ASSERT_TRUE(on_ground(s[0].trace.paw[kFrontLeft]) && on_ground(s[39].trace.paw[kFrontLeft]));
-  ASSERT_TRUE(on_ground(s[39].trace.paw[kFrontRight]) && on_ground(s[79].trace.paw[kFrontRight]));
-  EXPECT_GT(f_at(40, kFrontLeft) - f_at(1, kFrontLeft), 5.0);
-  EXPECT_LT(f_at(40, kRearRight) - f_at(1, kRearRight), -5.0);
-  EXPECT_LT(f_at(80, kFrontRight) - f_at(40, kFrontRight), -5.0);
-  EXPECT_GT(f_at(80, kRearLeft) - f_at(40, kRearLeft), 5.0);
+  ASSERT_TRUE(on_ground(s[0].trace.paw[body::kFrontLeft]) && on_ground(s[39].trace.paw[body::kFrontLeft]));
+  ASSERT_TRUE(on_ground(s[39].trace.paw[body::kFrontRight]) && on_ground(s[79].trace.paw[body::kFrontRight]));
+  EXPECT_GT(f_at(40, body::kFrontLeft) - f_at(1, body::kFrontLeft), 5.0);
+  EXPECT_LT(f_at(40, body::kRearRight) - f_at(1, body::kRearRight), -5.0);
+  EXPECT_LT(f_at(80, body::kFrontRight) - f_at(40, body::kFrontRight), -5.0);
+  EXPECT_GT(f_at(80, body::kRearLeft) - f_at(40, body::kRearLeft), 5.0);
 }
 
 double stance_body_height_range_mm(const ParaWalkParams& p) {
@@ -123,12 +126,12 @@ double stance_body_height_range_mm(const ParaWalkParams& p) {
   const std::vector<Sample> s = run(walk, p, 52);  // two 130-frame cycles at PG 65
   double lo = 1e9, hi = -1e9;
   for (const Sample& x : s) {
-    for (int leg : {kFrontLeft, kFrontRight}) {
+    for (int leg : {body::kFrontLeft, body::kFrontRight}) {
       if (!on_ground(x.trace.paw[leg])) continue;
       // Shoulder height above a stance paw, from the output joints.
-      const LegAngles a{x.joints.leg_rad[3 * leg], x.joints.leg_rad[3 * leg + 1], x.joints.leg_rad[3 * leg + 2]};
-      const LegPointMm q = leg_fk(a, leg_model(leg));
-      const double pitch = body_pitch_rad(p.hf_mm, p.hb_mm);
+      const body::LegAngles a{x.joints.leg_rad[3 * leg], x.joints.leg_rad[3 * leg + 1], x.joints.leg_rad[3 * leg + 2]};
+      const body::LegPointMm q = body::leg_fk(a, body::leg_model(leg));
+      const double pitch = body::body_pitch_rad(p.hf_mm, p.hb_mm);
       const double height = q.x_mm * std::sin(pitch) + q.y_mm * std::cos(pitch);
       lo = std::min(lo, height);
       hi = std::max(hi, height);
@@ -281,7 +284,7 @@ TEST(PWalk, AppendixStrokesStayInsideTheWorkspaceOnTheGround) {
       q.turn_ccw_deg = p.turn_ccw_deg;
       PWalk walk;
       for (const Sample& x : run(walk, q, 40)) {
-        for (int leg = 0; leg < kNumLegs; ++leg) {
+        for (int leg = 0; leg < body::kNumLegs; ++leg) {
           const bool allowed = type == kFastTrot && !on_ground(x.trace.paw[leg]);
           if (!allowed) {
             EXPECT_FALSE(x.trace.clamped[leg]) << type << " leg " << leg << " step " << x.trace.step;
