@@ -12,6 +12,4 @@ legged_project_target(legged_referee_core)
 
 add_subdirectory(tournament)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
-  add_subdirectory(app)
-endif()
+add_subdirectory(app)

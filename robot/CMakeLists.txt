@@ -7,6 +7,7 @@ add_library(legged_robot_core STATIC
   perception/perceive.cpp
   perception/sanity_checks.cpp
   localisation/world_model.cpp
+  localisation/localised_world_model.cpp
   behaviour/simple_behaviour.cpp
   behaviour/behaviour.cpp
   behaviour/seed_behaviour.cpp
@@ -45,11 +46,11 @@ add_library(legged_robot_core STATIC
   behaviour/challenge/obstacle_avoidance.cpp
   motion/motion.cpp
   motion/pwalk_motion.cpp)
-target_link_libraries(legged_robot_core PUBLIC legged_common legged_pwalk legged_vision)
+target_link_libraries(legged_robot_core PUBLIC legged_common legged_pwalk legged_vision legged_localisers)
 legged_project_target(legged_robot_core)
 
 # Stage libraries that grow beside the foundation's thin stages.
-foreach(stage localisation/seed motion/pwalk vision perception/figure perception/robots)
+foreach(stage localisation motion/pwalk vision perception/figure perception/robots)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

@@ -18,6 +18,4 @@ legged_project_target(legged_worldsim_core)
 
 add_subdirectory(journal)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
-  add_subdirectory(app)
-endif()
+add_subdirectory(app)

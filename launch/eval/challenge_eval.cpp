@@ -96,7 +96,7 @@ ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgr
   }
 
   const double limit_s = setup.time_limit_s > 0.0 ? setup.time_limit_s : rules_time_limit_s(setup.kind);
-  const int64_t limit_ticks = static_cast<int64_t>(std::llround(limit_s / robot::kTickS));
+  const int64_t limit_ticks = static_cast<int64_t>(std::llround(limit_s / kTickS));
   GameState game = playing_state(team, limit_s);
   std::array<worldsim::RobotCommand, kMaxRobots> commands{};
   for (const PlacedRobot& r : out.layout.obstacles) commands[r.wire_id].present = true;  // they stand
@@ -106,7 +106,7 @@ ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgr
 
   while (out.ticks < limit_ticks) {
     game.tick = world.tick();
-    game.half_remaining_s = limit_s - out.ticks * robot::kTickS;
+    game.half_remaining_s = limit_s - out.ticks * kTickS;
     const worldsim::Scene scene = worldsim::scene_of(world);
     for (size_t i = 0; i < brains.size(); ++i) {
       const int w = out.layout.players[i].wire_id;
@@ -141,7 +141,7 @@ ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgr
     }
     if (progress && out.ticks % kChallengeProgressTicks == 0) progress(out.ticks);
   }
-  out.time_s = out.ticks * robot::kTickS;
+  out.time_s = out.ticks * kTickS;
   out.ball_to_goal_m = out.scored ? 0.0 : (world.ball().position_m - target).norm();
   for (const PlacedRobot& r : out.layout.players) out.kicks += world.robot(r.wire_id).kicks;
   return out;

@@ -30,7 +30,6 @@ using robot::JointAngles;
 using robot::Odometry;
 using robot::WalkCommand;
 
-constexpr double kTickS = worldsim::kTickSeconds;
 
 // Scripted motion as body rates (m/s, rad/s); the head is scripted apart.
 struct Rates {

@@ -24,7 +24,7 @@ std::vector<ShootoutEvalCell> evaluate_shootout_kicks(const ShootoutEvalSetup& s
         ticks += outcome.ticks;
       }
       cell.kicks = setup.kicks;
-      cell.mean_kick_s = setup.kicks > 0 ? ticks * worldsim::kTickSeconds / setup.kicks : 0.0;
+      cell.mean_kick_s = setup.kicks > 0 ? ticks * kTickS / setup.kicks : 0.0;
       cells.push_back(cell);
     }
   }

@@ -66,8 +66,8 @@ WalkTrialResult run_walk_trial(const WalkEvalSetup& setup, const WalkTrialSpec& 
   config.head = setup.robot.head;
   config.calibration = setup.robot.odometry_calibration;
   pw::PWalk walk(config);
-  const int warmup = static_cast<int>(std::lround(setup.warmup_s / worldsim::kTickSeconds));
-  const int measured = static_cast<int>(std::lround(setup.measure_s / worldsim::kTickSeconds));
+  const int warmup = static_cast<int>(std::lround(setup.warmup_s / kTickS));
+  const int measured = static_cast<int>(std::lround(setup.measure_s / kTickS));
 
   WalkTrialResult r;
   r.name = spec.name;
@@ -89,7 +89,7 @@ WalkTrialResult run_walk_trial(const WalkEvalSetup& setup, const WalkTrialSpec& 
     c.present = true;
     c.has_leg_frames = true;
     c.walk_type = spec.params.walk_type;
-    for (int k = 0; k < worldsim::kSubstepsPerTick; ++k) c.leg_frames[k] = frames[k].leg_rad;
+    for (int k = 0; k < kSubstepsPerTick; ++k) c.leg_frames[k] = frames[k].leg_rad;
     c.head_tilt_rad = frames[4].head_tilt_rad;
     c.head_pan_rad = frames[4].head_pan_rad;
     const Pose2D before = world.robot(kRobot).pose;

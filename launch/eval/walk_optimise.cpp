@@ -77,7 +77,7 @@ WalkCandidate evaluate_walk(const WalkEvalSetup& setup, const WalkOptimiseSpec& 
   c.trial = run_walk_trial(setup, t);
   c.simulated = true;
   const WalkTrialResult& r = c.trial;
-  const double frames = std::max(1.0, std::round(setup.measure_s / worldsim::kTickSeconds) * worldsim::kSubstepsPerTick);
+  const double frames = std::max(1.0, std::round(setup.measure_s / kTickS) * kSubstepsPerTick);
   c.clamped_fraction = r.clamped_frames / frames;
   if (spec.max_clamped_fraction >= 0.0 && c.clamped_fraction > spec.max_clamped_fraction + 1e-12) {
     c.violation = fmt("IK clamped %.1f %% of frames (reach, joint limits), beyond %.1f %%", 100.0 * c.clamped_fraction,

@@ -83,7 +83,7 @@ worldsim::RobotCommand body_command(const robot::WalkCommand& walk, const robot:
 
 worldsim::RobotCommand body_command(const robot::RobotOutputs& out) {
   worldsim::RobotCommand c = body_command(out.walk, out.frames.back());
-  for (int k = 0; k < worldsim::kSubstepsPerTick; ++k) c.leg_frames[k] = out.frames[k].leg_rad;
+  for (int k = 0; k < kSubstepsPerTick; ++k) c.leg_frames[k] = out.frames[k].leg_rad;
   c.has_leg_frames = true;
   return c;
 }

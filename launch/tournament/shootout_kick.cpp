@@ -19,7 +19,6 @@ namespace legged::launch {
 
 namespace {
 
-constexpr double kTickS = worldsim::kTickSeconds;
 // Placement jitter of the striker (a hand placement is never exact).
 constexpr double kJitterLateralM = 0.02;
 constexpr double kJitterHeadingRad = 0.03;

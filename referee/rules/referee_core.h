@@ -85,12 +85,12 @@
 #include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "common/core/status.h"
+#include "common/core/timing.h"
 #include "common/field/field_model.h"
 
 namespace legged::referee {
 
 // One tick of simulated time (DESIGN section 4).
-constexpr double kTickS = 0.04;
 
 // Whole ticks nearest to a duration (negative durations give 0).
 int64_t ticks_for_s(double duration_s);

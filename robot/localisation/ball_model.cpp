@@ -1,4 +1,4 @@
-#include "robot/localisation/seed/ball_model.h"
+#include "robot/localisation/ball_model.h"
 
 #include <algorithm>
 

@@ -8,7 +8,7 @@
 #include "common/core/rng.h"
 #include "common/field/kickoff.h"
 #include "robot/localisation/mcl/mcl_localiser.h"
-#include "robot/localisation/seed/percepts_adapter.h"
+#include "robot/localisation/percepts_adapter.h"
 #include "robot/localisation/seed/seed_localiser.h"
 
 namespace legged::robot {

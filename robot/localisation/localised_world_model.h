@@ -12,7 +12,7 @@
 //     and on the first update the localiser is reset to kickoff_pose(...),
 //     exactly as DeadReckoningWorldModel; those ticks observe nothing.
 //     Otherwise the localiser is fed the odometry, then this tick's beacon
-//     and goal observations (seed/percepts_adapter.h), and the pose and
+//     and goal observations (percepts_adapter.h), and the pose and
 //     pose_confidence are its estimate, converted to the field frame.
 //   - ball: BallModel (seed 5.3), a team-frame point kept while unseen.
 //     relative_m is this tick's sighting when the ball is seen (the
@@ -20,7 +20,7 @@
 //     confidence is the BallModel's. last_sighting/age_s as the dead-
 //     reckoning model. Forgotten on entering READY.
 //   - obstacles: ObstacleModel, fed outside READY/SET with every robot the
-//     percepts report (seed/percepts_adapter.h) and by observe_obstacle().
+//     percepts report (percepts_adapter.h) and by observe_obstacle().
 //   - goals and beacons: derive_from_pose (world_model.h).
 // The team frame depends on which goal the team attacks; when that changes
 // (half time) a fresh localiser is made for the new frame.
@@ -32,9 +32,9 @@
 #include <memory>
 
 #include "common/config/team_config.h"
-#include "robot/localisation/seed/ball_model.h"
-#include "robot/localisation/seed/localiser.h"
-#include "robot/localisation/seed/obstacle_model.h"
+#include "robot/localisation/ball_model.h"
+#include "robot/localisation/localiser.h"
+#include "robot/localisation/obstacle_model.h"
 #include "robot/localisation/world_model.h"
 
 namespace legged::robot {

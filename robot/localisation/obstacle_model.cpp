@@ -1,4 +1,4 @@
-#include "robot/localisation/seed/obstacle_model.h"
+#include "robot/localisation/obstacle_model.h"
 
 #include <cmath>
 

@@ -16,7 +16,7 @@
 #include <array>
 
 #include "common/core/geometry.h"
-#include "robot/localisation/seed/localiser.h"
+#include "robot/localisation/localiser.h"
 
 namespace legged::robot::localisation {
 

@@ -1,4 +1,4 @@
-#include "robot/localisation/seed/percepts_adapter.h"
+#include "robot/localisation/percepts_adapter.h"
 
 namespace legged::robot::localisation {
 

@@ -14,9 +14,9 @@
 #include <optional>
 #include <vector>
 
-#include "robot/localisation/seed/ball_model.h"
-#include "robot/localisation/seed/localiser.h"
-#include "robot/localisation/seed/obstacle_model.h"
+#include "robot/localisation/ball_model.h"
+#include "robot/localisation/localiser.h"
+#include "robot/localisation/obstacle_model.h"
 #include "robot/perception/percepts.h"
 
 namespace legged::robot::localisation {

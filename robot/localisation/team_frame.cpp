@@ -1,4 +1,4 @@
-#include "robot/localisation/seed/localiser.h"
+#include "robot/localisation/localiser.h"
 
 namespace legged::robot::localisation {
 

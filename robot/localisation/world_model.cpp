@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "common/field/kickoff.h"
-#include "robot/localisation/seed/localiser.h"
+#include "robot/localisation/localiser.h"
 
 namespace legged::robot {
 

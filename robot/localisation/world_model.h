@@ -33,13 +33,12 @@
 #include "common/core/game_state.h"
 #include "common/core/geometry.h"
 #include "common/core/robot_id.h"
+#include "common/core/timing.h"
 #include "common/field/field_model.h"
 #include "robot/core/robot_brain.h"
 #include "robot/perception/percepts.h"
 
 namespace legged::robot {
-
-constexpr double kTickS = 0.04;
 
 struct BallBelief {
   bool known = false;           // seen at least once since the last forget

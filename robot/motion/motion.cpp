@@ -23,7 +23,7 @@ MotionOutput run_motion(const WalkCommand& cmd, const JointAngles& current, cons
   }
   tilt_target = std::clamp(tilt_target, head.tilt_min_rad, head.tilt_max_rad);
   pan_target = std::clamp(pan_target, head.pan_min_rad, head.pan_max_rad);
-  const double max_move_rad = head.max_speed_radps * kMotionTickS;
+  const double max_move_rad = head.max_speed_radps * kTickS;
   const double tilt_move = clamp_abs(tilt_target - current.head_tilt_rad, max_move_rad);
   const double pan_move = clamp_abs(pan_target - current.head_pan_rad, max_move_rad);
 
@@ -43,7 +43,7 @@ MotionOutput run_motion(const WalkCommand& cmd, const JointAngles& current, cons
     const double forward_mps = clamp_abs(cmd.forward_m_per_step / period_s, model.walk.max_forward_mps);
     const double left_mps = clamp_abs(cmd.left_m_per_step / period_s, model.walk.max_left_mps);
     const double turn_radps = clamp_abs(cmd.turn_ccw_rad_per_step / period_s, model.walk.max_turn_radps);
-    out.odometry = {forward_mps * kMotionTickS, left_mps * kMotionTickS, turn_radps * kMotionTickS};
+    out.odometry = {forward_mps * kTickS, left_mps * kTickS, turn_radps * kTickS};
   }
   return out;
 }

@@ -23,12 +23,12 @@
 
 #include "common/config/robot_model.h"
 #include "common/config/team_config.h"
+#include "common/core/timing.h"
 #include "robot/core/robot_brain.h"
 
 namespace legged::robot {
 
 constexpr int kFramesPerTick = 5;
-constexpr double kMotionTickS = 0.04;
 constexpr int kHeadOnlyWalkType = 255;
 
 // Per leg (FL, FR, RL, RR): rotator, shoulder, knee, in radians.

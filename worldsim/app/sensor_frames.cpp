@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/core/timing.h"
 #include "worldsim/app/msg_convert.h"
 #include "worldsim/sensors/robot_sensors.h"
 
@@ -9,7 +10,6 @@ namespace legged::worldsim {
 
 namespace {
 
-constexpr double kFramePeriodS = 0.04;  // one tick, one camera frame
 
 ImageCameraDef at_model_resolution(ImageCameraDef def, const RobotModel& model) {
   def.width_px = model.camera.width_px;
@@ -41,7 +41,7 @@ void SensorFrameRenderer::fill(const Scene& scene, int wire_id, uint32_t game_re
   }
   fill_sensor_frame(world_, wire_id, game_revision, BlobList{}, sensors, out);
   std::optional<double>& last_pan = last_pan_rad_[wire_id];
-  const double pan_rate_radps = last_pan ? (sensors.head_pan_rad - *last_pan) / kFramePeriodS : 0.0;
+  const double pan_rate_radps = last_pan ? (sensors.head_pan_rad - *last_pan) / kTickS : 0.0;
   last_pan = sensors.head_pan_rad;
   const double angular_speed_radps = world_.robot(wire_id).omega_radps + pan_rate_radps;
   const YuvFrame frame = image_camera_->render(scene, wire_id, world_.def().seed, world_.tick(), angular_speed_radps);

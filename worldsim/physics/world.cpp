@@ -16,7 +16,7 @@ namespace legged::worldsim {
 
 namespace {
 
-constexpr double kSubstepSeconds = kTickSeconds / kSubstepsPerTick;
+constexpr double kSubstepSeconds = kTickS / kSubstepsPerTick;
 constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
 
@@ -359,7 +359,7 @@ void World::step(const std::array<RobotCommand, kMaxRobots>& commands) {
 }
 
 int64_t World::tick() const { return impl_->tick; }
-double World::sim_time_s() const { return static_cast<double>(impl_->tick) * kTickSeconds; }
+double World::sim_time_s() const { return static_cast<double>(impl_->tick) * kTickS; }
 bool World::paused() const { return impl_->paused; }
 const BallState& World::ball() const { return impl_->ball; }
 const RobotState& World::robot(int wire_id) const { return impl_->robots.at(static_cast<size_t>(wire_id)); }

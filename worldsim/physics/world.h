@@ -29,12 +29,10 @@
 #include "common/config/robot_model.h"
 #include "common/core/geometry.h"
 #include "common/core/robot_id.h"
+#include "common/core/timing.h"
 #include "common/field/field_model.h"
 
 namespace legged::worldsim {
-
-constexpr double kTickSeconds = 0.040;
-constexpr int kSubstepsPerTick = 5;  // 8 ms effector frames
 
 struct PhysicsDef {
   // Walk slip: per robot and tick the achieved body speed is the commanded

@@ -6,7 +6,7 @@
 //
 // REQUIRES: the team landmarks, MclParams, an RngStream (the robot's seeded
 //           stream: all randomness comes from it), then per camera frame
-//           odometry() and observe() (localiser.h).
+//           odometry() and observe() (robot/localisation/localiser.h).
 // PROVIDES: estimate(): the weighted mean (circular mean for the heading) of
 //           the best particle cluster (particle_set.h) with a confidence
 //           from its weight share and spread. The estimate follows one
@@ -49,7 +49,7 @@
 
 #include "common/core/rng.h"
 #include "robot/localisation/mcl/particle_set.h"
-#include "robot/localisation/seed/localiser.h"
+#include "robot/localisation/localiser.h"
 
 namespace legged::robot::localisation {
 

@@ -3,7 +3,7 @@
 // nudge, and goal-heading correction near a goal.
 //
 // REQUIRES: the team landmarks (make_team_landmarks), SeedLocaliserParams,
-//           then per camera frame odometry() and observe() (localiser.h).
+//           then per camera frame odometry() and observe() (robot/localisation/localiser.h).
 // PROVIDES: estimate() (team frame) with the robot confidence factor.
 // Rules, in the order observe() applies them each frame:
 //   1. The confidence decays by params.confidence_decay_per_frame (the seed
@@ -45,7 +45,7 @@
 
 #include <vector>
 
-#include "robot/localisation/seed/localiser.h"
+#include "robot/localisation/localiser.h"
 #include "robot/localisation/seed/seed_update.h"
 #include "robot/localisation/seed/triangulation.h"
 

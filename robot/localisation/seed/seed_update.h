@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "common/core/geometry.h"
-#include "robot/localisation/seed/localiser.h"
+#include "robot/localisation/localiser.h"
 
 namespace legged::robot::localisation {
 

@@ -5,26 +5,16 @@ legged_add_unit_test(launch_tests
 legged_add_unit_test(tournament_launch_tests
   SOURCES tournament_teams_test.cpp shootout_kick_test.cpp tournament_progress_test.cpp
   LIBS legged_tournament_command)
-# The walk-eval harness test, once launch/eval defines legged_walk_eval.
-if(TARGET legged_walk_eval)
-  legged_add_unit_test(launch_walk_eval_test SOURCES walk_eval_test.cpp LIBS legged_walk_eval)
-  legged_add_unit_test(launch_walk_optimise_test SOURCES walk_optimise_test.cpp LIBS legged_walk_optimise)
-endif()
+# The walk-eval harness and the walk optimiser.
+legged_add_unit_test(launch_walk_eval_test SOURCES walk_eval_test.cpp LIBS legged_walk_eval)
+legged_add_unit_test(launch_walk_optimise_test SOURCES walk_optimise_test.cpp LIBS legged_walk_optimise)
 # The match-eval harness (whole matches in one process).
-if(TARGET legged_match_eval)
-  legged_add_unit_test(launch_match_eval_test SOURCES match_eval_test.cpp LIBS legged_match_eval)
-endif()
+legged_add_unit_test(launch_match_eval_test SOURCES match_eval_test.cpp LIBS legged_match_eval)
 # The vision-eval harness (onboard vision on held-out rendered images).
-if(TARGET legged_vision_eval)
-  legged_add_unit_test(launch_vision_eval_test SOURCES vision_eval_test.cpp LIBS legged_vision_eval)
-  add_dependencies(launch_vision_eval_test default_colour_table)
-endif()
+legged_add_unit_test(launch_vision_eval_test SOURCES vision_eval_test.cpp LIBS legged_vision_eval)
+add_dependencies(launch_vision_eval_test default_colour_table)
 # The challenge harness and command (`legged challenge`).
-if(TARGET legged_challenge_command)
-  legged_add_unit_test(launch_challenge_test SOURCES challenge_test.cpp LIBS legged_challenge_command)
-endif()
+legged_add_unit_test(launch_challenge_test SOURCES challenge_test.cpp LIBS legged_challenge_command)
 # The shoot-out kick table and its command (`legged shootout-eval`).
-if(TARGET legged_shootout_eval_command)
-  legged_add_unit_test(launch_shootout_eval_test SOURCES shootout_eval_test.cpp LIBS legged_shootout_eval_command)
-endif()
+legged_add_unit_test(launch_shootout_eval_test SOURCES shootout_eval_test.cpp LIBS legged_shootout_eval_command)
 add_subdirectory(scenario)

@@ -274,7 +274,7 @@ TEST(WorldTest, HeadMovesAtServoSpeedAndIsClamped) {
   c[0].head_tilt_rad = -5.0;
   c[0].head_pan_rad = 0.1;
   w->step(c);
-  EXPECT_NEAR(w->robot(0).head_tilt_rad, -head.max_speed_radps * kTickSeconds, 1e-9);
+  EXPECT_NEAR(w->robot(0).head_tilt_rad, -head.max_speed_radps * kTickS, 1e-9);
   EXPECT_NEAR(w->robot(0).head_pan_rad, 0.1, 1e-9);
   run(w.get(), c, 25);
   EXPECT_DOUBLE_EQ(w->robot(0).head_tilt_rad, head.tilt_min_rad);

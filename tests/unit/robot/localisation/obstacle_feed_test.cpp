@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "robot/localisation/localised_world_model.h"
-#include "robot/localisation/seed/percepts_adapter.h"
+#include "robot/localisation/percepts_adapter.h"
 
 namespace legged::robot {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "common/core/rng.h"
-#include "robot/localisation/seed/ball_model.h"
-#include "robot/localisation/seed/obstacle_model.h"
-#include "robot/localisation/seed/percepts_adapter.h"
+#include "robot/localisation/ball_model.h"
+#include "robot/localisation/obstacle_model.h"
+#include "robot/localisation/percepts_adapter.h"
 #include "robot/localisation/seed/seed_update.h"
 
 namespace legged::robot::localisation {

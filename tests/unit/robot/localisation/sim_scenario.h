@@ -9,7 +9,7 @@
 
 #include "common/core/rng.h"
 #include "common/field/field_model.h"
-#include "robot/localisation/seed/localiser.h"
+#include "robot/localisation/localiser.h"
 
 namespace legged::robot::localisation::testing {
 
