@@ -76,7 +76,16 @@ ScenarioOutcome run_one(const Scenario& sc, const ScenarioOptions& o, int index)
   }
   ScenarioDriver driver(sc, std::move(*probe));
   m.driver = &driver;
+  // stdout carries only the scenario reports: the match's own lines go to stderr.
+  std::fflush(stdout);
+  const int saved_stdout = dup(STDOUT_FILENO);
+  dup2(STDERR_FILENO, STDOUT_FILENO);
   out.match_exit_code = run_match(m);
+  std::fflush(stdout);
+  if (saved_stdout >= 0) {
+    dup2(saved_stdout, STDOUT_FILENO);
+    close(saved_stdout);
+  }
   out.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   out.ticks = driver.last_tick();
   out.steps_done = driver.timeline().steps_done();

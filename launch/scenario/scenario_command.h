@@ -9,7 +9,8 @@
 // expected/seen). A failed scenario keeps its match result and --log
 // (WorldTruth every tick, GameState changes) under --out; a passed one
 // removes them unless --keep. --junit writes JUnit XML, --json prints one
-// JSON object per scenario and, last, one for the suite.
+// JSON object per scenario and, last, one for the suite; stdout carries
+// nothing else (each match's own summary lines go to stderr).
 // Exit: 0 all passed, 1 any failed, 2 bad input.
 #pragma once
 

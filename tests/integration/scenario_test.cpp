@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "tests/integration/process_runner.h"
 
@@ -67,6 +68,14 @@ TEST(Scenario, AFailingScenarioExitsOneWithJUnitJsonAndItsKeptFiles) {
   const std::string xml = read(junit);
   EXPECT_NE(xml.find("<testsuite name=\"legged scenario\" tests=\"1\" failures=\"1\""), std::string::npos) << xml;
   EXPECT_NE(xml.find("<failure message=\"" + where + "\""), std::string::npos) << xml;
+  // stdout is the reports only: one object for the scenario, one for the suite.
+  std::istringstream lines(r.out);
+  int objects = 0;
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_FALSE(nlohmann::json::parse(line, nullptr, false).is_discarded()) << "not JSON on stdout: " << line;
+    ++objects;
+  }
+  EXPECT_EQ(objects, 2);
   const nlohmann::json suite = last_json_line(r.out);
   ASSERT_FALSE(suite.is_discarded()) << r.out;
   EXPECT_EQ(suite["failed"], 1);
