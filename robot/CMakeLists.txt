@@ -6,6 +6,9 @@ add_library(legged_robot_core STATIC
   perception/camera_view.cpp
   perception/perceive.cpp
   perception/sanity_checks.cpp
+  perception/robots/recognise_robots.cpp
+  perception/robots/robot_sanity_checks.cpp
+  perception/robots/fitted_robot_distance.cpp
   localisation/world_model.cpp
   localisation/localised_world_model.cpp
   behaviour/simple_behaviour.cpp
@@ -46,8 +49,14 @@ add_library(legged_robot_core STATIC
   behaviour/challenge/obstacle_avoidance.cpp
   motion/motion.cpp
   motion/pwalk_motion.cpp)
-target_link_libraries(legged_robot_core PUBLIC legged_common legged_pwalk legged_vision legged_localisers)
+target_link_libraries(legged_robot_core PUBLIC legged_common legged_pwalk legged_vision legged_localisers
+                      legged_robot_rra)
 legged_project_target(legged_robot_core)
+# The robot distance curve the build fitted (fitted_robot_distance.cpp
+# compiles in robot_distance_fit.generated.h, made by tools/CMakeLists.txt's
+# robot_distance_fit_header target).
+target_include_directories(legged_robot_core PRIVATE ${CMAKE_BINARY_DIR}/robot_distance_fit)
+add_dependencies(legged_robot_core robot_distance_fit_header)
 
 # Stage libraries that grow beside the foundation's thin stages.
 foreach(stage localisation motion/pwalk vision perception/figure perception/robots)
