@@ -184,10 +184,10 @@ int main(int argc, char** argv) {
     const uint64_t seed = o.seed + static_cast<uint64_t>(i);
     const std::string chaos = std::to_string(o.seed * 1000 + static_cast<uint64_t>(i)) + ":" + std::to_string(o.kills);
     const std::string tag = o.out + "/match-" + std::to_string(i);
-    std::vector<std::string> argv = match_argv(seed, o.domain_base, tag + ".json");
-    argv.push_back("--chaos");
-    argv.push_back(chaos);
-    const Run c = run(argv, tag + ".log", tag + ".json", o.timeout_s);
+    std::vector<std::string> match_args = match_argv(seed, o.domain_base, tag + ".json");
+    match_args.push_back("--chaos");
+    match_args.push_back(chaos);
+    const Run c = run(match_args, tag + ".log", tag + ".json", o.timeout_s);
     const Run twin =
         run(match_argv(seed, o.domain_base + 1, tag + "-twin.json"), tag + "-twin.log", tag + "-twin.json", o.timeout_s);
 

@@ -72,11 +72,11 @@ Expected<TeamConfig> TeamConfig::load(const std::string& path) {
     const std::filesystem::path team_dir = std::filesystem::path(path).parent_path();
     const bool is_file = profile.find('/') != std::string::npos ||
                          (profile.size() > 5 && profile.compare(profile.size() - 5, 5, ".yaml") == 0);
-    const std::filesystem::path file = is_file ? (std::filesystem::path(profile).is_absolute()
-                                                      ? std::filesystem::path(profile)
-                                                      : team_dir / profile)
-                                               : team_dir / ".." / "walks" / (profile + ".yaml");
-    auto loaded = WalkProfile::load(file.lexically_normal().string());
+    const std::filesystem::path walk_file = is_file ? (std::filesystem::path(profile).is_absolute()
+                                                           ? std::filesystem::path(profile)
+                                                           : team_dir / profile)
+                                                    : team_dir / ".." / "walks" / (profile + ".yaml");
+    auto loaded = WalkProfile::load(walk_file.lexically_normal().string());
     if (!loaded) {
       walk.fail("profile", "'" + profile + "': " + loaded.status().message());
     } else {

@@ -9,6 +9,8 @@
 //   write-actuator          publishes ActuatorCommands for robot --as (a wire
 //                           id's name, "red-2") in --partition
 //   read-team               reads legged/TeamMessage/<--team> on all six robot partitions
+//                           (the secure robots' writers), or with --default-partition on
+//                           the default one (plain robots' writers)
 //
 // It prints one JSON line: {"participant": bool, "endpoint": bool (writer or
 // reader created), "matched": the most peers matched at once, "written" or
@@ -52,6 +54,7 @@ struct Args {
   int domain = -1;
   std::string profile, keys_dir, identity, action, as_robot = "red-2", partition, team = "blue";
   double seconds = 5.0;
+  bool default_partition = false;
 };
 
 int usage(const std::string& what) {
@@ -114,6 +117,7 @@ int main(int argc, char** argv) {
     else if (k == "--partition") a.partition = next();
     else if (k == "--team") a.team = next();
     else if (k == "--seconds") a.seconds = std::atof(next().c_str());
+    else if (k == "--default-partition") a.default_partition = true;
     else if (k[0] != '-' && a.action.empty()) a.action = k;
     else return usage("unknown argument '" + k + "'");
   }
@@ -146,10 +150,10 @@ int main(int argc, char** argv) {
     code = run_writer(p, a, fdds::TypeSupport(new legged::msg::RefereeCommandPubSubType()), "legged/RefereeCommand",
                       "referee_command_writer",
                       [](void* s, int n) {
-                        auto* c = static_cast<legged::msg::RefereeCommand*>(s);
-                        c->command_id("probe/" + std::to_string(n));
-                        c->verb("goal");
-                        c->args({"red"});
+                        auto* command = static_cast<legged::msg::RefereeCommand*>(s);
+                        command->command_id("probe/" + std::to_string(n));
+                        command->verb("goal");
+                        command->args({"red"});
                       },
                       &c);
   } else if (a.action == "write-game-state") {
@@ -157,11 +161,11 @@ int main(int argc, char** argv) {
     code = run_writer(p, a, fdds::TypeSupport(new legged::msg::GameStatePubSubType()), "legged/GameState",
                       "game_state_writer",
                       [](void* s, int n) {
-                        auto* g = static_cast<legged::msg::GameState*>(s);
-                        g->revision(1000000 + n);
-                        g->tick(0);
-                        g->teams()[0].score(9);
-                        g->teams()[1].score(9);
+                        auto* game = static_cast<legged::msg::GameState*>(s);
+                        game->revision(1000000 + n);
+                        game->tick(0);
+                        game->teams()[0].score(9);
+                        game->teams()[1].score(9);
                       },
                       &g);
   } else if (a.action == "write-actuator") {
@@ -172,9 +176,9 @@ int main(int argc, char** argv) {
     code = run_writer(p, a, fdds::TypeSupport(new legged::msg::ActuatorCommandPubSubType()), "legged/ActuatorCommand",
                       "actuator_command_writer",
                       [wire](void* s, int n) {
-                        auto* c = static_cast<legged::msg::ActuatorCommand*>(s);
-                        c->robot_id(wire);
-                        c->tick(n);
+                        auto* command = static_cast<legged::msg::ActuatorCommand*>(s);
+                        command->robot_id(wire);
+                        command->tick(n);
                       },
                       &c);
   } else if (a.action == "read-team") {
@@ -182,7 +186,9 @@ int main(int argc, char** argv) {
     type.register_type(p);
     fdds::Topic* topic = p->create_topic("legged/TeamMessage/" + a.team, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     fdds::SubscriberQos sq = fdds::SUBSCRIBER_QOS_DEFAULT;
-    for (const auto& part : legged::dds::all_robot_partitions()) sq.partition().push_back(part.c_str());
+    if (!a.default_partition) {
+      for (const auto& part : legged::dds::all_robot_partitions()) sq.partition().push_back(part.c_str());
+    }
     fdds::Subscriber* sub = topic ? p->create_subscriber(sq) : nullptr;
     fdds::DataReader* r = sub ? sub->create_datareader_with_profile(topic, "team_message_reader") : nullptr;
     if (!r) {

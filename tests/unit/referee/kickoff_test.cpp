@@ -60,9 +60,9 @@ TEST_P(KickoffPoseTest, EveryRobotInsideItsOwnHalfFacingTheTargetGoalAndApart) {
 
 INSTANTIATE_TEST_SUITE_P(BothEndsBothKickers, KickoffPoseTest,
                          ::testing::Combine(::testing::Bool(), ::testing::Values(TeamColour::kRed, TeamColour::kBlue)),
-                         [](const auto& info) {
-                           return std::string(std::get<0>(info.param) ? "RedAttacksYellow" : "RedAttacksBlue") +
-                                  (std::get<1>(info.param) == TeamColour::kRed ? "_RedKicks" : "_BlueKicks");
+                         [](const auto& test) {
+                           return std::string(std::get<0>(test.param) ? "RedAttacksYellow" : "RedAttacksBlue") +
+                                  (std::get<1>(test.param) == TeamColour::kRed ? "_RedKicks" : "_BlueKicks");
                          });
 
 TEST(KickoffPose, KickingOffStrikerStandsJustBehindTheCentreSpot) {

@@ -215,7 +215,7 @@ TEST(PathPlanner, ADestinationOnAnObstacleIsMovedJustOutsideItsCircle) {
   const PathPlan between = plan_path(kField, {-1, 0}, {0.5, 0.0}, pair, kParams);
   ASSERT_TRUE(between.found);
   EXPECT_TRUE(between.goal_moved);
-  for (const Vec2& o : pair) EXPECT_GE((between.goal_m - o).norm(), 0.3);
+  for (const Vec2& centre : pair) EXPECT_GE((between.goal_m - centre).norm(), 0.3);
   EXPECT_GE(min_clearance_m(between.path_m, pair), 0.3 - 1e-9);
   // At the centre of a ring of three more: every point round it is inside
   // the ring's hull. Not found, and said so.
