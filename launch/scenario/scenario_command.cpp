@@ -28,7 +28,7 @@ CLI::App* add_scenario_command(CLI::App& app, ScenarioOptions& o) {
       "run scenario tests: each YAML file sets up a match, drives the referee, injects faults and\n"
       "asserts what must happen, over the real processes (format: docs/scenarios.md)\n"
       "  exit: 0 every scenario passed, 1 one failed, 2 a bad file (error: FILE:LINE: what)");
-  sub->add_option("files", o.files, "scenario files (tests/scenarios/*.yaml)")->required()->check(CLI::ExistingFile);
+  sub->add_option("files", o.files, "scenario files (tests/scenarios/*.yaml)")->required();
   sub->add_option("--junit", o.junit_path, "write JUnit XML here (one testcase per scenario)");
   sub->add_flag("--json", o.json, "print one JSON object per scenario, and last one for the suite");
   sub->add_option("--out", o.out_dir, "where a failed scenario's match result and log are kept")

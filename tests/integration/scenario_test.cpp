@@ -51,6 +51,8 @@ TEST(Scenario, BadFilesAreRefusedWithTheirLineBeforeAnythingRuns) {
   EXPECT_EQ(r.err.find("PASS"), std::string::npos) << "the good file ran: " << r.err;
   const std::string in_process = write(dir, "ip.yaml", "name: i\nmatch: {in_process: true}\nsteps: [{at_tick: 1}]\n");
   expect_bad_input(run_binary({"legged", "scenario", in_process}, seconds(30)), "not yet supported");
+  expect_bad_input(run_binary({"legged", "scenario", dir + "/absent.yaml"}, seconds(30)),
+                   dir + "/absent.yaml:1: cannot read the file");
   expect_bad_input(run_binary({"legged", "ref", "--domain", "1", "place", "ball", "1"}, seconds(30)),
                    "place takes ball X_M Y_M");
 }
@@ -101,6 +103,24 @@ TEST(Scenario, ATriggerThatNeverFiresFailsAtItsTimeout) {
   EXPECT_NE(r.err.find(file + ":4: tick 99: step 1: timed out after 100 ticks waiting for state finished, seen state"),
             std::string::npos)
       << r.err;
+}
+
+TEST(Scenario, AScenarioPastItsWallTimeoutFailsAndAbortsTheMatch) {
+  const std::string dir = fresh_dir("scenario_wall");
+  const std::string file = write(dir, "stuck.yaml",
+                                 "name: paused for ever\nmatch: {half_s: 60, camera: blobs}\nwall_timeout_s: 4\n"
+                                 "steps:\n  - when: [{state: playing}]\n    do: [{pause: true}]\n"
+                                 "  - when: [{paused: false}]\n    timeout_s: 3600\n");
+  const auto t0 = std::chrono::steady_clock::now();
+  RunResult r = run_binary({"legged", "scenario", file, "--out", dir + "/out", "--domain",
+                            std::to_string(test_domain(4))},
+                           seconds(60));
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find(file + ":7: tick "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("step 2: wall timeout after 4 s: still waiting for its trigger"), std::string::npos) << r.err;
+  EXPECT_LT(wall_s, 30.0);
+  EXPECT_EQ(read_json(dir + "/out/stuck.result.json")["status"], "aborted");
 }
 
 TEST(Scenario, TheSameFileGivesTheSameMatch) {
