@@ -1,4 +1,4 @@
-// Google Benchmark programs for the foundation's pure cores: the fast blob
+// Google Benchmark programs for the pure cores: the fast blob
 // camera (one robot's view), one physics tick of the world, one robot brain
 // cycle. The match-throughput benchmark (match_throughput.cpp) measures the
 // whole system over DDS.

@@ -1,6 +1,6 @@
 // The match-throughput benchmark: plays a full-length match in lockstep
 // with the real processes over DDS (six robots; blob camera by default, the
-// mode of issue 2's target; --camera image runs the whole vision) and reports
+// mode of its target; --camera image runs the whole vision) and reports
 // ticks per second, the speed-up over real time, and where a tick's wall
 // time goes (the world's own work, waiting for the referee, waiting for the
 // robots, and the robots' mean brain cycle).
@@ -12,7 +12,7 @@
 // moves bodies by their leg frames; off, by the walk request directly.
 // --teamcomm is passed to `legged match` (robot --teamcomm, docs/teamcomm.md).
 //
-// Target (issue 2): at least 1000 ticks/s (40x real time) on a 2-core machine.
+// Target: at least 1000 ticks/s (40x real time) on a 2-core machine.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -55,8 +55,8 @@ int main(int argc, char** argv) {
     } else if (a == "--help" || a == "-h") {
       std::puts(
           "match_throughput [--half S] [--seed N] [--legs on|off] [--camera blobs|image] [--teamcomm on|off]\n"
-          "[--json]: plays a full match over DDS and reports ticks/s (camera default blobs, issue 2's\n"
-          "benchmark mode)");
+          "[--json]: plays a full match over DDS and reports ticks/s (camera default blobs, the\n"
+          "target's mode)");
       return 0;
     } else {
       std::fprintf(stderr, "error: match_throughput: unknown argument '%s' (see --help)\n", a.c_str());

@@ -39,8 +39,8 @@ struct BodyDef {
 };
 
 struct WalkLimitsDef {
-  // The foundation's direct walk: body speeds are capped here until bodies
-  // are moved by their legs (locomotion issue).
+  // The direct walk (`worldsim --legs off`): body speeds are capped here;
+  // with legs on the body goes where its paws put it.
   double max_forward_mps = 0.20;
   double max_left_mps = 0.12;
   double max_turn_radps = 2.0;

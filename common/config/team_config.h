@@ -8,13 +8,14 @@
 
 #include "common/config/walk_profile.h"
 #include "common/core/status.h"
+#include "common/core/timing.h"
 
 namespace legged {
 
 // Which motion stage turns the behaviour's walk into joint frames
 // (robot/core/robot_brain.h): PWalk (robot/motion/pwalk_motion.h, the
-// default, for worlds that move bodies by their legs) or the foundation's
-// thin stage (standing legs, for `worldsim --legs off`).
+// default, for worlds that move bodies by their legs) or the thin stage
+// (standing legs, for `worldsim --legs off`).
 enum class WalkMotion { kPWalk, kThin };
 
 // "pwalk", "thin"; parse returns false for anything else.
@@ -37,11 +38,11 @@ struct TeamWalkDef {
   // and PWalk takes its stance and odometry calibration for that walk
   // type instead of the appendix table's and robot.yaml's.
   std::optional<WalkProfile> profile;
-  double step_period_s() const { return pg * 0.008; }
+  double step_period_s() const { return pg * kEffectorFrameS; }
 };
 
-// The foundation's simple behaviour: find the ball, walk at it, push it
-// toward the target goal. Replaced by the seed's roles later.
+// The simple behaviour, the baseline the seed's roles are measured against:
+// find the ball, walk at it, push it toward the target goal.
 struct SimpleBehaviourDef {
   double behind_ball_m = 0.18;          // approach point behind the ball
   double aligned_rad = 0.45;            // ball and target goal this close in bearing: push
@@ -52,7 +53,7 @@ struct SimpleBehaviourDef {
 
 // Which behaviour plays (robot/behaviour/behaviour.h): the seed's roles
 // (chapter 8: player 1 Goalie, players 2-3 Forwards, docs/behaviour.md) or
-// the foundation's simple chase-and-push (robot/behaviour/simple_behaviour.h).
+// the simple chase-and-push baseline (robot/behaviour/simple_behaviour.h).
 enum class BehaviourKind { kSimple, kSeed };
 
 // "simple", "seed"; parse returns false for anything else.
@@ -63,7 +64,7 @@ bool parse_behaviour_kind(const std::string& text, BehaviourKind* out);
 // behaviour.*). Distances in metres, angles in degrees as the seed gives
 // them (converted where used), durations in ticks of 40 ms.
 struct BehaviourDef {
-  BehaviourKind kind = BehaviourKind::kSimple;  // absent section: the foundation's
+  BehaviourKind kind = BehaviourKind::kSimple;  // absent section: the simple baseline
   // Skills (seed 7).
   double approach_speed_fraction = 0.8;   // KickBall/DribbleBall approach, of max forward
   double kick_heading_deg = 15.0;         // ball heading allowed while approaching a kick
@@ -98,8 +99,8 @@ struct BehaviourDef {
 };
 
 // How the robot localises (robot/localisation/localised_world_model.h).
-// Absent section: dead reckoning from the kick-off placement (the
-// foundation's model). Unknown methods are a load error naming the key.
+// Absent section: dead reckoning from the kick-off placement. Unknown
+// methods are a load error naming the key.
 enum class LocalisationMethod { kDeadReckoning, kSeed, kMcl };
 
 // "dead_reckoning", "seed", "mcl"; parse returns false for anything else.

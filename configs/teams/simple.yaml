@@ -1,4 +1,4 @@
-# The foundation's simple chase-and-push behaviour (robot/behaviour/
+# The simple chase-and-push behaviour (robot/behaviour/
 # simple_behaviour.h) on UNSW's walk and localisation: the baseline the
 # seed's roles are measured against (`legged match-eval --home unsw --away
 # simple`). Not a RoboCup 2000 team.

@@ -4,7 +4,7 @@
 //   {"camera":"blobs|image","seed":N,"motion":"pwalk|thin","results":[{"localiser","scenario","mean_cm",
 //    "p95_cm","heading_mean_deg", ... "kidnap_recovery_s" (kidnap only)}],
 //    "targets":{...}}
-// Targets (issue 5): seed mean < 15 cm, MCL mean < 10 cm, both over the
+// Targets: seed mean < 15 cm, MCL mean < 10 cm, both over the
 // figure_eight, blocked and chase runs pooled by samples (the kidnap run's
 // mean includes the time lost by design); MCL kidnap recovery < 5 s.
 // Errors: "error: <where>: <what>" on stderr, exit 2 for bad input.

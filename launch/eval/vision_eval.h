@@ -1,4 +1,4 @@
-// The vision evaluation behind `legged vision-eval` (issue 3): the robot's
+// The vision evaluation behind `legged vision-eval`: the robot's
 // whole onboard vision (colour table, blob formation, recognition) on
 // held-out images the world renders, scored against the renderer's ground
 // truth.

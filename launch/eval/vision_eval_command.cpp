@@ -148,7 +148,7 @@ int run_vision_eval(VisionEvalOptions o) {
   if (const auto* dim = level_at(results, 0.7)) {
     targets.push_back({"pixel_accuracy_70pct_light", dim->pixel_accuracy(), 0.90, true});
   }
-  std::printf("\ntargets (issue 3):\n");
+  std::printf("\ntargets:\n");
   nlohmann::json tj = nlohmann::json::object();
   for (const Target& t : targets) {
     const bool met = t.value >= 0 && (t.at_least ? t.value >= t.limit : t.value <= t.limit);

@@ -1,6 +1,6 @@
 // `legged vision-eval`: the onboard vision on held-out rendered images
 // (vision_eval.h) at full, 70 % and 40 % light; prints a table per level and
-// whether the issue's targets are met, and with --json one JSON object as
+// whether its targets are met, and with --json one JSON object as
 // the last line of stdout:
 //   {"seed":N,"frames_per_level":N,"colour_table":PATH,"held_out":bool,
 //    "levels":[{"lighting","pixel_accuracy","class_accuracy":{class:acc},
@@ -8,7 +8,7 @@
 //      "false_balls_per_frame","no_ball_frames","median_rel_error":{"ball",
 //      "beacon","goal"},"beacons_misidentified","goals_wrong_colour"}],
 //    "targets":{name:{"value","limit","met"}}}
-// Targets (issue 3): pixel accuracy >= 97 % at full light and >= 90 % at
+// Targets: pixel accuracy >= 97 % at full light and >= 90 % at
 // 70 %; ball recall >= 95 %, false balls <= 1 % of frames and beacon
 // distance error <= 10 %, each at full light.
 // Errors: "error: <where>: <what>" on stderr, exit 2. Progress on stderr.

@@ -1,76 +1,18 @@
-// The referee's game logic for the foundation: INITIAL -> READY -> SET ->
-// PLAYING, goal -> kick-off, half time, second half, FINISHED; robots placed
-// at kick-off positions through world controls; goals counted from truth.
+// The referee's game logic: INITIAL -> READY -> SET -> PLAYING, goals and
+// kick-offs, half time, the second half, FINISHED; fouls and stoppages;
+// operator orders. The full specification (timing, revisions, fouls,
+// orders) is docs/referee.md, "The referee core".
 //
 // REQUIRES: RulesDef (configs/rules/*.yaml), the field, the two team names
-//           (home plays red, away blue), and each tick the TruthView of
-//           WorldTruth(t).
-// PROVIDES: for each tick the GameState(t), the WorldControl requests to
-//           send with it, and the events decided at t (tick, type, robots).
+//           (home plays red, away blue); each tick the TruthView of
+//           WorldTruth(t) and the operator orders taken with it.
+// PROVIDES: per tick a RefereeStep: GameState(t), the WorldControl requests
+//           to send with it, the events decided at t, one OrderAnswer per
+//           order.
 //
-// Pure and deterministic: no DDS, no wall clock. The game clock runs only
-// in PLAYING and counts ticks of 40 ms.
-//
-// Timing (all durations are rounded to whole ticks: n = round(s / kTickS)):
-//   - The first step leaves INITIAL for READY at once (auto_start). Entering
-//     READY emits kPlaceRobot for all six robots (kickoff_pose) and kPlaceBall
-//     at the centre spot, and a "kickoff" event naming the kicking team.
-//   - READY is shown for ready ticks, SET for set ticks, then PLAYING. A zero
-//     duration skips the state within the same step.
-//   - The clock in GameState(t) is the time left at the start of tick t; each
-//     PLAYING tick consumes one tick, so a half of N ticks is exactly N
-//     PLAYING steps, and the step after the last one ends the half.
-//   - A goal (truth.ball_in_goal while the clock runs) scores for the team
-//     attacking that goal; the team that conceded kicks off next. The state
-//     stays PLAYING with the clock stopped for goal_celebration ticks (goals
-//     are ignored then), then READY. A goal on the last tick of a half counts,
-//     and the half then ends as usual.
-//   - End of half 1: "half_time" event, half = 2, ends switch if configured,
-//     the team that did not kick off half 1 kicks off. During a half_time
-//     break the state shows INITIAL (robots stand still); then "second_half"
-//     and READY. End of half 2: "finished" event, FINISHED, and one kEnd
-//     control (never repeated).
-//   - Robots: inactive_after_ticks consecutive unanswered ticks mark a robot
-//     inactive ("robot_inactive"); its next answer marks it active again
-//     ("robot_active").
-//   - GameState.revision rises by one on every step where anything but tick
-//     (and revision itself) changed. half_remaining_s changes every PLAYING
-//     tick, so the revision rises every PLAYING tick; it holds still in
-//     INITIAL, READY, SET, the goal celebration and FINISHED.
-//   - GameState.last_control_seq counts every control emitted so far; the
-//     k-th control (0-based) of a step of n controls has sequence number
-//     last_control_seq - n + 1 + k.
-//
-// Fouls and stoppages (only while the clock runs: PLAYING, not paused, no
-// goal celebration; each is an event with the robots involved):
-//   - Stuck ball ("dropball"): the ball stayed within stuck_ball_progress_m
-//     of where it was when it last made progress for stuck_ball_ticks; it is
-//     put (kPlaceBall) on the nearest neutral spot (neutral_spots() below).
-//   - Illegal defender ("penalized", reason "illegal defender"): seed 1.2.2
-//     allows one defender in the penalty region in front of each goal. When
-//     two or more of a team's active robots stand in the region of the goal
-//     it defends, the one that entered first (ties: lowest player) stays and
-//     every other one is penalised.
-//   - Penalties: a penalised robot gets kSetActive false (the world parks it
-//     off the field) and GameState.penalized; penalty_remaining_s counts down
-//     with the game clock. At 0 it gets kSetActive true and kPlaceRobot at
-//     return_pose() ("unpenalized"). Kick-off placement leaves it alone.
-//   - Locked robots ("robots_separated", seed 8.1.1): two robots of different
-//     teams whose centres are closer than locked_distance_m, each staying
-//     within locked_move_m of where the lock began, for locked_ticks, are
-//     each moved (kPlaceRobot) separate_m away from their midpoint.
-//   - Robots that stop answering are marked inactive (above); a penalised
-//     robot is still tracked.
-//
-// Operator orders (RefereeOrder, from RefereeCommand over DDS) are passed to
-// step() and applied in order after the tick's automatic progression, so an
-// order applied at step t acts from tick t on (a pause applied at t leaves
-// the clock for t-1 counted and stops it from t). Each gets one OrderAnswer
-// in the same step: applied, or rejected with a reason that starts with
-// "unknown verb", "unknown robot", "bad arguments" or "illegal in this
-// state". An id seen before is not applied again; it gets the original
-// answer. While paused nothing advances: no phase timer, clock, penalty
-// timer or foul detection.
+// Units: SI; durations are rounded to whole ticks (n = round(s / kTickS)).
+// Pure and deterministic: no DDS, no wall clock. Not thread-safe: one
+// RefereeCore per match, stepped by one thread.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// The foundation's direct walk: the body velocity a walk request asks for
+// The direct walk: the body velocity a walk request asks for
 // (SI per step, one half locus cycle), shared by the DDS adapter
 // (worldsim/app/msg_convert) and the in-process harnesses (launch/sim) so
 // both turn a robot's walk into motion the same way. Read by the world only

@@ -45,7 +45,6 @@ struct PhysicsDef {
   double robot_restitution = 0.1;
   double wall_friction = 0.2;
   double robot_speed_gain = 20.0;       // 1/s: how fast a body reaches its commanded velocity
-  // Added by the physics core:
   double ball_rolling_decel_mps2 = 0.08;         // constant rolling resistance: a slow ball comes to rest
   double ball_restitution_threshold_mps = 0.05;  // slower impacts do not bounce
   double goal_restitution = 0.05;       // the goal's net swallows the ball instead of bouncing it out
