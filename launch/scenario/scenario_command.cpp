@@ -31,8 +31,9 @@ CLI::App* add_scenario_command(CLI::App& app, ScenarioOptions& o) {
   sub->add_option("files", o.files, "scenario files (tests/scenarios/*.yaml)")->required();
   sub->add_option("--junit", o.junit_path, "write JUnit XML here (one testcase per scenario)");
   sub->add_flag("--json", o.json, "print one JSON object per scenario, and last one for the suite");
-  sub->add_option("--out", o.out_dir, "where a failed scenario's match result and log are kept")
-      ->capture_default_str();
+  sub->add_option("--out", o.out_dir,
+                  "where a failed scenario's match result and log are kept (default: scenario-results/ beside\n"
+                  "--junit's file, else results/scenarios)");
   sub->add_flag("--keep", o.keep, "keep the result and log of passed scenarios too");
   sub->add_flag("--verbose", o.verbose, "show each match's progress line");
   sub->add_option("--domain", o.domain_id, "DDS domain id 0..232 for every match (default: one picked per scenario)");
@@ -124,6 +125,11 @@ int run_scenarios(ScenarioOptions o) {
     auto sc = load_scenario(f);
     if (!sc) return cli::fail(sc.status());
     scenarios.push_back(std::move(*sc));
+  }
+  if (o.out_dir.empty()) {
+    o.out_dir = o.junit_path.empty()
+                    ? "results/scenarios"
+                    : (std::filesystem::path(o.junit_path).parent_path() / "scenario-results").string();
   }
   o.config_dir = config_dir(o.config_dir);
   if (o.dds_profile.empty()) o.dds_profile = dds::default_profile_path(o.config_dir);

@@ -7,7 +7,8 @@
 // "error: FILE:LINE: what", exit 2. Then each runs; stderr gets one PASS or
 // FAIL line per scenario (a failure with FILE:LINE, the tick, the step and
 // expected/seen). A failed scenario keeps its match result and --log
-// (WorldTruth every tick, GameState changes) under --out; a passed one
+// (WorldTruth every tick, GameState changes) under --out (default beside
+// the --junit report); a passed one
 // removes them unless --keep. --junit writes JUnit XML, --json prints one
 // JSON object per scenario and, last, one for the suite; stdout carries
 // nothing else (each match's own summary lines go to stderr).
@@ -27,7 +28,7 @@ struct ScenarioOptions {
   std::vector<std::string> files;
   std::string junit_path;
   bool json = false;
-  std::string out_dir = "results/scenarios";
+  std::string out_dir;       // empty: scenario-results/ beside junit_path, else results/scenarios
   bool keep = false;
   bool verbose = false;
   int domain_id = -1;       // -1: one picked per scenario

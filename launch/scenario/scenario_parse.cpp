@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -255,7 +256,10 @@ std::vector<std::string> words(const std::string& s) {
 Action Reader::action(const YAML::Node& n, const std::string& where, int index) {
   Action a;
   a.line = line(n);
-  a.id = "scenario:" + file_ + ":" + std::to_string(a.line) + ":" + std::to_string(index);
+  // Command ids are at most 64 characters on the wire: the file's stem, cut, keeps them short and distinct
+  // within one file (a scenario's commands all go to its own match).
+  a.id = "scenario:" + std::filesystem::path(file_).stem().string().substr(0, 40) + ":" + std::to_string(a.line) +
+         ":" + std::to_string(index);
   if (!n.IsMap() || n.size() == 0) {
     fail(n, where + ": an action is a mapping (ref, place_ball, place_robot, pause, resume, kill, stop, restart)");
     return a;
@@ -319,6 +323,11 @@ Action Reader::action(const YAML::Node& n, const std::string& where, int index) 
   return a;
 }
 
+// Ids travel in RefereeCommand.command_id (64 characters at most).
+void check_id(Reader& r, const YAML::Node& n, const Action& a, const std::string& where) {
+  if (!r.failed() && (a.id.empty() || a.id.size() > 64)) r.fail(n, where + ".id: 1 to 64 characters");
+}
+
 Step Reader::step(const YAML::Node& n, const std::string& where) {
   Step s;
   s.line = line(n);
@@ -364,7 +373,10 @@ Step Reader::step(const YAML::Node& n, const std::string& where) {
   }
   if (n["do"]) {
     if (!n["do"].IsSequence()) return fail(n["do"], where + ".do: expected a list of actions"), s;
-    for (size_t i = 0; i < n["do"].size(); ++i) s.actions.push_back(action(n["do"][i], where + ".do", static_cast<int>(i)));
+    for (size_t i = 0; i < n["do"].size(); ++i) {
+      s.actions.push_back(action(n["do"][i], where + ".do", static_cast<int>(i)));
+      check_id(*this, n["do"][i], s.actions.back(), where + ".do");
+    }
   }
   if (n["never"] || n["for_s"]) {
     if (!n["never"] || !n["for_s"]) return fail(n, where + ": never and for_s go together"), s;

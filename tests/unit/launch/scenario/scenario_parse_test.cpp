@@ -73,6 +73,17 @@ struct Bad {
   const char* want;  // the start of the message after "bad.yaml:"
 };
 
+TEST(ScenarioParse, DefaultCommandIdsAreShortAndDistinct) {
+  const std::string long_name = "/a/very/long/directory/name/that/goes/on/and/on/" + std::string(80, 'x') + ".yaml";
+  auto sc = parse_scenario("name: x\nsteps:\n  - do: [{ref: pause}, {ref: resume}]\n", long_name);
+  ASSERT_TRUE(sc.ok()) << sc.status().message();
+  const auto& a = sc->steps[0].actions;
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_LE(a[0].id.size(), 64u);
+  EXPECT_LE(a[1].id.size(), 64u);
+  EXPECT_NE(a[0].id, a[1].id);
+}
+
 TEST(ScenarioParse, MistakesNameTheLine) {
   const Bad cases[] = {
       {"name: x\n", "1: steps is required"},
@@ -87,6 +98,8 @@ TEST(ScenarioParse, MistakesNameTheLine) {
       {"name: x\nsteps:\n  - never: [goal]\n", "3: steps[0]: never and for_s go together"},
       {"name: x\nsteps: [\n", "3:"},
       {"name: x\nsteps:\n  - do: [{stop: worldsim}]\n", "3: steps[0].do: stop needs ms"},
+      {"name: x\nsteps:\n  - do:\n      - ref: pause\n        id: 0123456789012345678901234567890123456789012345678901234567890123456789\n",
+       "4: steps[0].do.id: 1 to 64 characters"},
   };
   for (const Bad& b : cases) {
     auto sc = parse_scenario(b.text, "bad.yaml");
