@@ -11,7 +11,7 @@ function(legged_add_unit_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 endfunction()
 
-foreach(module common worldsim robot referee teamcomm launch adapters tools)
+foreach(module common worldsim robot referee teamcomm engine launch adapters tools)
   add_subdirectory(unit/${module})
 endforeach()
 add_subdirectory(integration)
