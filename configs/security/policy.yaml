@@ -20,35 +20,36 @@ robots: &robots [red-1, red-2, red-3, blue-1, blue-2, blue-3]
 discovery_protection: encrypt
 liveliness_protection: sign
 
-# Protection per topic, first match wins. `data` protects each sample's
-# payload; `metadata` each RTPS submessage: the DATA submessage with its
-# payload, and the heartbeats, acknacks and gaps. encrypt: AES-GCM
-# (confidential and authentic); sign: AES-GMAC (authentic, readable on the
-# wire); none. A public topic is signed at the submessage (metadata: sign,
-# data: none): that authenticates every sample's bytes too, and Fast DDS
-# 2.9.1's payload signing made the launcher fail to decode RefereeEvent
-# samples again and again (docs/security.md).
+# Protection per topic, first match wins. `metadata` protects each RTPS
+# submessage of the topic: the DATA submessage with its payload, and the
+# heartbeats, acknacks and gaps; `data` would protect the payload alone.
+# encrypt: AES-GCM (confidential and authentic); sign: AES-GMAC (authentic,
+# readable on the wire); none. Every topic is protected at the submessage
+# and not again at the payload: that covers every sample's bytes as well,
+# and Fast DDS 2.9.1's payload protection made readers fail to decode
+# samples over and over (the launcher's RefereeEvent on one host, the
+# referee's WorldTruth across hosts; docs/security.md).
 topics:
   - topic: legged/TeamMessage/*
-    data: encrypt
-    metadata: sign
+    data: none
+    metadata: encrypt
     why: a team's plans are its own; the other team's robots must not read them, on the wire either
   - topic: legged/WorldTruth
-    data: encrypt
-    metadata: none
-    why: ground truth (every pose, the ball) is what robots must never see; per tick, so the payload alone is protected
+    data: none
+    metadata: encrypt
+    why: ground truth (every pose, the ball) is what robots must never see
   - topic: legged/SensorFrame/*
-    data: encrypt
-    metadata: none
-    why: a robot's camera is private to it; per tick, so the payload alone is protected
+    data: none
+    metadata: encrypt
+    why: a robot's camera is private to it
   - topic: legged/RobotStatus
-    data: encrypt
-    metadata: none
+    data: none
+    metadata: encrypt
     why: a robot's belief (pose, ball, intention) would tell the other team as much as its team messages
   - topic: legged/ActuatorCommand
     data: none
     metadata: sign
-    why: what a robot does is seen on the field anyway; it must come from that robot; per tick
+    why: what a robot does is seen on the field anyway; it must come from that robot
   - topic: legged/GameState
     data: none
     metadata: sign
@@ -66,8 +67,8 @@ topics:
     metadata: sign
     why: public answers and events, from the referee only
   - topic: "*"
-    data: encrypt
-    metadata: sign
+    data: none
+    metadata: encrypt
     why: any other topic is protected; no grant below names one, so nobody may use it
 
 identities:
