@@ -164,12 +164,22 @@ Verdict evaluate(const Condition& c, const Snapshot& s, int64_t after_tick) {
       v.ok = want == (hit != nullptr);
       break;
     }
+    case ConditionKind::kClock: {
+      v.expected = "clock";
+      if (c.below_m) v.expected += " below " + num(*c.below_m) + " s";
+      if (c.above_m) v.expected += std::string(c.below_m ? " and" : "") + " above " + num(*c.above_m) + " s";
+      v.seen = "clock " + num(g.half_remaining_s) + " s";
+      v.ok = (!c.below_m || g.half_remaining_s < *c.below_m) && (!c.above_m || g.half_remaining_s > *c.above_m);
+      break;
+    }
     case ConditionKind::kAnswer: {
       v.expected = "command " + c.event.command_id + (c.flag ? " applied" : " rejected");
       if (!c.event.detail_contains.empty()) v.expected += " with \"" + c.event.detail_contains + "\"";
       const SeenEvent* hit = nullptr;
       for (const SeenEvent& e : *s.events) {
-        if (e.command_id == c.event.command_id && (e.type == "applied" || e.type == "rejected")) hit = &e;
+        if (e.command_id == c.event.command_id && e.tick <= s.tick && (e.type == "applied" || e.type == "rejected")) {
+          hit = &e;
+        }
       }
       if (!hit) {
         v.seen = "no answer to " + c.event.command_id + " yet";

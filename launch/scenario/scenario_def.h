@@ -52,6 +52,7 @@ enum class ConditionKind {
   kEvent,          // an event matching `event` since the step began (or the scenario's start)
   kNoEvent,        // no event matching `event` since then
   kAnswer,         // the referee's answer to command `event.command_id`: applied flag, detail
+  kClock,          // the half's remaining game time below/above bounds (below_m/above_m hold seconds)
 };
 
 struct Condition {
@@ -66,7 +67,7 @@ struct Condition {
   std::optional<RobotId> other;  // kDistance: the second robot; none is the ball
   Span x, y;                     // kBallIn, kRobotIn
   double x_m = 0.0, y_m = 0.0, within_m = 0.0;  // kRobotAt
-  std::optional<double> below_m, above_m;       // kDistance, kPoseError (below_m)
+  std::optional<double> below_m, above_m;       // kDistance, kPoseError (below_m); kClock: seconds
   std::optional<GoalColour> goal;  // kBallInGoal: nullopt is "in no goal"
   EventMatcher event;            // kEvent, kNoEvent, kAnswer
   bool since_start = false;      // kEvent, kNoEvent: count from tick 0, not the step

@@ -230,6 +230,12 @@ Condition Reader::condition(const YAML::Node& n, const std::string& where) {
     } else {
       c.event = matcher(v, w);
     }
+  } else if (k == "clock_s") {
+    c.kind = ConditionKind::kClock;
+    if (!keys(v, w, {"below", "above"})) return c;
+    if (v["below"]) c.below_m = seconds(v["below"], w + ".below");
+    if (v["above"]) c.above_m = seconds(v["above"], w + ".above");
+    if (!c.below_m && !c.above_m) fail(v, w + ": below or above is required");
   } else if (k == "answer") {
     c.kind = ConditionKind::kAnswer;
     if (!keys(v, w, {"id", "applied", "detail_contains"})) return c;
@@ -240,7 +246,7 @@ Condition Reader::condition(const YAML::Node& n, const std::string& where) {
   } else {
     fail(n, w + ": unknown condition (score, state, half, paused, kickoff, attacks_yellow, penalized, "
                 "not_penalized, ball_in, ball_in_goal, robot_in, robot_at, distance, pose_error, event, "
-                "no_event, answer)");
+                "no_event, answer, clock_s)");
   }
   return c;
 }

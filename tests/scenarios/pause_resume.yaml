@@ -22,11 +22,12 @@ steps:
     after_ticks: 0
     never: [goal, dropball, penalized]
     for_s: 3
-  - name: still there
+  - name: still there, the clock stopped
     after_ticks: 0
     expect:
       - ball_in: {x_m: [-0.06, -0.04], y_m: [-0.01, 0.01]}
       - paused: true
+      - clock_s: {above: 59.9}  # 60 s halves, paused within the first 0.1 s of play
     do:
       - resume: true
         id: go
@@ -36,3 +37,7 @@ steps:
       - answer: {id: go, applied: true}
       - paused: false
       - event: resumed
+  - name: the clock runs again
+    after_s: 1
+    expect:
+      - clock_s: {below: 59.0}

@@ -141,5 +141,19 @@ TEST(ScenarioTimeline, TruthConditionsCompareWithTheirBounds) {
   EXPECT_FALSE(evaluate(belief, s, -1).ok);
 }
 
+TEST(ScenarioTimeline, TheClockConditionReadsTheGameState) {
+  const Scenario sc = parse("name: t\nsteps:\n  - expect: [{clock_s: {above: 10, below: 20}}]\n");
+  Match m;
+  m.game.half_remaining_s = 15.0;
+  Timeline inside(sc);
+  inside.at(m.at(0));
+  EXPECT_TRUE(inside.passed());
+  m.game.half_remaining_s = 20.0;
+  Timeline outside(sc);
+  outside.at(m.at(0));
+  ASSERT_TRUE(outside.failure().has_value());
+  EXPECT_EQ(outside.failure()->message, "expected clock below 20.000 s and above 10.000 s, seen clock 20.000 s");
+}
+
 }  // namespace
 }  // namespace legged::launch::scenario
