@@ -21,7 +21,8 @@
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
 #include "robot/behaviour/behaviour_output.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/sensor_inputs.h"
+#include "robot/core/walk_command.h"
 #include "robot/localisation/world_model.h"
 
 namespace legged::robot {

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "robot/core/robot_brain.h"
+#include "robot/core/walk_command.h"
 #include "teamcomm/team_report.h"
 
 namespace legged::robot {

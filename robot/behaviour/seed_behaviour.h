@@ -15,6 +15,7 @@
 #include "robot/behaviour/roles/forward.h"
 #include "robot/behaviour/roles/goalie.h"
 #include "robot/behaviour/skills/skill_context.h"
+#include "robot/core/sensor_inputs.h"
 
 namespace legged::robot {
 

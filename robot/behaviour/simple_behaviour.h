@@ -35,9 +35,10 @@
 #include "common/config/robot_model.h"
 #include "common/config/team_config.h"
 #include "common/core/game_state.h"
+#include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "robot/behaviour/behaviour_output.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/walk_command.h"
 #include "robot/localisation/world_model.h"
 
 namespace legged::robot {

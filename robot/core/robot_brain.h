@@ -11,6 +11,27 @@
 //           the walk request, PWalk's odometry for the tick, and the belief
 //           (pose, ball) for RobotStatus.
 //
+// DATAFLOW. The brain is the only place that includes the stages and wires
+// them; the stages share only the types of robot/core/ (sensor_inputs.h,
+// walk_command.h, odometry.h, belief.h) and each other's output types.
+// In the order step() runs them:
+//
+//   stage          header                              requires                               provides
+//   vision         robot/vision/frame_vision.h         CameraImage, the colour table          BlobList
+//                  (image mode only)
+//   perception     robot/perception/perceive.h         BlobList, JointAngles (head),          Percepts
+//                                                      IR range, RobotModel, FieldModel
+//   world model    robot/localisation/world_model.h    Percepts (after the reaction delay),   WorldState, Belief
+//                  (localised_world_model.h)           the previous tick's Odometry,
+//                                                      GameState, tick
+//   behaviour      robot/behaviour/behaviour.h         WorldState, RobotInputs (GameState,    BehaviourOutput
+//                                                      sensors, teammates' reports)           (WalkCommand, skill,
+//                                                                                             role, intention)
+//   motion         robot/motion/pwalk_motion.h         WalkCommand (the thin stage of         MotionOutput (5 effector
+//                  (or motion.h)                       motion.h: and JointAngles)             frames, Odometry)
+//   team report    robot/behaviour/team/               WorldState, Belief, role, intention    TeamReport
+//                  team_report_fill.h
+//
 // No DDS, no wall clock, no global state: robot/app adapts samples to these
 // types. The same inputs in the same order give the same outputs.
 #pragma once
@@ -24,10 +45,12 @@
 #include "common/config/robot_model.h"
 #include "common/config/team_config.h"
 #include "common/core/blob.h"
-#include "common/core/game_state.h"
-#include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
+#include "robot/core/belief.h"
+#include "robot/core/odometry.h"
+#include "robot/core/sensor_inputs.h"
+#include "robot/core/walk_command.h"
 #include "robot/perception/percepts.h"
 #include "robot/vision/colour_table.h"
 #include "robot/vision/image.h"
@@ -36,67 +59,6 @@
 namespace legged::robot {
 
 class Behaviour;  // robot/behaviour/behaviour.h
-
-// Joint values (radians), leg order front-left, front-right, rear-left,
-// rear-right; per leg rotator, shoulder, knee.
-struct JointAngles {
-  std::array<double, 12> leg_rad{};
-  double head_tilt_rad = 0.0;
-  double head_pan_rad = 0.0;
-  double head_roll_rad = 0.0;
-  double mouth_rad = 0.0;
-};
-
-// The camera's YUV image in image camera mode (empty in blob mode):
-// width x height pixels, Y U V bytes each, row-major (robot/vision/image.h).
-struct CameraImage {
-  int width_px = 0;
-  int height_px = 0;
-  std::vector<uint8_t> yuv;
-  bool empty() const { return yuv.empty(); }
-};
-
-struct RobotInputs {
-  int64_t tick = 0;
-  GameState game;
-  BlobList blobs;               // the camera's blobs this tick (blob mode); ignored when image is set
-  CameraImage image;            // image mode: the brain classifies it and forms the blobs
-  JointAngles joints;           // servo readings
-  double ir_range_m = 1.501;
-  bool chin_switch = false;
-  double mouth_load = 0.0;
-  // The newest report of each teammate that teamcomm delivered for this
-  // tick (own team only, well formed); empty with --teamcomm off.
-  std::vector<teamcomm::TeamReport> teammates;
-};
-
-// The walk PWalk is asked for, SI per step (one half locus cycle).
-struct WalkCommand {
-  int walk_type = 1;            // 0 fast trot, 1 trot, 2 kick, 255 head only
-  double forward_m_per_step = 0.0;
-  double left_m_per_step = 0.0;
-  double turn_ccw_rad_per_step = 0.0;
-  double step_period_s = 0.64;
-  int head_type = 2;            // 0 none, 1 relative, 2 absolute
-  double head_tilt_rad = 0.0;
-  double head_pan_rad = 0.0;
-  double mouth_rad = 0.0;
-};
-
-struct Odometry {
-  double dx_m = 0.0;            // robot frame at the start of the tick
-  double dy_m = 0.0;
-  double dheading_rad = 0.0;
-};
-
-// The robot's belief, field frame (for RobotStatus).
-struct Belief {
-  Pose2D pose;
-  double pose_confidence = 0.0;   // 0..1000
-  bool ball_known = false;
-  Vec2 ball_m;
-  double ball_confidence = 0.0;   // 0..1000
-};
 
 // What the brain saw in one step, for observers (evaluation tools,
 // monitors): the blobs it perceived from (given, or formed from the image)

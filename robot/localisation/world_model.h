@@ -35,7 +35,8 @@
 #include "common/core/robot_id.h"
 #include "common/core/timing.h"
 #include "common/field/field_model.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/belief.h"
+#include "robot/core/odometry.h"
 #include "robot/perception/percepts.h"
 
 namespace legged::robot {

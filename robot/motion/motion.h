@@ -24,7 +24,9 @@
 #include "common/config/robot_model.h"
 #include "common/config/team_config.h"
 #include "common/core/timing.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/odometry.h"
+#include "robot/core/sensor_inputs.h"
+#include "robot/core/walk_command.h"
 
 namespace legged::robot {
 

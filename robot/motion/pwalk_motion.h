@@ -29,7 +29,7 @@
 
 #include "common/config/robot_model.h"
 #include "common/config/team_config.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/walk_command.h"
 #include "robot/motion/motion.h"
 #include "robot/motion/pwalk/pwalk.h"
 

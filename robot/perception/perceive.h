@@ -47,7 +47,7 @@
 #include "common/config/robot_model.h"
 #include "common/core/blob.h"
 #include "common/field/field_model.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/sensor_inputs.h"
 #include "robot/perception/percepts.h"
 
 namespace legged::robot {

@@ -24,6 +24,7 @@
 #include "robot/behaviour/challenge/challenge_skills.h"
 #include "robot/behaviour/challenge/striker_tree.h"
 #include "robot/behaviour/skills/skill_context.h"
+#include "robot/core/sensor_inputs.h"
 
 namespace legged::robot::challenge {
 

@@ -63,6 +63,7 @@
 #include "robot/behaviour/challenge/line_up.h"
 #include "robot/behaviour/skills/scan_for_ball.h"
 #include "robot/behaviour/skills/skill_context.h"
+#include "robot/core/walk_command.h"
 #include "robot/localisation/world_model.h"
 
 namespace legged::robot::challenge {

@@ -25,6 +25,7 @@
 #include "common/field/field_model.h"
 #include "robot/behaviour/behaviour_output.h"
 #include "robot/behaviour/challenge/challenge_skills.h"
+#include "robot/core/sensor_inputs.h"
 
 namespace legged::robot::challenge {
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "robot/behaviour/challenge/challenge_skills.h"
+#include "robot/core/walk_command.h"
 
 namespace legged::robot::challenge::detail {
 

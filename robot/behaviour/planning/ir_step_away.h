@@ -26,7 +26,8 @@
 #include "common/core/geometry.h"
 #include "common/field/field_model.h"
 #include "robot/behaviour/skills/skill_context.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/sensor_inputs.h"
+#include "robot/core/walk_command.h"
 #include "robot/localisation/world_model.h"
 
 namespace legged::robot::behaviour::planning {

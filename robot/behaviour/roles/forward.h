@@ -42,6 +42,7 @@
 
 #include <string>
 
+#include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
 #include "robot/behaviour/behaviour_output.h"
@@ -50,7 +51,8 @@
 #include "robot/behaviour/skills/scan_for_ball.h"
 #include "robot/behaviour/skills/skill_context.h"
 #include "robot/behaviour/team/ball_call.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/sensor_inputs.h"
+#include "robot/core/walk_command.h"
 #include "robot/localisation/world_model.h"
 
 namespace legged::robot::roles {

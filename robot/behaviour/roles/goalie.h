@@ -29,13 +29,14 @@
 //     between -45 and +45 degrees (the seed's 45..135), scanning.
 #pragma once
 
+#include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
 #include "robot/behaviour/behaviour_output.h"
 #include "robot/behaviour/skills/kick_ball.h"
 #include "robot/behaviour/skills/scan_for_ball.h"
 #include "robot/behaviour/skills/skill_context.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/sensor_inputs.h"
 #include "robot/localisation/world_model.h"
 
 namespace legged::robot::roles {

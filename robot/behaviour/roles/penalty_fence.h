@@ -29,7 +29,8 @@
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
 #include "robot/behaviour/skills/skill_context.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/sensor_inputs.h"
+#include "robot/core/walk_command.h"
 
 namespace legged::robot::roles {
 

@@ -4,10 +4,11 @@
 #pragma once
 
 #include "common/core/game_state.h"
+#include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "robot/behaviour/behaviour_output.h"
 #include "robot/behaviour/skills/skill_context.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/sensor_inputs.h"
 #include "robot/localisation/world_model.h"
 
 namespace legged::robot::roles {

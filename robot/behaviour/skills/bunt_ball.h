@@ -14,6 +14,7 @@
 
 #include "common/core/geometry.h"
 #include "robot/behaviour/skills/skill_context.h"
+#include "robot/core/walk_command.h"
 
 namespace legged::robot::skills {
 

@@ -21,6 +21,7 @@
 #pragma once
 
 #include "robot/behaviour/skills/skill_context.h"
+#include "robot/core/walk_command.h"
 #include "robot/localisation/world_model.h"
 
 namespace legged::robot::skills {

@@ -31,6 +31,7 @@
 
 #include "common/core/geometry.h"
 #include "robot/behaviour/skills/skill_context.h"
+#include "robot/core/walk_command.h"
 #include "robot/localisation/world_model.h"
 
 namespace legged::robot::skills {

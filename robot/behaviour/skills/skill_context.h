@@ -10,7 +10,7 @@
 
 #include "common/config/robot_model.h"
 #include "common/config/team_config.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/walk_command.h"
 
 namespace legged::robot::skills {
 

@@ -14,9 +14,10 @@
 //           more than 1 m outside, no longer throw away its pose too. Pure.
 #pragma once
 
+#include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
-#include "robot/core/robot_brain.h"
+#include "robot/core/belief.h"
 #include "robot/localisation/world_model.h"
 #include "teamcomm/team_report.h"
 

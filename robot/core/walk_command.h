@@ -1,0 +1,21 @@
+// The walk the behaviour asks the motion stage for, SI per step (one half
+// locus cycle): the behaviour's output, the motion stage's input, and the
+// walk request ActuatorCommand echoes for logs. Plain value.
+#pragma once
+
+namespace legged::robot {
+
+// The walk PWalk is asked for, SI per step (one half locus cycle).
+struct WalkCommand {
+  int walk_type = 1;            // 0 fast trot, 1 trot, 2 kick, 255 head only
+  double forward_m_per_step = 0.0;
+  double left_m_per_step = 0.0;
+  double turn_ccw_rad_per_step = 0.0;
+  double step_period_s = 0.64;
+  int head_type = 2;            // 0 none, 1 relative, 2 absolute
+  double head_tilt_rad = 0.0;
+  double head_pan_rad = 0.0;
+  double mouth_rad = 0.0;
+};
+
+}  // namespace legged::robot
