@@ -12,7 +12,7 @@ add_subdirectory(sim)
 # The in-process penalty kick of the tournament's shoot-outs (tournament/shootout_kick.h).
 add_library(legged_shootout_kick STATIC tournament/shootout_kick.cpp)
 target_include_directories(legged_shootout_kick PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_shootout_kick PUBLIC legged_tournament legged_sim_bridge)
+target_link_libraries(legged_shootout_kick PUBLIC legged_tournament legged_engine)
 legged_project_target(legged_shootout_kick)
 
 add_subdirectory(eval)

@@ -1,19 +1,14 @@
 #include "launch/tournament/shootout_kick.h"
 
-#include <array>
-#include <memory>
-#include <vector>
+#include <cstdio>
+#include <utility>
 
 #include "common/core/game_state.h"
 #include "common/core/rng.h"
 #include "common/core/robot_id.h"
 #include "common/field/kickoff.h"
-#include "launch/sim/brain_world_bridge.h"
-#include "robot/core/robot_brain.h"
-#include "worldsim/camera/blob_camera.h"
-#include "worldsim/camera/world_scene.h"
+#include "engine/session.h"
 #include "worldsim/physics/world.h"
-#include "worldsim/sensors/robot_sensors.h"
 
 namespace legged::launch {
 
@@ -26,9 +21,6 @@ constexpr double kJitterHeadingRad = 0.03;
 constexpr double kGoalieGuessFraction = 0.8;
 // The ball has left the spot: the striker touched it, the goalie may move.
 constexpr double kBallTouchedM = 0.02;
-
-
-
 
 // The game as one robot is told it: SET for the first set_ticks ticks, then
 // PLAYING; a held goalie is told SET throughout, so it keeps its line.
@@ -43,11 +35,6 @@ GameState game_at(int64_t tick, const KickSetup& setup, bool held) {
   g.team(TeamColour::kBlue).name = setup.goalie ? setup.goalie->name : "";
   return g;
 }
-
-struct Player {
-  RobotId id;
-  std::unique_ptr<robot::RobotBrain> brain;
-};
 
 }  // namespace
 
@@ -67,65 +54,53 @@ uint64_t kick_seed(uint64_t match_seed, int side, int number) {
 
 KickOutcome simulate_kick(const KickSetup& setup) {
   const FieldModel arena = penalty_arena(setup.field, setup.run_up_m);
-  worldsim::WorldDef def;
-  def.field = arena;
-  def.robot = setup.robot;
-  def.seed = setup.seed;
-  worldsim::World world(def);
-  const worldsim::BlobCamera camera(arena, setup.robot);
   RngStream placement(setup.seed, RngEntity::kTournament);
-
-  std::vector<Player> players;
   const RobotId striker{TeamColour::kRed, 2};
   const RobotId goalie{TeamColour::kBlue, 1};
-  players.push_back(
-      {striker, std::make_unique<robot::RobotBrain>(striker, setup.striker, setup.robot, arena, setup.seed)});
-  if (setup.goalie) {
-    players.push_back(
-        {goalie, std::make_unique<robot::RobotBrain>(goalie, *setup.goalie, setup.robot, arena, setup.seed)});
-  }
-  for (int w = 0; w < kMaxRobots; ++w) world.set_active(w, false);
-  for (const Player& p : players) world.set_active(p.id.wire(), true);
   // The striker stands run_up_m straight behind the ball facing the goal,
   // a hand placement off by a little.
   const Vec2 spot = penalty_spot(arena);
-  Pose2D striker_pose{spot.x - setup.run_up_m, placement.uniform(-kJitterLateralM, kJitterLateralM),
-                      placement.uniform(-kJitterHeadingRad, kJitterHeadingRad)};
+  const Pose2D striker_pose{spot.x - setup.run_up_m, placement.uniform(-kJitterLateralM, kJitterLateralM),
+                            placement.uniform(-kJitterHeadingRad, kJitterHeadingRad)};
   // The goalie guesses: it takes its place on the line at a seeded point of
   // the mouth, as a keeper picks a side.
   const double half_mouth = arena.def().goal_width_m / 2.0;
   Pose2D goalie_pose = kickoff_pose(arena, goalie, /*attacks_yellow=*/false, /*kicking_off=*/false);
   goalie_pose.x_m = arena.half_length_m() - kGoalieFromLineM;
   goalie_pose.y_m = placement.uniform(-kGoalieGuessFraction, kGoalieGuessFraction) * half_mouth;
-  world.place_robot(striker.wire(), striker_pose);
-  if (setup.goalie) {
-    world.place_robot(goalie.wire(), goalie_pose);
-  }
-  world.place_ball(penalty_spot(arena));
+
+  engine::SessionDef def;
+  def.world.field = arena;
+  def.world.robot = setup.robot;
+  def.world.seed = setup.seed;
+  def.robots.push_back({striker, setup.striker, striker_pose, nullptr, false});
+  if (setup.goalie) def.robots.push_back({goalie, *setup.goalie, goalie_pose, nullptr, false});
+  def.ball_m = spot;
+  engine::Session session(std::move(def));
 
   const int64_t total = setup.set_ticks + static_cast<int64_t>(setup.duration_s / kTickS + 0.5);
-  std::array<worldsim::RobotCommand, kMaxRobots> commands{};
   KickOutcome outcome;
   // The goalie keeps its line until the striker has touched the ball (as
   // in football), then plays its role.
   bool ball_touched = false;
   for (int64_t tick = 0; tick < total; ++tick) {
-    const worldsim::Scene scene = worldsim::scene_of(world);
+    const worldsim::World& world = session.world();
     ball_touched = ball_touched || (world.ball().position_m - spot).norm() > kBallTouchedM;
-    for (Player& p : players) {
-      const bool held = p.id == goalie && (!setup.goalie_plays || !ball_touched);
-      const GameState game = game_at(tick, setup, held);
-      const robot::RobotOutputs out = p.brain->step(sim::robot_inputs(world, camera, scene, p.id.wire(), game));
-      commands[p.id.wire()] = sim::body_command(out);
-    }
-    world.step(commands);
+    const Status st = session.step([&](RobotId id, int64_t t) {
+      const bool held = id == goalie && (!setup.goalie_plays || !ball_touched);
+      return game_at(t, setup, held);
+    });
     outcome.ticks = tick + 1;
+    if (!st.ok()) {
+      std::fprintf(stderr, "error: penalty kick: %s\n", st.message().c_str());
+      break;
+    }
     if (auto g = world.ball_in_goal()) {
       outcome.goal = *g == GoalColour::kYellow;
       break;
     }
   }
-  outcome.ball_end_m = world.ball().position_m;
+  outcome.ball_end_m = session.world().ball().position_m;
   return outcome;
 }
 

@@ -1,0 +1,82 @@
+// A set piece on the lockstep engine: the world's and the robots' parts of
+// the tick function exactly as a match runs them (engine/in_process_match.h:
+// SensorFrame(t) from the world's renderer, run_robot_tick() on it, the
+// ActuatorCommand(t) back as wire values, apply_tick()), with the referee's
+// part replaced by the caller: it says which GameState each robot is told
+// each tick (as a GameState sample, converted as on the wire) and may place
+// bodies and the ball between ticks, as the referee's hands do. For the
+// evaluation tools' set pieces: a penalty kick, a walk, a challenge.
+//
+// Only the robots named in the definition take part; the others are
+// inactive (parked off the field by the world) and have no brain. No team
+// messages.
+//
+// Ownership: Session owns the world, the renderer and the brains. Not
+// thread-safe: one thread steps it.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "common/config/team_config.h"
+#include "common/core/game_state.h"
+#include "common/core/geometry.h"
+#include "common/core/robot_id.h"
+#include "common/core/status.h"
+#include "robot/core/robot_brain.h"
+#include "robot/vision/colour_table.h"
+#include "worldsim/camera/camera_mode.h"
+#include "worldsim/camera/image_camera.h"
+#include "worldsim/journal/tick_inputs.h"
+#include "worldsim/physics/world.h"
+
+namespace legged::engine {
+
+struct SessionRobotDef {
+  RobotId id;
+  TeamConfig team;
+  Pose2D pose;  // where it is put down before tick 0
+  // Null: the behaviour its team config names (make_behaviour).
+  std::function<std::unique_ptr<robot::Behaviour>()> behaviour;
+  bool start_unplaced = false;  // RobotBrain::start_unplaced: not told where it was put
+};
+
+struct SessionDef {
+  worldsim::WorldDef world;
+  worldsim::CameraMode camera = worldsim::CameraMode::kBlobs;
+  worldsim::ImageCameraDef image_camera;
+  std::shared_ptr<const robot::vision::ColourTable> colour_table;  // image mode
+  std::vector<SessionRobotDef> robots;  // distinct ids
+  Vec2 ball_m;                          // where the ball is put before tick 0
+};
+
+class Session {
+ public:
+  // The GameState robot `id` is told at `tick`.
+  using GameOf = std::function<GameState(RobotId id, int64_t tick)>;
+
+  explicit Session(SessionDef def);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // One tick: every present robot's frame, its cycle, the world's step
+  // from world().tick() to the next. A frame or command the robot's part
+  // refuses is an error (the set piece is then not what it claims).
+  Status step(const GameOf& game_of);
+
+  worldsim::World& world();
+  const worldsim::World& world() const;
+  // The present robot's inputs and outputs of the last step (null: not present).
+  const robot::RobotInputs* inputs(int wire_id) const;
+  const robot::RobotOutputs* outputs(int wire_id) const;
+  robot::RobotBrain* brain(int wire_id);
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace legged::engine
