@@ -66,7 +66,7 @@ void scan_head(double t_s, const RobotModel& model, WalkCommand* cmd) {
   const double period_s = 4.0;
   const double phase = std::fmod(t_s, period_s) / period_s;
   const double sweep = 1.0 - 4.0 * std::abs(phase - 0.5);  // -1..1
-  cmd->head_type = 2;
+  cmd->head_type = robot::HeadType::kAbsolute;
   cmd->head_pan_rad = 0.8 * sweep * model.head.pan_max_rad;
   cmd->head_tilt_rad = std::clamp(0.0, model.head.tilt_min_rad, model.head.tilt_max_rad);
 }

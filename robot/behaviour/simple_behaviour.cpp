@@ -34,7 +34,7 @@ WalkCommand SimpleBehaviour::base_command() const {
   WalkCommand cmd;
   cmd.walk_type = walk_.walk_type;
   cmd.step_period_s = walk_.step_period_s();
-  cmd.head_type = 2;
+  cmd.head_type = HeadType::kAbsolute;
   cmd.head_tilt_rad = std::clamp(0.0, head_.tilt_min_rad, head_.tilt_max_rad);
   cmd.head_pan_rad = 0.0;
   return cmd;

@@ -3,7 +3,14 @@
 // walk request ActuatorCommand echoes for logs. Plain value.
 #pragma once
 
+#include <cstdint>
+
 namespace legged::robot {
+
+// How the head target of a WalkCommand is meant (the wire's head_type, by
+// the same numbers): no head move, relative to the current pose, or an
+// absolute pose.
+enum class HeadType : uint8_t { kNone = 0, kRelative = 1, kAbsolute = 2 };
 
 // The walk PWalk is asked for, SI per step (one half locus cycle).
 struct WalkCommand {
@@ -12,7 +19,7 @@ struct WalkCommand {
   double left_m_per_step = 0.0;
   double turn_ccw_rad_per_step = 0.0;
   double step_period_s = 0.64;
-  int head_type = 2;            // 0 none, 1 relative, 2 absolute
+  HeadType head_type = HeadType::kAbsolute;
   double head_tilt_rad = 0.0;
   double head_pan_rad = 0.0;
   double mouth_rad = 0.0;

@@ -14,10 +14,10 @@ MotionOutput run_motion(const WalkCommand& cmd, const JointAngles& current, cons
                         const TeamConfig& team) {
   const HeadDef& head = model.head;
   double tilt_target = current.head_tilt_rad, pan_target = current.head_pan_rad;
-  if (cmd.head_type == 2) {
+  if (cmd.head_type == HeadType::kAbsolute) {
     tilt_target = cmd.head_tilt_rad;
     pan_target = cmd.head_pan_rad;
-  } else if (cmd.head_type == 1) {
+  } else if (cmd.head_type == HeadType::kRelative) {
     tilt_target += cmd.head_tilt_rad;
     pan_target += cmd.head_pan_rad;
   }

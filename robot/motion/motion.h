@@ -9,7 +9,7 @@
 //   - frames: the 5 effector frames (8 ms each) of the tick. Legs hold
 //     kStandingLegRad (a plausible crouched stand: rotators 0, shoulders
 //     swung slightly forward, knees bent). The head moves from its reading
-//     toward the commanded target (absolute for head_type 2, relative to the
+//     toward the commanded target (absolute for HeadType::kAbsolute, relative to the
 //     reading for 1, held for 0) in 5 equal increments, the whole move
 //     limited to head.max_speed_radps x 40 ms and each target clamped to the
 //     head limits. Roll 0; mouth as commanded.

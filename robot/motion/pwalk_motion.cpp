@@ -51,8 +51,9 @@ pwalk::ParaWalkParams to_para_walk(const WalkCommand& cmd, const TeamWalkDef& wa
   p.left_cm = std::clamp(finite_or_zero(cmd.left_m_per_step) * scale * 100.0, -8.0, 8.0);
   p.turn_ccw_deg = std::clamp(rad_to_deg(finite_or_zero(cmd.turn_ccw_rad_per_step) * scale), -60.0, 60.0);
   if (head_only) p.forward_cm = p.left_cm = p.turn_ccw_deg = 0.0;
-  p.head_type = cmd.head_type == 1 ? pwalk::kHeadRelative
-                                   : (cmd.head_type == 2 ? pwalk::kHeadAbsolute : pwalk::kHeadNone);
+  p.head_type = cmd.head_type == HeadType::kRelative
+                    ? pwalk::kHeadRelative
+                    : (cmd.head_type == HeadType::kAbsolute ? pwalk::kHeadAbsolute : pwalk::kHeadNone);
   p.tilt_deg = std::clamp(rad_to_deg(finite_or_zero(cmd.head_tilt_rad)), -360.0, 360.0);
   p.pan_deg = std::clamp(rad_to_deg(finite_or_zero(cmd.head_pan_rad)), -360.0, 360.0);
   p.mouth_deg = std::clamp(rad_to_deg(finite_or_zero(cmd.mouth_rad)), -90.0, 90.0);

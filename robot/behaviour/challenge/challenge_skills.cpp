@@ -82,7 +82,7 @@ void pan_sweep(int ticks, double amplitude_rad, double tilt_rad, WalkCommand* cm
   const int phase = ticks % period;
   const double t = phase < kPanSweepTicks ? static_cast<double>(phase) / kPanSweepTicks
                                           : 2.0 - static_cast<double>(phase) / kPanSweepTicks;
-  cmd->head_type = 2;
+  cmd->head_type = HeadType::kAbsolute;
   cmd->head_pan_rad = amplitude_rad * (2.0 * t - 1.0);
   cmd->head_tilt_rad = tilt_rad;
 }

@@ -128,7 +128,7 @@ BehaviourOutput Goalie::defend(const WorldState& world, const RobotInputs& in) {
   }
   cmd.turn_ccw_rad_per_step = ball.angle_rad();
   const skills::HeadTarget head = skills::head_angles_for(ball, ctx_.ball_radius_m, ctx_.head);
-  cmd.head_type = 2;
+  cmd.head_type = HeadType::kAbsolute;
   cmd.head_tilt_rad = head.tilt_rad;
   cmd.head_pan_rad = head.pan_rad + kHeadSweepRad * triangle(in.tick, kHeadSweepTicks);
   out.walk = ctx_.limit(cmd);

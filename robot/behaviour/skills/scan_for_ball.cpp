@@ -37,7 +37,7 @@ HeadTarget ScanForBall::at(double s) const {
   const double right = clockwise_ ? rect_.pan_right_rad : rect_.pan_left_rad;
   const double up = rect_.tilt_upper_rad, low = rect_.tilt_lower_rad;
   HeadTarget t;
-  t.head_type = 2;
+  t.head_type = HeadType::kAbsolute;
   auto lerp = [](double a, double b, double f) { return a + (b - a) * f; };
   if (s < w) {
     t.pan_rad = lerp(left, right, s / w);

@@ -13,7 +13,7 @@ HeadTarget head_angles_for(const Vec2& ball_body_m, double ball_radius_m, const 
   // Step 5: the ball must be at least the neck length in front.
   bx = std::max(bx, kMinAheadM);
   HeadTarget t;
-  t.head_type = 2;
+  t.head_type = HeadType::kAbsolute;
   // Step 6: tilt in the vertical plane through B.
   t.tilt_rad = std::clamp(std::atan2(bz, std::hypot(bx, by)), head.tilt_min_rad, head.tilt_max_rad);
   // Steps 7-8: pan in the horizontal plane.
@@ -28,11 +28,11 @@ HeadTarget track_ball(const Vec2& ball_body_m, double ball_radius_m, const HeadD
   const double dpan = aim.pan_rad - pan_reading_rad;
   HeadTarget out;
   if (std::max(std::abs(dtilt), std::abs(dpan)) > kAggressiveRad) {
-    out.head_type = 2;
+    out.head_type = HeadType::kAbsolute;
     out.tilt_rad = std::clamp(tilt_reading_rad + kAggressiveGain * dtilt, head.tilt_min_rad, head.tilt_max_rad);
     out.pan_rad = std::clamp(pan_reading_rad + kAggressiveGain * dpan, head.pan_min_rad, head.pan_max_rad);
   } else {
-    out.head_type = 1;
+    out.head_type = HeadType::kRelative;
     out.tilt_rad = kSmoothGain * dtilt;
     out.pan_rad = kSmoothGain * dpan;
   }

@@ -5,7 +5,7 @@
 //           projection; its centre is ball_radius_m above the carpet), the
 //           head's pan/tilt joint readings and the last head target, the
 //           HeadDef (neck position, snout length, limits).
-// PROVIDES: a HeadTarget: head_type 2 (absolute) or 1 (relative) and the
+// PROVIDES: a HeadTarget: head_type absolute or relative and the
 //           tilt/pan for the WalkCommand.
 // The formula (seed's 8 steps; our percepts are already in the body frame,
 // so steps 1-4 reduce to taking the ball centre relative to the neck joint,
@@ -26,6 +26,7 @@
 
 #include "common/config/robot_model.h"
 #include "common/core/geometry.h"
+#include "robot/core/walk_command.h"
 
 namespace legged::robot::skills {
 
@@ -35,7 +36,7 @@ constexpr double kAggressiveGain = 1.0;
 constexpr double kSmoothGain = 0.3;
 
 struct HeadTarget {
-  int head_type = 2;  // 2 absolute, 1 relative
+  HeadType head_type = HeadType::kAbsolute;
   double tilt_rad = 0.0;
   double pan_rad = 0.0;
 };

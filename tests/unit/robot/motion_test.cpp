@@ -45,7 +45,7 @@ TEST(RobotMotion, HeadMovesInFiveEqualIncrementsLimitedBySpeed) {
   now.head_pan_rad = 0.1;
   now.head_tilt_rad = -0.2;
   WalkCommand c;
-  c.head_type = 2;
+  c.head_type = HeadType::kAbsolute;
   c.head_pan_rad = 0.15;  // small move: reached within the tick
   c.head_tilt_rad = -1.0; // large move: limited to max_speed x 40 ms
   const MotionOutput out = run_motion(c, now, model, team);

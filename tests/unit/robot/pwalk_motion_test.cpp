@@ -21,7 +21,7 @@ TEST(PWalkMotion, CommandBecomesTheSeedsUnitsWithTheTeamsPg) {
   c.left_m_per_step = -0.02;
   c.turn_ccw_rad_per_step = deg_to_rad(15.0);
   c.step_period_s = 0.52;
-  c.head_type = 2;
+  c.head_type = HeadType::kAbsolute;
   c.head_tilt_rad = deg_to_rad(-20.0);
   c.head_pan_rad = deg_to_rad(30.0);
   const pwalk::ParaWalkParams p = to_para_walk(c, team);
@@ -142,7 +142,7 @@ TEST(PWalkMotion, StandingCommandGivesNoOdometryAndTheHeadFollows) {
   TeamConfig team;
   PWalkMotion motion(model, team);
   WalkCommand c;
-  c.head_type = 2;
+  c.head_type = HeadType::kAbsolute;
   c.head_pan_rad = 0.5;
   MotionOutput out;
   for (int t = 0; t < 10; ++t) out = motion.step(c);

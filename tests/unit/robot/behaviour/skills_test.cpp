@@ -40,10 +40,10 @@ TEST(TrackBall, FarFromTheImageCentreMovesAbsolutelyNearItMovesRelativelyAndGent
   const Vec2 ball{0.5, 0.3};
   const HeadTarget aim = head_angles_for(ball, ctx.ball_radius_m, ctx.head);
   const HeadTarget far = track_ball(ball, ctx.ball_radius_m, ctx.head, 0.0, 0.0);
-  EXPECT_EQ(far.head_type, 2);
+  EXPECT_EQ(far.head_type, HeadType::kAbsolute);
   EXPECT_NEAR(far.pan_rad, aim.pan_rad, 1e-9);
   const HeadTarget near = track_ball(ball, ctx.ball_radius_m, ctx.head, aim.tilt_rad + 0.05, aim.pan_rad - 0.1);
-  EXPECT_EQ(near.head_type, 1);
+  EXPECT_EQ(near.head_type, HeadType::kRelative);
   EXPECT_NEAR(near.pan_rad, kSmoothGain * 0.1, 1e-9);
   EXPECT_NEAR(near.tilt_rad, -kSmoothGain * 0.05, 1e-9);
 }
