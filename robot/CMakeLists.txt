@@ -58,13 +58,9 @@ legged_project_target(legged_robot_core)
 target_include_directories(legged_robot_core PRIVATE ${CMAKE_BINARY_DIR}/robot_distance_fit)
 add_dependencies(legged_robot_core robot_distance_fit_header)
 
-# Stage libraries that grow beside the foundation's thin stages.
+# The stage libraries.
 foreach(stage localisation motion/pwalk vision perception/figure perception/robots)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
-    add_subdirectory(${stage})
-  endif()
+  add_subdirectory(${stage})
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
-  add_subdirectory(app)
-endif()
+add_subdirectory(app)

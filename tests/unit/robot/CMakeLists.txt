@@ -13,9 +13,7 @@ legged_add_unit_test(robot_brain_test SOURCES robot_brain_test.cpp
   LIBS legged_robot_core legged_robot_test_support)
 
 foreach(stage localisation pwalk vision behaviour figure)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
-    add_subdirectory(${stage})
-  endif()
+  add_subdirectory(${stage})
 endforeach()
 legged_add_unit_test(robot_pwalk_motion_test SOURCES pwalk_motion_test.cpp LIBS legged_robot_core)
 legged_add_unit_test(robot_recognition_test SOURCES perception/robot_recognition_test.cpp LIBS legged_robot_core)
