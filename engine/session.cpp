@@ -31,6 +31,10 @@ struct Session::State {
       world.set_active(w, true);
       world.place_robot(w, r.pose);
     }
+    for (const StandingBodyDef& b : def.standing) {
+      world.set_active(static_cast<int>(b.id.wire()), true);
+      world.place_robot(static_cast<int>(b.id.wire()), b.pose);
+    }
     world.place_ball(def.ball_m);
   }
 

@@ -7,8 +7,9 @@
 // bodies and the ball between ticks, as the referee's hands do. For the
 // evaluation tools' set pieces: a penalty kick, a walk, a challenge.
 //
-// Only the robots named in the definition take part; the others are
-// inactive (parked off the field by the world) and have no brain. No team
+// Only the robots named in the definition take part: those with a brain,
+// and standing bodies (on the field, answering nothing: obstacles); the
+// others are inactive (parked off the field by the world). No team
 // messages.
 //
 // Ownership: Session owns the world, the renderer and the brains. Not
@@ -43,12 +44,19 @@ struct SessionRobotDef {
   bool start_unplaced = false;  // RobotBrain::start_unplaced: not told where it was put
 };
 
+// A body on the field with no brain: it stands where it is put.
+struct StandingBodyDef {
+  RobotId id;
+  Pose2D pose;
+};
+
 struct SessionDef {
   worldsim::WorldDef world;
   worldsim::CameraMode camera = worldsim::CameraMode::kBlobs;
   worldsim::ImageCameraDef image_camera;
   std::shared_ptr<const robot::vision::ColourTable> colour_table;  // image mode
   std::vector<SessionRobotDef> robots;  // distinct ids
+  std::vector<StandingBodyDef> standing;  // ids distinct from each other and the robots'
   Vec2 ball_m;                          // where the ball is put before tick 0
 };
 

@@ -57,7 +57,7 @@ legged_project_target(legged_vision_eval_command)
 # (challenge_setup.h, challenge_eval.h); legged_challenge_command: `legged challenge`.
 add_library(legged_challenge_eval STATIC challenge_setup.cpp challenge_eval.cpp)
 target_include_directories(legged_challenge_eval PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_challenge_eval PUBLIC legged_sim_bridge legged_common)
+target_link_libraries(legged_challenge_eval PUBLIC legged_engine legged_sim_bridge legged_common)
 legged_project_target(legged_challenge_eval)
 
 add_library(legged_challenge_command STATIC challenge_command.cpp)

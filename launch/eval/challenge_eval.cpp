@@ -3,15 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
 #include "common/core/rng.h"
+#include "engine/session.h"
 #include "launch/sim/brain_world_bridge.h"
 #include "robot/behaviour/challenge/challenge_behaviour.h"
-#include "robot/core/robot_brain.h"
-#include "worldsim/camera/blob_camera.h"
-#include "worldsim/camera/world_scene.h"
 #include "worldsim/physics/world.h"
 
 namespace legged::launch::eval {
@@ -67,56 +66,61 @@ uint64_t trial_seed(uint64_t base, int index) {
 
 ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgress& progress,
                                const ChallengeTrace& trace) {
-  worldsim::World world(sim::evaluation_world(setup.field, setup.robot, setup.seed));
-  const worldsim::BlobCamera camera(setup.field, setup.robot);
-
   ChallengeOutcome out;
   out.layout = draw_challenge_setup(setup.kind, setup.field, setup.seed);
-  std::array<bool, kMaxRobots> placed{};
-  for (const PlacedRobot& r : out.layout.players) placed[r.wire_id] = true;
-  for (const PlacedRobot& r : out.layout.obstacles) placed[r.wire_id] = true;
-  for (int w = 0; w < kMaxRobots; ++w) {
-    if (!placed[w]) world.set_active(w, false);
-  }
-  for (const PlacedRobot& r : out.layout.players) world.place_robot(r.wire_id, r.pose);
-  for (const PlacedRobot& r : out.layout.obstacles) world.place_robot(r.wire_id, r.pose);
-  world.place_ball(out.layout.ball_m);
-
   TeamConfig team = setup.team;
   team.walk.motion = WalkMotion::kPWalk;
-  std::vector<std::unique_ptr<robot::RobotBrain>> brains;
+
+  engine::SessionDef def;
+  def.world = sim::evaluation_world(setup.field, setup.robot, setup.seed);
   for (size_t i = 0; i < out.layout.players.size(); ++i) {
     const RobotId id = *RobotId::from_wire(out.layout.players[i].wire_id);
-    auto behaviour = std::make_unique<robot::challenge::ChallengeBehaviour>(
-        id, team, setup.robot, setup.field, params_for(setup.kind, i, setup.field, setup.avoid_obstacles));
-    brains.push_back(
-        std::make_unique<robot::RobotBrain>(id, team, setup.robot, setup.field, setup.seed, std::move(behaviour)));
+    const robot::challenge::ChallengeParams params = params_for(setup.kind, i, setup.field, setup.avoid_obstacles);
     // Put down by hand at a random spot it is not told (the rules).
-    brains.back()->start_unplaced();
+    def.robots.push_back({id, team, out.layout.players[i].pose,
+                          [id, team, params, &setup]() -> std::unique_ptr<robot::Behaviour> {
+                            return std::make_unique<robot::challenge::ChallengeBehaviour>(id, team, setup.robot,
+                                                                                          setup.field, params);
+                          },
+                          true});
   }
+  for (const PlacedRobot& r : out.layout.obstacles) def.standing.push_back({*RobotId::from_wire(r.wire_id), r.pose});
+  def.ball_m = out.layout.ball_m;
+  engine::Session session(std::move(def));
+  const worldsim::World& world = session.world();
 
   const double limit_s = setup.time_limit_s > 0.0 ? setup.time_limit_s : rules_time_limit_s(setup.kind);
   const int64_t limit_ticks = static_cast<int64_t>(std::llround(limit_s / kTickS));
-  GameState game = playing_state(team, limit_s);
-  std::array<worldsim::RobotCommand, kMaxRobots> commands{};
-  for (const PlacedRobot& r : out.layout.obstacles) commands[r.wire_id].present = true;  // they stand
+  const GameState playing = playing_state(team, limit_s);
   std::vector<bool> touching(out.layout.players.size() * out.layout.obstacles.size(), false);
   std::vector<std::string> last_skill(out.layout.players.size());
   const Vec2 target = setup.field.goal_centre_m(GoalColour::kYellow);
 
+  std::vector<Pose2D> pose_at_tick(out.layout.players.size());
   while (out.ticks < limit_ticks) {
-    game.tick = world.tick();
-    game.half_remaining_s = limit_s - out.ticks * kTickS;
-    const worldsim::Scene scene = worldsim::scene_of(world);
-    for (size_t i = 0; i < brains.size(); ++i) {
+    const int64_t tick = world.tick();
+    // The truth the trace pairs with the tick's beliefs: before the step.
+    const Vec2 ball_at_tick = world.ball().position_m;
+    for (size_t i = 0; i < out.layout.players.size(); ++i) {
+      pose_at_tick[i] = world.robot(out.layout.players[i].wire_id).pose;
+    }
+    const Status st = session.step([&](RobotId, int64_t t) {
+      GameState g = playing;
+      g.tick = t;
+      g.half_remaining_s = limit_s - out.ticks * kTickS;
+      return g;
+    });
+    if (!st.ok()) {
+      std::fprintf(stderr, "error: challenge: %s\n", st.message().c_str());
+      break;
+    }
+    for (size_t i = 0; i < out.layout.players.size(); ++i) {
       const int w = out.layout.players[i].wire_id;
-      const robot::RobotOutputs o = brains[i]->step(sim::robot_inputs(world, camera, scene, w, game));
-      commands[w] = sim::body_command(o);
+      const robot::RobotOutputs& o = *session.outputs(w);
       ++out.skills[o.skill];
       last_skill[i] = o.skill;
-      if (trace) trace({world.tick(), w, world.robot(w).pose, world.ball().position_m, o.belief, o.skill});
+      if (trace) trace({tick, w, pose_at_tick[i], ball_at_tick, o.belief, o.skill});
     }
-    world.step(commands);
     ++out.ticks;
 
     for (size_t i = 0; i < out.layout.players.size(); ++i) {
