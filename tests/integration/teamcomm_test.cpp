@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "common/dds/dds_context.h"
+#include "common/dds/security_settings.h"
 #include "common/dds/topics.h"
 #include "teamPubSubTypes.h"
 #include "tests/integration/process_runner.h"
@@ -129,6 +130,19 @@ TEST(Teamcomm, BadMessagesInARunningMatchAreIgnoredWithOneLinePerCauseAndTheMatc
   injector.join();
   ASSERT_EQ(code, 0) << read_text(dir + "/bad.out");
   expect_played_through(dir, "bad");
+  if (dds::secure_from_env()) {
+    // A secure match (LEGGED_DDS_SECURE=1): this injector has no
+    // certificate, so no robot matches it and nothing of it is refused,
+    // because nothing of it arrives (docs/security.md).
+    EXPECT_EQ(most_matched.load(), 0) << "an unauthenticated writer reached a secure robot";
+    for (uint16_t wire = 0; wire < 3; ++wire) {
+      const nlohmann::json comm = robot_timing(dir, "bad", kRobots[wire])["teamcomm"];
+      ASSERT_TRUE(comm.is_object()) << kRobots[wire];
+      for (const BadSample& b : bad_red_samples()) EXPECT_EQ(comm["refused"].value(b.cause, 0), 0) << b.cause;
+      EXPECT_GT(comm["accepted"].get<int>(), 0) << kRobots[wire];
+    }
+    return;
+  }
   EXPECT_EQ(most_matched.load(), 3) << "the three red robots read the red topic";
 
   for (uint16_t wire = 0; wire < 3; ++wire) {
