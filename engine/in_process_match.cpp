@@ -138,7 +138,7 @@ struct InProcessMatch::State {
 InProcessMatch::InProcessMatch(MatchDef def) : s_(std::make_unique<State>(std::move(def))) {}
 InProcessMatch::~InProcessMatch() = default;
 
-Expected<MatchSummary> InProcessMatch::run(const TickObserver& observer) {
+Expected<MatchSummary> InProcessMatch::run(const TickObserver& observer, const OrderSource& orders) {
   State& s = *s_;
   if (Status st = s.record.open_log(); !st.ok()) return st;
   // The prelude: the referee's first GameState and TICK_DONE(-1), applied
@@ -159,10 +159,10 @@ Expected<MatchSummary> InProcessMatch::run(const TickObserver& observer) {
     bool valid = true;
     const referee::TruthView view = referee::to_truth_view(truth, &valid);
     if (!valid) return Status::Error("in-process match: tick " + std::to_string(t) + ": WorldTruth is malformed");
-    const referee::RefereeStep step = s.referee.rule(view, {});
-    s.referee.publish(truth, view, step);
-    summary.ticks = t + 1;
 
+    // The robots' cycles of t: on SensorFrame(t), which names the GameState
+    // of the last TICK_DONE applied (t - 1's), so they do not wait for the
+    // referee's decision of t.
     const worldsim::Scene scene = worldsim::scene_of(s.world);
     worldsim::TickInputs inputs;
     inputs.tick = t;
@@ -192,6 +192,22 @@ Expected<MatchSummary> InProcessMatch::run(const TickObserver& observer) {
       s.send_report(w, t, cycles[w].outputs.team_report);
       s.last_cycled[w] = t;
     }
+
+    std::vector<referee::RefereeOrder> taken;
+    if (orders) {
+      OrderView ov;
+      ov.tick = t;
+      ov.referee = &s.referee.core();
+      ov.game = s.sink.game(s.referee.publisher().revision());
+      ov.world = &s.world;
+      ov.truth = &truth;
+      for (int w = 0; w < kMaxRobots; ++w) ov.outputs[w] = &cycles[w].outputs;
+      taken = orders(ov);
+    }
+    const referee::RefereeStep step = s.referee.rule(view, taken);
+    s.referee.publish(truth, view, step);
+    summary.ticks = t + 1;
+
     if (observer) {
       TickView v;
       v.tick = t;

@@ -17,8 +17,9 @@
 //   world:   apply_tick() with the robots' ActuatorCommand(t) as wire
 //            values and the referee's controls (worldsim/journal/tick_inputs.h).
 // Every robot answers every tick here, as every robot of an undisturbed DDS
-// match does. Operator commands and faults are the processes' business: an
-// in-process match has none.
+// match does. Operator orders come from an OrderSource (a scenario's
+// actions, applied at the tick a gated referee would apply them); faults
+// are the processes' business: an in-process match has none.
 //
 // Observers: after each tick's robot cycles and before the world steps, the
 // observer (if any) gets a TickView: the world, the referee's step and each
@@ -42,6 +43,7 @@
 #include "robot/vision/colour_table.h"
 #include "worldsim/camera/camera_mode.h"
 #include "worldsim/camera/image_camera.h"
+#include "world.h"
 #include "worldsim/physics/world.h"
 
 namespace legged::engine {
@@ -76,6 +78,22 @@ struct TickView {
 };
 using TickObserver = std::function<void(const TickView&)>;
 
+// Tick t before the referee decides it: the match as the referee left it
+// after t - 1 (its core: GameState, events, answers), WorldTruth(t), and
+// the robots' outputs of t (their cycle of t does not depend on the
+// referee's decision of t). Valid during the callback only.
+struct OrderView {
+  int64_t tick = 0;
+  const referee::RefereeCore* referee = nullptr;
+  const GameState* game = nullptr;  // as published with TICK_DONE(t - 1): revision, clock and all
+  const worldsim::World* world = nullptr;
+  const legged::msg::WorldTruth* truth = nullptr;
+  std::array<const robot::RobotOutputs*, kMaxRobots> outputs{};
+};
+// The operator orders the referee applies at tick t (as a RefereeCommand
+// taken with WorldTruth(t) over DDS): a scenario's actions.
+using OrderSource = std::function<std::vector<referee::RefereeOrder>(const OrderView&)>;
+
 struct MatchSummary {
   int64_t ticks = 0;
   std::array<int, 2> score{};
@@ -95,7 +113,7 @@ class InProcessMatch {
   // Plays the match to its end (the referee's END); writes the result and
   // log when the definition names them. An error only for an unwritable
   // result or log.
-  Expected<MatchSummary> run(const TickObserver& observer = nullptr);
+  Expected<MatchSummary> run(const TickObserver& observer = nullptr, const OrderSource& orders = nullptr);
 
  private:
   struct State;

@@ -37,6 +37,7 @@ Expected<engine::MatchDef> match_def(const MatchOptions& o, const std::string& r
   auto rules = referee::RulesDef::load(o.config_dir + "/rules/robocup2000.yaml");
   if (!rules) return rules.status();
   rules->half_s = o.half_s;
+  if (o.manual) rules->auto_start = false;
   d.rules = *rules;
   d.home = o.home;
   d.away = o.away;
@@ -67,7 +68,9 @@ Status check_in_process_options(const MatchOptions& o) {
   if (!o.kills.empty()) return Status::Error("--kill: an --in-process match has no processes to kill");
   if (!o.freezes.empty()) return Status::Error("--freeze: an --in-process match has no processes to stop");
   if (!o.chaos.empty()) return Status::Error("--chaos: an --in-process match has no processes to kill");
-  if (o.manual) return Status::Error("--manual: an --in-process match takes no operator commands");
+  if (o.manual && !o.in_process_orders) {
+    return Status::Error("--manual: an --in-process match takes no operator commands");
+  }
   if (o.realtime) return Status::Error("--realtime: an --in-process match runs as fast as it can");
   return Status::Ok();
 }
@@ -87,14 +90,15 @@ int run_match_in_process(const MatchOptions& o, const std::string& home_display,
   const int64_t total_ticks = static_cast<int64_t>(2.0 * o.half_s / 0.04);
   int64_t shown = -1;
   engine::InProcessMatch match(std::move(*def));
-  auto summary = match.run([&](const engine::TickView& v) {
+  const auto progress = [&](const engine::TickView& v) {
     if (o.quiet || v.tick - shown < 250) return;
     shown = v.tick;
     const GameState& g = v.step->state;
     std::fprintf(stderr, "\rin-process: tick %lld (~%lld) | %s %d - %d %s   ", static_cast<long long>(v.tick),
                  static_cast<long long>(total_ticks), home_display.c_str(), g.teams[0].score, g.teams[1].score,
                  away_display.c_str());
-  });
+  };
+  auto summary = match.run(progress, o.in_process_orders);
   if (!o.quiet) std::fprintf(stderr, "\n");
   if (!summary) return cli::fail("match: " + summary.status().message(), cli::kExitFailed);
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();

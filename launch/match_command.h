@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "common/dds/security_settings.h"
+#include "engine/in_process_match.h"
 
 namespace CLI {
 class App;
@@ -66,6 +67,7 @@ struct MatchOptions {
   dds::SecureOptions security;          // --secure, --keys-dir: passed to every process
   std::string identity = "operator";    // --identity: the launcher's own keys (operator or tournament)
   bool in_process = false;              // one process, the lockstep engine (in_process_match.h)
+  engine::OrderSource in_process_orders;  // in process: the operator's orders (a scenario's actions)
 };
 
 // Adds the `match` subcommand's options to `sub`, bound to `o`.

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 
 #include "common/cli/cli_support.h"
@@ -14,6 +15,7 @@
 #include "common/dds/shutdown.h"
 #include "launch/match_command.h"
 #include "launch/scenario/scenario_driver.h"
+#include "launch/scenario/scenario_in_process.h"
 #include "launch/scenario/scenario_parse.h"
 #include "launch/scenario/scenario_report.h"
 
@@ -45,48 +47,25 @@ CLI::App* add_scenario_command(CLI::App& app, ScenarioOptions& o) {
 
 namespace {
 
-ScenarioOutcome run_one(const Scenario& sc, const ScenarioOptions& o, int index) {
-  ScenarioOutcome out;
-  out.file = sc.file;
-  out.name = sc.name;
-  out.steps = sc.steps.size();
-  const std::string stem = std::filesystem::path(sc.file).stem().string();
-  MatchOptions m;
-  m.home = sc.match.home;
-  m.away = sc.match.away;
-  m.half_s = sc.match.half_s;
-  m.seed = sc.match.seed;
-  m.camera = sc.match.camera;
-  m.legs = sc.match.legs;
-  m.teamcomm = sc.match.teamcomm;
-  m.restart = sc.match.restart;
-  m.manual = sc.match.manual;
-  m.quiet = !o.verbose;
-  m.config_dir = o.config_dir;
-  m.dds_profile = o.dds_profile;
-  m.bin_dir = o.bin_dir;
-  m.result_path = o.out_dir + "/" + stem + ".result.json";
-  m.log_path = o.out_dir + "/" + stem + ".log.jsonl";
-  m.domain_id = o.domain_id != -1 ? o.domain_id : 1 + static_cast<int>((getpid() + 7 * index) % 200);
-  const auto t0 = Clock::now();
-  auto probe = ScenarioProbe::create(m.domain_id, m.dds_profile);
-  if (!probe) {
-    out.failure = Failure{0, -1, "setup", "cannot join DDS domain " + std::to_string(m.domain_id) + ": " +
-                                              probe.status().message()};
-    return out;
-  }
-  ScenarioDriver driver(sc, std::move(*probe));
-  m.driver = &driver;
-  // stdout carries only the scenario reports: the match's own lines go to stderr.
+// Plays the match; stdout carries only the scenario reports, so the
+// match's own lines go to stderr.
+int run_match_on_stderr(const MatchOptions& m) {
   std::fflush(stdout);
   const int saved_stdout = dup(STDOUT_FILENO);
   dup2(STDERR_FILENO, STDOUT_FILENO);
-  out.match_exit_code = run_match(m);
+  const int code = run_match(m);
   std::fflush(stdout);
   if (saved_stdout >= 0) {
     dup2(saved_stdout, STDOUT_FILENO);
     close(saved_stdout);
   }
+  return code;
+}
+
+// The verdict and the kept files of a scenario whose match has ended.
+template <typename Driver>
+ScenarioOutcome finish(const Driver& driver, const ScenarioOptions& o, const MatchOptions& m, ScenarioOutcome out,
+                       Clock::time_point t0) {
   out.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   out.ticks = driver.last_tick();
   out.steps_done = driver.timeline().steps_done();
@@ -114,6 +93,60 @@ ScenarioOutcome run_one(const Scenario& sc, const ScenarioOptions& o, int index)
     out.log_path = m.log_path;
   }
   return out;
+}
+
+// A scenario on the lockstep engine in this process (match.in_process).
+struct InProcessRun {
+  const InProcessScenario& scenario;
+  const Timeline& timeline() const { return scenario.timeline(); }
+  int64_t last_tick() const { return scenario.last_tick(); }
+  std::optional<Failure> failure() const { return scenario.timeline().failure(); }
+};
+
+ScenarioOutcome run_in_process(const Scenario& sc, const ScenarioOptions& o, MatchOptions m, ScenarioOutcome out,
+                               Clock::time_point t0) {
+  InProcessScenario driver(sc);
+  m.in_process = true;
+  m.in_process_orders = [&driver](const engine::OrderView& v) { return driver.orders(v); };
+  out.match_exit_code = run_match_on_stderr(m);
+  return finish(InProcessRun{driver}, o, m, std::move(out), t0);
+}
+
+ScenarioOutcome run_one(const Scenario& sc, const ScenarioOptions& o, int index) {
+  ScenarioOutcome out;
+  out.file = sc.file;
+  out.name = sc.name;
+  out.steps = sc.steps.size();
+  const std::string stem = std::filesystem::path(sc.file).stem().string();
+  MatchOptions m;
+  m.home = sc.match.home;
+  m.away = sc.match.away;
+  m.half_s = sc.match.half_s;
+  m.seed = sc.match.seed;
+  m.camera = sc.match.camera;
+  m.legs = sc.match.legs;
+  m.teamcomm = sc.match.teamcomm;
+  m.restart = sc.match.restart;
+  m.manual = sc.match.manual;
+  m.quiet = !o.verbose;
+  m.config_dir = o.config_dir;
+  m.dds_profile = o.dds_profile;
+  m.bin_dir = o.bin_dir;
+  m.result_path = o.out_dir + "/" + stem + ".result.json";
+  m.log_path = o.out_dir + "/" + stem + ".log.jsonl";
+  m.domain_id = o.domain_id != -1 ? o.domain_id : 1 + static_cast<int>((getpid() + 7 * index) % 200);
+  const auto t0 = Clock::now();
+  if (sc.match.in_process) return run_in_process(sc, o, std::move(m), std::move(out), t0);
+  auto probe = ScenarioProbe::create(m.domain_id, m.dds_profile);
+  if (!probe) {
+    out.failure = Failure{0, -1, "setup", "cannot join DDS domain " + std::to_string(m.domain_id) + ": " +
+                                              probe.status().message()};
+    return out;
+  }
+  ScenarioDriver driver(sc, std::move(*probe));
+  m.driver = &driver;
+  out.match_exit_code = run_match_on_stderr(m);
+  return finish(driver, o, m, std::move(out), t0);
 }
 
 }  // namespace

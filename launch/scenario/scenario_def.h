@@ -120,6 +120,7 @@ struct MatchSetup {
   std::string teamcomm = "on";
   std::string restart = "on-failure";
   bool manual = false;
+  bool in_process = false;  // the lockstep engine in this process (no kill, restart or stop)
 };
 
 enum class EndKind {

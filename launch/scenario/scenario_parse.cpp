@@ -425,10 +425,7 @@ Expected<Scenario> parse_scenario(const std::string& text, const std::string& na
       if (m["teamcomm"]) sc.match.teamcomm = r.one_of(m["teamcomm"], "match.teamcomm", {"on", "off"});
       if (m["restart"]) sc.match.restart = r.one_of(m["restart"], "match.restart", {"on-failure", "never"});
       if (m["manual"]) sc.match.manual = r.boolean(m["manual"], "match.manual");
-      if (m["in_process"] && r.boolean(m["in_process"], "match.in_process") && !r.failed()) {
-        r.fail(m["in_process"], "match.in_process: not yet supported (there is no in-process match engine yet; "
-                                "scenarios run over DDS processes)");
-      }
+      if (m["in_process"]) sc.match.in_process = r.boolean(m["in_process"], "match.in_process");
       if (!r.failed() && !(sc.match.half_s > 0.0)) r.fail(m["half_s"], "match.half_s: must be positive");
     }
   }
@@ -456,6 +453,16 @@ Expected<Scenario> parse_scenario(const std::string& text, const std::string& na
     if (!r.failed() && sc.wall_timeout_s < 1.0) r.fail(root["wall_timeout_s"], "wall_timeout_s: at least 1");
   }
   if (r.failed()) return Status::Error(r.error());
+  if (sc.match.in_process) {
+    // An in-process match has no processes to kill, restart or stop.
+    for (const Step& st : sc.steps) {
+      for (const Action& a : st.actions) {
+        if (a.kind == ActionKind::kRef) continue;
+        return Status::Error(name + ":" + std::to_string(a.line) +
+                             ": kill, restart and stop need processes; match.in_process runs none");
+      }
+    }
+  }
   return sc;
 }
 

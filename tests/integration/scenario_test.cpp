@@ -49,8 +49,10 @@ TEST(Scenario, BadFilesAreRefusedWithTheirLineBeforeAnythingRuns) {
   RunResult r = run_binary({"legged", "scenario", good, bad, "--out", dir + "/out"}, seconds(30));
   expect_bad_input(r, bad + ":4: steps[0].expect.scroe: unknown condition");
   EXPECT_EQ(r.err.find("PASS"), std::string::npos) << "the good file ran: " << r.err;
-  const std::string in_process = write(dir, "ip.yaml", "name: i\nmatch: {in_process: true}\nsteps: [{at_tick: 1}]\n");
-  expect_bad_input(run_binary({"legged", "scenario", in_process}, seconds(30)), "not yet supported");
+  const std::string in_process =
+      write(dir, "ip.yaml", "name: i\nmatch: {in_process: true}\nsteps:\n  - do: [{stop: worldsim, ms: 10}]\n");
+  expect_bad_input(run_binary({"legged", "scenario", in_process}, seconds(30)),
+                   in_process + ":4: kill, restart and stop need processes");
   expect_bad_input(run_binary({"legged", "scenario", dir + "/absent.yaml"}, seconds(30)),
                    dir + "/absent.yaml:1: cannot read the file");
   expect_bad_input(run_binary({"legged", "ref", "--domain", "1", "place", "ball", "1"}, seconds(30)),
@@ -151,6 +153,51 @@ steps:
   EXPECT_EQ(results[0]["ticks"], results[1]["ticks"]);
   EXPECT_EQ(results[0]["events"], results[1]["events"]);
   EXPECT_EQ(results[0]["score"], (nlohmann::json{0, 1}));
+}
+
+// match.in_process: the same scenario on the lockstep engine in this
+// process is the gated DDS match, operator commands and all.
+TEST(Scenario, InProcessIsTheSameMatchAsOverDds) {
+  const std::string dir = fresh_dir("scenario_in_process");
+  const std::string steps = R"(steps:
+  - when: [{state: playing}]
+    do:
+      - ref: penalize red 3
+      - place_ball: [0.4, -0.3]
+      - place_robot: {robot: blue-2, x_m: -0.5, y_m: 0.2, heading_rad: 1.0}
+  - after_s: 1
+    do:
+      - pause: true
+  - after_s: 1
+    expect: [{paused: true}, {penalized: red-3}]
+    do:
+      - resume: true
+      - ref: goal blue
+  - after_s: 2
+    expect: [{score: [0, 1]}]
+)";
+  // The same file name in both: command ids derive from it.
+  std::filesystem::create_directories(dir + "/dds");
+  std::filesystem::create_directories(dir + "/one");
+  const std::string dds = write(dir + "/dds", "s.yaml", "name: s\nmatch: {half_s: 30, seed: 4, camera: blobs}\n" + steps);
+  const std::string one = write(dir + "/one", "s.yaml",
+                                "name: s\nmatch: {half_s: 30, seed: 4, camera: blobs, in_process: true}\n" + steps);
+  RunResult r = run_binary({"legged", "scenario", dds, "--keep", "--out", dir + "/dds/out", "--domain",
+                            std::to_string(test_domain(4))},
+                           seconds(180));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_binary({"legged", "scenario", one, "--keep", "--out", dir + "/one/out"}, seconds(180));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json a = read_json(dir + "/dds/out/s.result.json");
+  const nlohmann::json b = read_json(dir + "/one/out/s.result.json");
+  ASSERT_FALSE(a.is_discarded());
+  ASSERT_FALSE(b.is_discarded());
+  EXPECT_EQ(b["engine"], "in-process");
+  EXPECT_EQ(a["truth_hash"], b["truth_hash"]);
+  EXPECT_EQ(a["ticks"], b["ticks"]);
+  EXPECT_EQ(a["events"], b["events"]);
+  EXPECT_EQ(a["commands"], b["commands"]);
+  EXPECT_GE(a["commands"].size(), 5u) << a["commands"].dump();
 }
 
 }  // namespace
