@@ -5,14 +5,13 @@
 #include <utility>
 #include <vector>
 
-#include "actuator.h"
 #include "common/dds/game_msg.h"
+#include "engine/robot_cycle.h"
 #include "game.h"
 #include "referee/app/game_state_publisher.h"
 #include "referee/app/match_record.h"
 #include "referee/app/referee_msg.h"
 #include "referee/app/referee_tick.h"
-#include "robot/app/robot_tick.h"
 #include "sensor.h"
 #include "team.h"
 #include "teamcomm/dds/team_msg.h"
@@ -176,14 +175,11 @@ Expected<MatchSummary> InProcessMatch::run(const TickObserver& observer, const O
       }
       std::vector<teamcomm::TeamReport> teammates;
       if (s.mailboxes[w]) teammates = s.mailboxes[w]->deliver(t);
-      msg::ActuatorCommand command;
-      std::string frame_fault;
-      cycles[w] = robot::run_robot_tick(*RobotId::from_wire(static_cast<uint32_t>(w)), *s.brains[w], frames[w], *game,
-                                        std::move(teammates), &command, &frame_fault);
-      if (!frame_fault.empty()) {
-        return Status::Error("in-process match: tick " + std::to_string(t) + ": SensorFrame refused: " + frame_fault);
+      if (Status st = cycle_robot(*RobotId::from_wire(static_cast<uint32_t>(w)), *s.brains[w], frames[w], *game,
+                                  std::move(teammates), &cycles[w], &inputs.commands[w]);
+          !st.ok()) {
+        return Status::Error("in-process match: tick " + std::to_string(t) + ": " + st.message());
       }
-      inputs.commands[w] = worldsim::wire_command_of(command);
       got[w] = true;
     }
     // Reports made at t are delivered from t + 1 on (strictly earlier

@@ -4,9 +4,8 @@
 #include <string>
 #include <utility>
 
-#include "actuator.h"
 #include "common/dds/game_msg.h"
-#include "robot/app/robot_tick.h"
+#include "engine/robot_cycle.h"
 #include "robot/behaviour/behaviour.h"
 #include "sensor.h"
 #include "worldsim/app/msg_convert.h"
@@ -68,13 +67,11 @@ Status Session::step(const GameOf& game_of) {
     if (!from_msg(game_msg, &game)) {
       return Status::Error("session: tick " + std::to_string(t) + ": the GameState for " + id.name() + " is malformed");
     }
-    msg::ActuatorCommand command;
-    std::string frame_fault;
-    s.cycles[w] = robot::run_robot_tick(id, *s.brains[w], frame, game, {}, &command, &frame_fault);
-    if (!frame_fault.empty()) {
-      return Status::Error("session: tick " + std::to_string(t) + ": SensorFrame refused: " + frame_fault);
+    robot::RobotTickResult cycle;
+    if (Status st = cycle_robot(id, *s.brains[w], frame, game, {}, &cycle, &inputs.commands[w]); !st.ok()) {
+      return Status::Error("session: tick " + std::to_string(t) + ": " + st.message());
     }
-    inputs.commands[w] = worldsim::wire_command_of(command);
+    s.cycles[w] = std::move(cycle);
     got[w] = true;
   }
   inputs.presence = worldsim::next_presence(s.loop.presence, got, kMaxRobots);

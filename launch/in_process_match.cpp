@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -75,14 +74,8 @@ Status check_in_process_options(const MatchOptions& o) {
   return Status::Ok();
 }
 
-int run_match_in_process(const MatchOptions& o, const std::string& home_display, const std::string& away_display) {
-  const std::filesystem::path result(o.result_path);
-  const std::string logs_dir = (result.parent_path() / (result.stem().string() + ".logs")).string();
-  std::error_code ec;
-  std::filesystem::create_directories(logs_dir, ec);
-  if (ec) return cli::fail("--result: cannot create " + logs_dir + ": " + ec.message());
-  const std::string referee_result = logs_dir + "/referee-result.json";
-  std::filesystem::remove(referee_result, ec);
+int run_match_in_process(const MatchOptions& o, const std::string& home_display, const std::string& away_display,
+                         const std::string& referee_result) {
   auto def = match_def(o, referee_result);
   if (!def) return cli::fail(def.status());
 

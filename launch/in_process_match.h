@@ -17,8 +17,10 @@ namespace legged::launch {
 // --realtime): an error names the option.
 Status check_in_process_options(const MatchOptions& o);
 
-// Plays the match; `o` is validated (configs checked, config_dir resolved).
+// Plays the match; `o` is validated (configs checked, config_dir resolved)
+// and run_match has made the logs directory `referee_result` goes in.
 // Returns the exit code: 0 finished, 1 the result could not be written.
-int run_match_in_process(const MatchOptions& o, const std::string& home_display, const std::string& away_display);
+int run_match_in_process(const MatchOptions& o, const std::string& home_display, const std::string& away_display,
+                         const std::string& referee_result);
 
 }  // namespace legged::launch

@@ -262,7 +262,7 @@ int run_match(MatchOptions o) {
   const std::string referee_result = logs_dir + "/referee-result.json";
   std::filesystem::remove(referee_result, ec);
   remove_journals(logs_dir);  // a previous match's must not be resumed
-  if (o.in_process) return run_match_in_process(o, home_display, away_display);
+  if (o.in_process) return run_match_in_process(o, home_display, away_display, referee_result);
 
   if (o.manual) {
     // The operator needs the domain to drive the match.

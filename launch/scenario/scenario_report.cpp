@@ -3,23 +3,9 @@
 #include <cstdio>
 #include <sstream>
 
-namespace legged::launch::scenario {
+#include "common/core/xml_text.h"
 
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
-    }
-  }
-  return out;
-}
+namespace legged::launch::scenario {
 
 std::string failure_text(const ScenarioOutcome& o) {
   if (!o.failure) return "";

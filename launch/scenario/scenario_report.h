@@ -33,7 +33,5 @@ std::string failure_text(const ScenarioOutcome& o);
 nlohmann::json outcome_json(const ScenarioOutcome& o);
 // The whole suite as JUnit XML; `suite` names the testsuite.
 std::string junit_xml(const std::string& suite, const std::vector<ScenarioOutcome>& outcomes);
-// Characters &, <, >, " and ' as XML entities; control characters dropped.
-std::string xml_escape(const std::string& s);
 
 }  // namespace legged::launch::scenario
