@@ -24,6 +24,10 @@ inline constexpr TopicSpec kRefereeCommand{"legged/RefereeCommand", "referee_com
                                            "referee_command_reader"};
 inline constexpr TopicSpec kRefereeEvent{"legged/RefereeEvent", "referee_event_writer", "referee_event_reader"};
 inline constexpr TopicSpec kRobotStatus{"legged/RobotStatus", "robot_status_writer", "robot_status_reader"};
+// The tournament referee's state (idl/tournament.idl), on the tournament's
+// own domain: reliable, transient local, keep last 1.
+inline constexpr TopicSpec kTournamentState{"legged/TournamentState", "tournament_state_writer",
+                                            "tournament_state_reader"};
 
 // One SensorFrame topic per robot: each robot's reader sees only its own
 // frames, and the unkeyed topic can use data-sharing delivery.

@@ -66,6 +66,10 @@ topics:
     data: none
     metadata: sign
     why: public answers and events, from the referee only
+  - topic: legged/TournamentState
+    data: none
+    metadata: sign
+    why: public (pools, tables, the bracket, live scores) but only the tournament referee may set it
   - topic: "*"
     data: none
     metadata: encrypt
@@ -81,7 +85,7 @@ identities:
       - topics: [legged/GameState, legged/WorldControl]
   referee:
     publish:
-      - topics: [legged/GameState, legged/WorldControl, legged/RefereeEvent]
+      - topics: [legged/GameState, legged/WorldControl, legged/RefereeEvent, legged/TournamentState]
     subscribe:
       - topics: [legged/WorldTruth, legged/RefereeCommand]
   # One identity per robot, robot-${robot}: ${robot} is its partition
@@ -103,9 +107,9 @@ identities:
     publish:
       - topics: [legged/RefereeCommand]
     subscribe:
-      - topics: [legged/RefereeEvent, legged/GameState]
+      - topics: [legged/RefereeEvent, legged/GameState, legged/TournamentState]
   monitor:
     subscribe:
-      - topics: [legged/GameState, legged/RefereeEvent, legged/WorldTruth]
+      - topics: [legged/GameState, legged/RefereeEvent, legged/WorldTruth, legged/TournamentState]
       - topics: [legged/RobotStatus]
         partitions: *robots

@@ -13,7 +13,16 @@ target_link_libraries(legged_referee_adapter PUBLIC legged_referee_core legged_i
 target_include_directories(legged_referee_adapter PUBLIC ${CMAKE_SOURCE_DIR})
 legged_project_target(legged_referee_adapter)
 
-add_executable(referee main.cpp referee_node.cpp)
-target_link_libraries(referee PRIVATE legged_referee_adapter legged_referee_journal legged_dds)
+# The match referee over DDS (referee_node.h): the referee process runs one,
+# the tournament referee one per match in play.
+add_library(legged_referee_node STATIC referee_node.cpp)
+target_include_directories(legged_referee_node PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_referee_node PUBLIC legged_referee_adapter legged_referee_journal legged_dds)
+legged_project_target(legged_referee_node)
+
+add_subdirectory(tournament)
+
+add_executable(referee main.cpp)
+target_link_libraries(referee PRIVATE legged_referee_node legged_tournament_referee)
 target_include_directories(referee PRIVATE ${CMAKE_SOURCE_DIR})
 legged_project_target(referee)

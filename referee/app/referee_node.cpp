@@ -274,6 +274,7 @@ class RefereeLoop {
       }
     }
     ++expected_tick_;
+    if (!replaying_ && o_.on_decided) o_.on_decided(truth.tick, core_.state());
     return Status::Ok();
   }
 

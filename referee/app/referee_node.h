@@ -20,8 +20,10 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
+#include "common/core/game_state.h"
 #include "common/dds/process_options.h"
 
 namespace legged::referee {
@@ -39,8 +41,17 @@ struct RefereeNodeOptions : dds::ProcessOptions {
   int start_timeout_s = 60;
   bool manual = false;           // stay in INITIAL until a command moves on (rules auto_start false)
   bool gated = false;            // decide a tick only once granted (tick_gate.h)
+  // Called in the referee's own thread after every tick it decided and
+  // published (never while it replays a journal), with the state after
+  // it and the tick decided. An observer: it must not block. Empty:
+  // nothing is called.
+  std::function<void(int64_t tick, const GameState& after)> on_decided;
 };
 
+// Referees one match on options.domain_id until its final whistle, a
+// failure or dds::shutdown_requested(); returns the exit code. Several may
+// run at once in one process, each in its own thread on its own domain
+// (the tournament referee does): each has its own participant and state.
 int run_referee_node(const RefereeNodeOptions& options);
 
 }  // namespace legged::referee

@@ -11,3 +11,7 @@ legged_add_unit_test(referee_journal_test SOURCES referee_journal_test.cpp LIBS 
 legged_add_unit_test(referee_place_test SOURCES referee_place_test.cpp LIBS legged_referee_core)
 legged_add_unit_test(referee_tick_gate_test SOURCES tick_gate_test.cpp LIBS legged_idl)
 target_include_directories(referee_tick_gate_test PRIVATE ${CMAKE_SOURCE_DIR})
+# The tournament referee's parts: its penalty kick on the engine, its files
+# and its TournamentState sample.
+legged_add_unit_test(referee_tournament_state_msg_test SOURCES app/tournament/tournament_state_msg_test.cpp
+  LIBS legged_tournament_files)
