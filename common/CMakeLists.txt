@@ -1,5 +1,5 @@
 # legged_common: pure shared libraries (no DDS): geometry, field model,
-# configuration loading, RNG streams.
+# configuration loading, RNG streams, and (legged_matchlog) the match log.
 add_library(legged_common STATIC
   config/config_reader.cpp
   config/config_paths.cpp
@@ -10,8 +10,9 @@ add_library(legged_common STATIC
   field/kickoff.cpp
   journal/journal.cpp)
 target_include_directories(legged_common PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_common PUBLIC yaml-cpp)
+target_link_libraries(legged_common PUBLIC yaml-cpp legged_matchlog)
 legged_project_target(legged_common)
 
 add_subdirectory(body)
 add_subdirectory(dds)
+add_subdirectory(matchlog)

@@ -18,7 +18,8 @@
 //                 "confidence"},"ball_known","ball":[x_m,y_m],
 //                 "ball_confidence","skill"}
 // Positions are in the field frame (metres, radians; DESIGN section 5);
-// ids are wire robot ids (common/core/robot_id.h).
+// ids are wire robot ids (common/core/robot_id.h). docs/logs.md describes
+// the formats, and record_schemas.h gives each body's JSON Schema.
 #pragma once
 
 #include <cstdint>
@@ -32,6 +33,9 @@
 namespace legged::matchlog {
 
 enum class RecordKind { kMeta, kTruth, kGameState, kEvent, kRobotStatus };
+inline constexpr int kRecordKindCount = 5;
+inline constexpr RecordKind kAllRecordKinds[kRecordKindCount] = {
+    RecordKind::kMeta, RecordKind::kTruth, RecordKind::kGameState, RecordKind::kEvent, RecordKind::kRobotStatus};
 
 // The name of a kind as it appears in a file ("meta", "truth", "game_state",
 // "event", "robot_status"): the JSON-lines "kind" field and the MCAP
@@ -41,13 +45,25 @@ std::optional<RecordKind> record_kind_from_name(const std::string& name);
 
 struct LogRecord {
   RecordKind kind = RecordKind::kTruth;
-  int64_t tick = 0;       // the simulated tick the record belongs to (0 for kMeta)
+  // The simulated tick at which the record was logged (0 for kMeta): the
+  // MCAP log time. Ticks never decrease along a log. A kRobotStatus may be
+  // logged after the tick of its belief (its body's "tick") when the status
+  // came late; a JSON-lines file keeps only the body, so reading one back
+  // gives every record its body's tick (game.tick for kGameState).
+  int64_t tick = 0;
   nlohmann::json body = nlohmann::json::object();
 };
 
+// One tick of simulated time in nanoseconds.
+inline constexpr uint64_t kTickNs = static_cast<uint64_t>(kTickS * 1e9 + 0.5);
+
 // Simulated time of a tick in nanoseconds: the MCAP log_time of its records.
 inline constexpr uint64_t tick_log_time_ns(int64_t tick) {
-  return tick <= 0 ? 0 : static_cast<uint64_t>(tick) * static_cast<uint64_t>(kTickS * 1e9 + 0.5);
+  return tick <= 0 ? 0 : static_cast<uint64_t>(tick) * kTickNs;
+}
+// The tick a log time belongs to (the inverse of tick_log_time_ns).
+inline constexpr int64_t tick_of_log_time_ns(uint64_t log_time_ns) {
+  return static_cast<int64_t>(log_time_ns / kTickNs);
 }
 
 }  // namespace legged::matchlog
