@@ -1,0 +1,102 @@
+#include "launch/view/live_channel.h"
+
+#include <array>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "launch/view/camera_view.h"
+#include "launch/view/frame_shape.h"
+
+namespace legged::launch::view {
+
+LiveChannel::LiveChannel(LiveSource& source, const FieldModel& field, const RobotModel& model,
+                         std::shared_ptr<const robot::vision::ColourTable> table)
+    : source_(source),
+      field_(field),
+      model_(model),
+      table_(std::move(table)),
+      hello_(hello_message(FrameMode::kLive, field, nullptr)) {
+  publisher_ = std::thread([this] { publish_loop(); });
+}
+
+LiveChannel::~LiveChannel() {
+  stop_ = true;
+  if (publisher_.joinable()) publisher_.join();
+}
+
+void LiveChannel::on_open(const std::shared_ptr<ClientSession>& session) {
+  session->offer(FrameSlot::kInfo, hello_);
+  std::lock_guard<std::mutex> lock(mu_);
+  clients_[session->id()] = Client{session, -1};
+}
+
+void LiveChannel::on_text(const std::shared_ptr<ClientSession>& session, const std::string& text) {
+  const nlohmann::json m = nlohmann::json::parse(text, nullptr, false);
+  if (!m.is_object() || !m.contains("camera")) return;  // not a request of ours: ignored
+  int camera = -1;
+  if (m["camera"].is_number_integer()) camera = m["camera"].get<int>();
+  if (camera < 0 || camera >= kRobots) camera = -1;
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = clients_.find(session->id());
+  if (it != clients_.end()) it->second.camera = camera;
+}
+
+void LiveChannel::on_close(const std::shared_ptr<ClientSession>& session) {
+  std::lock_guard<std::mutex> lock(mu_);
+  clients_.erase(session->id());
+}
+
+void LiveChannel::publish_loop() {
+  using Clock = std::chrono::steady_clock;
+  CameraView camera(field_, model_, table_);
+  uint64_t seen = 0;
+  std::string last_frame;
+  std::array<int64_t, kRobots> camera_seen;
+  camera_seen.fill(-1);
+  auto next_camera = Clock::now();
+  while (!stop_) {
+    const auto t0 = Clock::now();
+    std::vector<Client> clients;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      for (const auto& [id, c] : clients_) clients.push_back(c);
+    }
+    if (!clients.empty()) {
+      const bool newer = [&] {
+        auto frame = source_.state().frame_if_newer(&seen);
+        if (frame) last_frame = std::move(*frame);
+        return frame.has_value();
+      }();
+      if (!last_frame.empty()) {
+        for (const Client& c : clients) {
+          if (!newer && c.has_frame) continue;
+          c.session->offer(FrameSlot::kState, last_frame);
+          ++frames_offered_;
+        }
+        std::lock_guard<std::mutex> lock(mu_);
+        for (const Client& c : clients) {
+          if (auto it = clients_.find(c.session->id()); it != clients_.end()) it->second.has_frame = true;
+        }
+      }
+      if (t0 >= next_camera) {
+        next_camera = t0 + kCameraPeriod;
+        std::array<bool, kRobots> wanted{};
+        for (const Client& c : clients) {
+          if (c.camera >= 0) wanted[static_cast<size_t>(c.camera)] = true;
+        }
+        for (int r = 0; r < kRobots; ++r) {
+          if (!wanted[static_cast<size_t>(r)] || !source_.watch_camera(r).ok()) continue;
+          auto f = source_.camera_frame_if_newer(r, &camera_seen[static_cast<size_t>(r)]);
+          if (!f) continue;
+          const std::string text = camera.message(*f);
+          for (const Client& c : clients) {
+            if (c.camera == r) c.session->offer(FrameSlot::kCamera, text);
+          }
+        }
+      }
+    }
+    std::this_thread::sleep_until(t0 + kFramePeriod);
+  }
+}
+
+}  // namespace legged::launch::view

@@ -1,0 +1,43 @@
+#include "launch/view/live_view.h"
+
+#include "launch/view/live_channel.h"
+#include "launch/view/live_source.h"
+#include "launch/view/view_server.h"
+#include "robot/vision/default_colour_table.h"
+
+namespace legged::launch::view {
+
+Expected<std::unique_ptr<LiveView>> LiveView::start(const LiveViewDef& def) {
+  auto field = FieldModel::load(def.config_dir + "/field.yaml");
+  if (!field) return field.status();
+  auto model = RobotModel::load(def.config_dir + "/robot.yaml");
+  if (!model) return model.status();
+  // Without a table an image match's camera view says so; the rest works.
+  auto table = robot::vision::load_colour_table(robot::vision::default_colour_table_path());
+  std::shared_ptr<const robot::vision::ColourTable> shared_table = table ? *table : nullptr;
+  std::unique_ptr<LiveView> v(new LiveView());
+  auto source = LiveSource::create(def.domain_id, def.dds_profile);
+  if (!source) return Status::Error("view: cannot join DDS domain " + std::to_string(def.domain_id) + ": " +
+                                    source.status().message());
+  v->source_ = std::move(*source);
+  v->channel_ = std::make_unique<LiveChannel>(*v->source_, *field, *model, shared_table);
+  ViewServerOptions so;
+  so.bind_address = def.serve.bind_address;
+  so.port = def.serve.port;
+  so.web_dir = def.web_dir;
+  auto server = ViewServer::start(so);
+  if (!server) return server.status();
+  v->server_ = std::move(*server);
+  v->server_->add_websocket("/ws/match", v->channel_.get());
+  return v;
+}
+
+LiveView::~LiveView() {
+  server_.reset();
+  channel_.reset();
+  source_.reset();
+}
+
+std::string LiveView::url() const { return server_->url(); }
+
+}  // namespace legged::launch::view

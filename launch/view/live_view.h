@@ -1,0 +1,46 @@
+// The live view of a match on a DDS domain: the read-only participant
+// (live_source.h), its WebSocket channel at /ws/match (live_channel.h) and
+// the server (view_server.h) serving the page at "/". Started by
+// `legged match --view` and `legged view --domain N`.
+//
+// Errors: a bad config, a DDS participant that cannot be created, or a
+// server that cannot listen come back as Status (the caller reports them
+// as bad input). Destruction stops the server, then the publisher, then
+// the DDS readers.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "common/core/status.h"
+#include "launch/view/view_options.h"
+
+namespace legged::launch::view {
+
+class LiveSource;
+class LiveChannel;
+class ViewServer;
+
+struct LiveViewDef {
+  int domain_id = 0;
+  std::string dds_profile;
+  std::string config_dir;   // field.yaml, robot.yaml
+  std::string web_dir;      // the page's files (static_files.h default_web_dir())
+  ViewServeOptions serve;
+};
+
+class LiveView {
+ public:
+  static Expected<std::unique_ptr<LiveView>> start(const LiveViewDef& def);
+  ~LiveView();
+  std::string url() const;
+  ViewServer& server() { return *server_; }
+
+ private:
+  LiveView() = default;
+  std::unique_ptr<LiveSource> source_;
+  std::unique_ptr<LiveChannel> channel_;
+  std::unique_ptr<ViewServer> server_;
+};
+
+}  // namespace legged::launch::view

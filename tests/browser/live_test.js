@@ -1,0 +1,155 @@
+// The live view in a real headless Chromium, over real DDS: a match of the
+// eight processes (seed 3, 2 x 15 s, blob camera) played with --view and
+// --log while a page watches it and another client never reads. The page
+// must follow the match (its drawn tick advances and ends on the match's
+// last tick), draw at each sampled tick that tick's score, state, clock,
+// robots and ball as the log's truth has them, draw the beliefs where the
+// robots' statuses put them, and show a clicked robot's camera at least 5
+// times a second; the match must not be slowed by the stalled client (its
+// wall time against the same match without a view, played just before).
+'use strict';
+
+const fs = require('fs');
+const path = require('path');
+const h = require('./harness');
+const { stalledClient } = require('./stalled_client');
+
+const TOL_PX = 3;
+const HALF_S = '15';
+const domainBase = 100 + (process.pid % 12) * 10;
+
+function matchArgs(domain, name) {
+  return ['match', '--half', HALF_S, '--seed', '3', '--camera', 'blobs', '--quiet', '--domain', String(domain),
+          '--result', path.join(h.OUT, `${name}.json`)];
+}
+
+function rxQueueBytes(localPort, remotePort) {
+  // /proc/net/tcp: the stalled socket's receive queue (what it never read).
+  const hex = (p) => p.toString(16).toUpperCase().padStart(4, '0');
+  for (const line of fs.readFileSync('/proc/net/tcp', 'utf8').split('\n').slice(1)) {
+    const f = line.trim().split(/\s+/);
+    if (f.length < 5) continue;
+    if (f[1].endsWith(':' + hex(localPort)) && f[2].endsWith(':' + hex(remotePort))) return parseInt(f[4].split(':')[1], 16);
+  }
+  return -1;
+}
+
+async function main() {
+  const reference = await h.runLegged(matchArgs(domainBase + 1, 'live-reference'));
+  if (reference.code !== 0) h.fail(`the reference match failed (${reference.code}): ${reference.stderr}`);
+  const refWall = JSON.parse(fs.readFileSync(path.join(h.OUT, 'live-reference.json'), 'utf8')).wall_s;
+
+  const log = path.join(h.OUT, 'live.jsonl');
+  const match = h.startLegged([...matchArgs(domainBase + 2, 'live'), '--view', '--view-port', '0', '--log', log],
+                              /watch it at (http:\/\/127\.0\.0\.1:(\d+)\/)/);
+  const [, url, port] = await match.ready;
+  const stalled = await stalledClient(Number(port), '/ws/match', { camera: 0 });
+  const browser = await h.launchBrowser();
+  const snapshots = [];
+  let cameraTicks = [];
+  let finalTick = null;
+  let stalledRx = -1;
+  try {
+    const page = await h.openPage(browser, url);
+    await h.waitFor(page, () => document.body.dataset.mode === 'live' && Number(document.body.dataset.tick) >= 0, null,
+                    20000, 'the first live frame');
+    await page.click('#toggle-belief');
+    // The camera of red-2 (wire 1): click its marker on the field.
+    await page.click('#truth-layer g.robot[data-id="1"] .robot-body');
+    const t0 = Date.now();
+    let done = false;
+    match.exited.then(() => { done = true; });
+    while (!done) {
+      const drawn = await h.drawnPositions(page);
+      const board = await h.scoreboard(page);
+      if (drawn.tick === board.tick) snapshots.push({ drawn, board });
+      if (board.state === 'finished') break;
+      await new Promise((r) => setTimeout(r, 100));
+      if (Date.now() - t0 > 2000 && cameraTicks.length === 0) {
+        cameraTicks = await page.evaluate(() => window.leggedView.cameraTicks.slice());
+      }
+      if (stalledRx < 0 || stalledRx < 65536) stalledRx = Math.max(stalledRx, rxQueueBytes(stalled.localPort, Number(port)));
+    }
+    const camera = await page.evaluate(() => ({
+      mode: document.getElementById('camera').dataset.mode,
+      robot: document.getElementById('camera').dataset.robot,
+      width: document.getElementById('camera-img').naturalWidth,
+    }));
+    await match.exited;  // the final frame is drawn before the launcher ends
+    await new Promise((r) => setTimeout(r, 200));
+    finalTick = await page.evaluate(() => Number(document.body.dataset.tick));
+    const shot = path.join(h.OUT, 'viewer-live.png');
+    await page.screenshot({ path: shot });
+    if (process.env.LEGGED_VIEW_LIVE_SCREENSHOT) fs.copyFileSync(shot, process.env.LEGGED_VIEW_LIVE_SCREENSHOT);
+    if (page.errors.length) h.fail(`the page reported errors: ${page.errors.join('; ')}`);
+
+    await match.exited;
+    const result = await match.exited;
+    if (result.code !== 0) h.fail(`the watched match failed (${result.code}): ${result.stderr}`);
+    const L = h.readLog(log);
+    const field = h.fieldSize();
+    const lastTick = Math.max(...L.truth.keys());
+
+    // Followed the match to its end.
+    if (snapshots.length < 8) h.fail(`only ${snapshots.length} live samples of the page`);
+    const drawnTicks = snapshots.map((s) => s.board.tick);
+    for (let i = 1; i < drawnTicks.length; ++i) {
+      if (drawnTicks[i] < drawnTicks[i - 1]) h.fail(`the page went back from tick ${drawnTicks[i - 1]} to ${drawnTicks[i]}`);
+    }
+    if (new Set(drawnTicks).size < snapshots.length - 2) h.fail(`the page's tick hardly moved: ${drawnTicks.join(',')}`);
+    if (finalTick < lastTick - 1) h.fail(`the page ended on tick ${finalTick}, the match on ${lastTick}`);
+
+    // Every sample shows its tick as the log has it.
+    let checkedClock = 0, checkedBeliefs = 0, drawnBeliefs = 0;
+    for (const { drawn, board } of snapshots) {
+      const truth = L.truth.get(board.tick);
+      if (!truth) h.fail(`the page drew tick ${board.tick}, which the log has no truth for`);
+      h.checkTruthDrawn(drawn, truth, field, TOL_PX, `live tick ${board.tick}`);
+      const g = h.gameAt(L, board.tick);
+      if (!g) continue;
+      const score = `${g.teams[0].score} - ${g.teams[1].score}`;
+      if (board.score !== score) h.fail(`live tick ${board.tick}: score "${board.score}", the log "${score}"`);
+      if (board.state !== g.state) h.fail(`live tick ${board.tick}: state "${board.state}", the log "${g.state}"`);
+      if (board.half !== `half ${g.half}`) h.fail(`live tick ${board.tick}: "${board.half}", the log half ${g.half}`);
+      const goalSince = L.events.some((e) => e.type === 'goal' && e.tick >= g.tick && e.tick <= board.tick);
+      if (g.state === 'playing' && !g.paused && !goalSince) {
+        const want = Math.max(0, g.half_remaining_s - (board.tick - g.tick) * 0.04);
+        if (Math.abs(board.clockS - want) > 0.05) h.fail(`live tick ${board.tick}: clock ${board.clockS} s, the log ${want.toFixed(2)} s`);
+        ++checkedClock;
+      }
+      for (const [id, at] of Object.entries(drawn.beliefs)) {
+        ++drawnBeliefs;
+        // The status the page drew (its tick is on the marker), where the log has it.
+        const s = L.status.find((x) => x.id === Number(id) && x.tick === at.tick);
+        if (!s) continue;
+        const want = h.fieldToScreen(drawn.svg, field, s.belief.x_m, s.belief.y_m);
+        if (h.distance(at, want) > TOL_PX) h.fail(`live tick ${board.tick}: robot ${id}'s belief of tick ${at.tick} misplaced`);
+        ++checkedBeliefs;
+      }
+    }
+    if (checkedClock === 0) h.fail('no live sample in plain play to check the clock on');
+    if (drawnBeliefs === 0) h.fail('no belief was drawn with the toggle on');
+    if (L.status.length > 0 && checkedBeliefs === 0) h.fail('no drawn belief could be found in the log');
+
+    // The camera of the clicked robot, at least 5 frames a second.
+    if (camera.robot !== '1' || camera.mode !== 'blobs' || !(camera.width > 0)) {
+      h.fail(`camera panel: robot ${camera.robot}, mode ${camera.mode}, image width ${camera.width}`);
+    }
+    const distinct = [...new Set(cameraTicks)];
+    if (distinct.length < 10) h.fail(`${distinct.length} camera views in the first 2 s (at least 5 a second wanted)`);
+
+    // The stalled client stalled, and the match was not slowed by it.
+    const wall = JSON.parse(fs.readFileSync(path.join(h.OUT, 'live.json'), 'utf8')).wall_s;
+    if (stalledRx < 65536) h.fail(`the stalled client's receive queue held only ${stalledRx} bytes: it never stalled`);
+    if (wall > refWall * 1.5 + 2) h.fail(`the watched match took ${wall.toFixed(1)} s, the same match unwatched ${refWall.toFixed(1)} s`);
+    console.log(`live: ok (${snapshots.length} samples, ticks ${drawnTicks[0]}..${finalTick}, ${distinct.length} camera views ` +
+                `in 2 s, ${checkedBeliefs} of ${drawnBeliefs} beliefs checked against the log, stalled client holding ${stalledRx} bytes, wall ${wall.toFixed(1)} s vs ${refWall.toFixed(1)} s unwatched)`);
+  } finally {
+    stalled.destroy();
+    await browser.close();
+    match.child.kill('SIGTERM');
+    await match.exited;
+  }
+}
+
+main().catch((e) => { console.error(`FAIL live: ${e.message}`); process.exit(1); });
