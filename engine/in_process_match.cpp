@@ -12,7 +12,9 @@
 #include "referee/app/match_record.h"
 #include "referee/app/referee_msg.h"
 #include "referee/app/referee_tick.h"
+#include "robot/app/robot_msg.h"
 #include "sensor.h"
+#include "status.h"
 #include "team.h"
 #include "teamcomm/dds/team_msg.h"
 #include "teamcomm/team_mailbox.h"
@@ -188,6 +190,15 @@ Expected<MatchSummary> InProcessMatch::run(const TickObserver& observer, const O
       s.send_report(w, t, cycles[w].outputs.team_report);
       s.last_cycled[w] = t;
     }
+    // The log's robot beliefs: each robot's RobotStatus(t), as the robot
+    // process publishes it (its cycle time is wall time: none here).
+    if (!s.def.log_path.empty()) {
+      for (int w = 0; w < kMaxRobots; ++w) {
+        msg::RobotStatus status;
+        robot::to_robot_status(*RobotId::from_wire(static_cast<uint32_t>(w)), t, cycles[w].outputs, 0, &status);
+        s.record.on_robot_status(status);
+      }
+    }
 
     std::vector<referee::RefereeOrder> taken;
     if (orders) {
@@ -227,6 +238,7 @@ Expected<MatchSummary> InProcessMatch::run(const TickObserver& observer, const O
   summary.truth_hash = s.record.truth_hash();
   summary.refused_reports = s.refused_reports;
   if (Status st = s.record.write_result(s.referee.core(), summary.finished); !st.ok()) return st;
+  if (Status st = s.record.close_log(); !st.ok()) return st;
   return summary;
 }
 

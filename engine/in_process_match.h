@@ -63,7 +63,7 @@ struct MatchDef {
   bool legs = true;                  // PhysicsDef::legs_move_bodies (worldsim --legs)
   std::shared_ptr<const robot::vision::ColourTable> colour_table;  // every robot's, as the robot process loads it
   std::string result_path;           // the referee's result JSON (match_record.h); empty: none
-  std::string log_path;              // the referee's JSON-lines log; empty: none
+  std::string log_path;              // the referee's match log (.jsonl or .mcap: match_record.h); empty: none
 };
 
 // One tick as the observer sees it; valid during the callback only.

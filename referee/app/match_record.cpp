@@ -1,10 +1,16 @@
 #include "referee/app/match_record.h"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <utility>
 
 #include <nlohmann/json.hpp>
+
+#include "status.h"
 
 namespace legged::referee {
 
@@ -12,21 +18,89 @@ using nlohmann::json;
 
 namespace {
 
+// The bodies of the log's records (common/matchlog/log_record.h gives
+// their shapes).
+
+// A wire number as the log writes it. The physics is single precision, so
+// most poses are floats widened to double (-1.2999999523162842): those are
+// written as the shortest decimal that reads back as the same float (-1.3),
+// a third of the characters and far better compressed; (double)(float) of
+// the value read gives the wire's double back. Any other value is exact.
+double log_number(double v) {
+  const auto f = static_cast<float>(v);
+  if (!std::isfinite(v) || static_cast<double>(f) != v) return v;
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf - 1, f);
+  *r.ptr = '\0';
+  return std::strtod(buf, nullptr);
+}
+
 std::string hex64(uint64_t v) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
   return buf;
 }
 
-json game_json(const GameState& g) {
+json meta_body(const MatchRecordDef& def, const RulesDef& rules) {
+  return {{"home", def.home}, {"away", def.away}, {"seed", def.seed}, {"half_s", rules.half_s},
+          {"camera", def.camera_mode}};
+}
+
+json truth_body(const legged::msg::WorldTruth& t) {
+  json robots = json::array();
+  for (const auto& r : t.robots()) {
+    robots.push_back({{"id", r.robot_id()},
+                      {"x_m", log_number(r.pose().x_m())},
+                      {"y_m", log_number(r.pose().y_m())},
+                      {"heading_rad", log_number(r.pose().heading_rad())},
+                      {"active", r.active()},
+                      {"answered", r.answered()}});
+  }
+  return {{"tick", t.tick()},
+          {"sim_time_s", t.sim_time_s()},
+          {"ball", {log_number(t.ball_x_m()), log_number(t.ball_y_m())}},
+          {"ball_velocity", {log_number(t.ball_vx_mps()), log_number(t.ball_vy_mps())}},
+          {"robots", robots},
+          {"paused", t.paused()},
+          {"state_hash", hex64(t.state_hash())}};
+}
+
+json game_state_body(const GameState& g) {
   json teams = json::array();
   for (const auto& t : g.teams) {
     teams.push_back({{"name", t.name}, {"score", t.score}, {"attacks_yellow", t.attacks_yellow},
                      {"penalized", t.penalized}, {"active", t.active}});
   }
-  return {{"tick", g.tick}, {"revision", g.revision}, {"state", play_state_name(g.state)}, {"half", g.half},
-          {"half_remaining_s", g.half_remaining_s}, {"kickoff_team", team_colour_name(g.kickoff_team)},
-          {"paused", g.paused}, {"teams", teams}};
+  json game = {{"tick", g.tick}, {"revision", g.revision}, {"state", play_state_name(g.state)}, {"half", g.half},
+               {"half_remaining_s", g.half_remaining_s}, {"kickoff_team", team_colour_name(g.kickoff_team)},
+               {"paused", g.paused}, {"teams", teams}};
+  return {{"game", std::move(game)}};
+}
+
+json game_state_signature(const json& body) {
+  json signature = body.at("game");
+  signature.erase("tick");
+  signature.erase("revision");
+  signature.erase("half_remaining_s");
+  return signature;
+}
+
+json event_body(const GameEvent& e) {
+  return {{"tick", e.tick}, {"type", e.type}, {"detail", e.detail}, {"robots", e.robots}};
+}
+
+json robot_status_body(const legged::msg::RobotStatus& s) {
+  const json belief = {{"x_m", log_number(s.belief_pose().x_m())},
+                       {"y_m", log_number(s.belief_pose().y_m())},
+                       {"heading_rad", log_number(s.belief_pose().heading_rad())},
+                       {"confidence", log_number(s.pose_confidence())}};
+  return {{"tick", s.tick()},
+          {"id", s.robot_id()},
+          {"belief", belief},
+          {"ball_known", s.ball_known()},
+          {"ball", {log_number(s.ball_x_m()), log_number(s.ball_y_m())}},
+          {"ball_confidence", log_number(s.ball_confidence())},
+          {"skill", std::string(s.skill().c_str())}};
 }
 
 }  // namespace
@@ -35,12 +109,24 @@ MatchRecord::MatchRecord(MatchRecordDef def, const RulesDef& rules) : o_(std::mo
 
 Status MatchRecord::open_log() {
   if (o_.log_path.empty()) return Status::Ok();
-  const auto dir = std::filesystem::path(o_.log_path).parent_path();
-  std::error_code ec;
-  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
-  log_.open(o_.log_path);
-  if (!log_) return Status::Error("--log: cannot write " + o_.log_path);
-  return Status::Ok();
+  auto writer = matchlog::open_log_writer(o_.log_path);
+  if (!writer) return writer.status();
+  log_ = std::move(*writer);
+  log_status_ = Status::Ok();
+  last_logged_game_ = nullptr;
+  newest_status_ = {};
+  logged_status_tick_.fill(-1);
+  log(matchlog::RecordKind::kMeta, 0, meta_body(o_, rules_));
+  return log_status_;
+}
+
+void MatchRecord::log(matchlog::RecordKind kind, int64_t tick, nlohmann::json body) {
+  if (!log_status_.ok()) return;
+  matchlog::LogRecord r;
+  r.kind = kind;
+  r.tick = tick;
+  r.body = std::move(body);
+  log_status_ = log_->write(r);
 }
 
 void MatchRecord::on_tick(const legged::msg::WorldTruth& t, const RefereeStep& step) {
@@ -49,33 +135,43 @@ void MatchRecord::on_tick(const legged::msg::WorldTruth& t, const RefereeStep& s
   for (const auto& r : t.robots()) {
     if (r.robot_id() < kMaxRobots && !r.answered()) ++missed_answers_[r.robot_id()];
   }
-  if (!log_.is_open()) return;
-  json robots = json::array();
-  for (const auto& r : t.robots()) {
-    robots.push_back({{"id", r.robot_id()}, {"x_m", r.pose().x_m()}, {"y_m", r.pose().y_m()},
-                      {"heading_rad", r.pose().heading_rad()}, {"active", r.active()}, {"answered", r.answered()}});
-  }
-  log_ << json{{"kind", "truth"}, {"tick", t.tick()}, {"sim_time_s", t.sim_time_s()},
-               {"ball", {t.ball_x_m(), t.ball_y_m()}}, {"ball_velocity", {t.ball_vx_mps(), t.ball_vy_mps()}},
-               {"robots", robots}, {"paused", t.paused()}, {"state_hash", hex64(t.state_hash())}}
-              .dump()
-       << '\n';
+  if (!log_) return;
+  log(matchlog::RecordKind::kTruth, t.tick(), truth_body(t));
   // GameState changes, ignoring the clock counting down while playing.
-  const json game = game_json(step.state);
-  json signature = game;
-  signature.erase("tick");
-  signature.erase("revision");
-  signature.erase("half_remaining_s");
+  json game = game_state_body(step.state);
+  json signature = game_state_signature(game);
   if (signature != last_logged_game_) {
-    log_ << json{{"kind", "game_state"}, {"game", game}}.dump() << '\n';
+    log(matchlog::RecordKind::kGameState, t.tick(), std::move(game));
     last_logged_game_ = std::move(signature);
   }
-  for (const auto& e : step.events) {
-    log_ << json{{"kind", "event"}, {"tick", e.tick}, {"type", e.type}, {"detail", e.detail}, {"robots", e.robots}}
-                .dump()
-         << '\n';
+  for (const auto& e : step.events) log(matchlog::RecordKind::kEvent, t.tick(), event_body(e));
+  if (t.tick() % kRobotStatusEveryTicks == 0) log_robot_statuses(t.tick());
+}
+
+void MatchRecord::on_robot_status(const legged::msg::RobotStatus& s) {
+  if (!log_ || s.robot_id() >= kMaxRobots) return;
+  auto& newest = newest_status_[s.robot_id()];
+  if (!newest || s.tick() > newest->tick()) newest = s;
+}
+
+void MatchRecord::log_robot_statuses(int64_t tick) {
+  for (int w = 0; w < kMaxRobots; ++w) {
+    const auto& s = newest_status_[w];
+    if (!s || s->tick() <= logged_status_tick_[w]) continue;
+    logged_status_tick_[w] = s->tick();
+    log(matchlog::RecordKind::kRobotStatus, tick, robot_status_body(*s));
   }
 }
+
+Status MatchRecord::close_log() {
+  if (!log_) return Status::Ok();
+  const Status closed = log_->close();
+  log_.reset();
+  if (log_status_.ok()) log_status_ = closed;
+  return log_status_;
+}
+
+MatchRecord::~MatchRecord() { close_log(); }
 
 Status MatchRecord::write_result(const RefereeCore& core, bool finished) const {
   if (o_.result_path.empty()) return Status::Ok();

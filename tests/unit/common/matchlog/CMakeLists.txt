@@ -28,3 +28,13 @@ else()
   set_tests_properties(McapReferenceReader.ReadsEveryRecordOurWriterWrote PROPERTIES WILL_FAIL TRUE)
 endif()
 set_tests_properties(McapReferenceReader.ReadsEveryRecordOurWriterWrote PROPERTIES LABELS unit TIMEOUT 120)
+
+# A real match's log: an in-process match played without a log, with .mcap
+# and with .jsonl has one truth_hash, and @mcap/core reads the MCAP log as
+# the same records as the JSON lines (beliefs at least 5 a second included).
+if(LEGGED_NODE)
+  add_test(NAME McapReferenceReader.ReadsAnInProcessMatchsLog
+           COMMAND ${LEGGED_NODE} ${LEGGED_MCAP_NODE_DIR}/check_mcap.mjs
+                   --legged $<TARGET_FILE:legged> --out ${CMAKE_CURRENT_BINARY_DIR}/mcap_match)
+  set_tests_properties(McapReferenceReader.ReadsAnInProcessMatchsLog PROPERTIES LABELS unit TIMEOUT 300)
+endif()
