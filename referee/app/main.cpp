@@ -41,7 +41,10 @@ int main(int argc, char** argv) {
   app.add_option("--half", o.half_s, "half length in simulated seconds (default: the rules file's, or the tournament's)");
   app.add_option("--rules", o.rules_path, "rules file (default: configs/rules/robocup2000.yaml)");
   app.add_option("--result", o.result_path, "write the result JSON here");
-  app.add_option("--log", o.log_path, "write WorldTruth and GameState changes as JSON lines here");
+  app.add_option("--log", o.log_path,
+                 "write the match log here: FILE.mcap (MCAP, zstd; Foxglove reads it) or FILE.jsonl (JSON lines):\n"
+                 "WorldTruth every tick, GameState changes, events, each robot's belief 12.5 times a second\n"
+                 "(docs/logs.md)");
   app.add_option("--camera", o.camera_mode,
                  "camera mode of the match (recorded in the result; default blobs, with --tournament image)");
   app.add_option("--journal", o.journal_path,

@@ -24,6 +24,7 @@
 #include "referee/app/referee_journal.h"
 #include "referee/app/referee_msg.h"
 #include "referee/app/referee_tick.h"
+#include "referee/app/robot_status_feed.h"
 #include "referee/app/tick_gate.h"
 #include "referee/rules/referee_core.h"
 #include "refereePubSubTypes.h"
@@ -75,10 +76,11 @@ class DdsDecisionSink : public DecisionSink {
 // The referee's loop: one decision per WorldTruth, in tick order.
 class RefereeLoop {
  public:
+  // `statuses`: the robots' beliefs for the log; null when not logging.
   RefereeLoop(const RefereeNodeOptions& o, const RulesDef& rules, const FieldModel& field, Endpoints& ep,
-              MatchRecord& record)
+              MatchRecord& record, RobotStatusFeed* statuses)
       : o_(o), ep_(ep), sink_(ep), tick_(rules, field, o.home, o.away, sink_, record), core_(tick_.core()),
-        publisher_(tick_.publisher()), record_(record) {}
+        publisher_(tick_.publisher()), record_(record), statuses_(statuses) {}
 
   // Rebuilds the state from the journal's tick records (nothing is
   // published), leaving the journal open for appending. Returns the number
@@ -205,6 +207,7 @@ class RefereeLoop {
     const bool finished = core_.finished();
     if (journal_) journal_->flush();
     if (Status s = record_.write_result(core_, finished); !s.ok()) return cli::fail(s, cli::kExitFailed);
+    if (Status s = record_.close_log(); !s.ok()) return cli::fail(s, cli::kExitFailed);
     const GameState& g = core_.state();
     std::fprintf(stderr, "referee: %s %s %d - %d %s\n", finished ? "final" : "stopped", g.teams[0].name.c_str(),
                  g.teams[0].score, g.teams[1].score, g.teams[1].name.c_str());
@@ -258,6 +261,7 @@ class RefereeLoop {
       journal_->append(static_cast<uint8_t>(JournalRecordType::kTick), encode_tick(m, orders));
       if (Status s = journal_->flush(); !s.ok()) return s;
     }
+    if (statuses_ && !replaying_) statuses_->drain_into(record_);
     const bool ok = tick_.publish(m, truth, step);
     if (!ok) std::fprintf(stderr, "referee: tick %lld: a control or GameState was refused by DDS\n",
                           static_cast<long long>(truth.tick));
@@ -285,6 +289,7 @@ class RefereeLoop {
   RefereeCore& core_;
   GameStatePublisher& publisher_;
   MatchRecord& record_;
+  RobotStatusFeed* statuses_;
   std::unique_ptr<journal::Writer> journal_;
   int64_t expected_tick_ = 0;
   bool hello_sent_ = false;
@@ -333,7 +338,13 @@ int run_referee_node(const RefereeNodeOptions& o) {
   Endpoints ep;
   if (Status s = ep.init(**ctx); !s.ok()) return cli::fail(s, cli::kExitFailed);
 
-  RefereeLoop loop(o, *rules, *field, ep, record);
+  // The log's robot beliefs: subscribed to only when the referee logs.
+  std::unique_ptr<RobotStatusFeed> statuses;
+  if (!o.log_path.empty()) {
+    statuses = std::make_unique<RobotStatusFeed>();
+    if (Status s = statuses->init(**ctx); !s.ok()) return cli::fail(s, cli::kExitFailed);
+  }
+  RefereeLoop loop(o, *rules, *field, ep, record, statuses.get());
   if (contents) {
     const auto t0 = Clock::now();
     auto replayed = loop.resume(*contents, header);

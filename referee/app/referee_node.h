@@ -2,8 +2,9 @@
 // the WorldControls it decides and GameState(t) (the world waits for it:
 // the referee is part of the lockstep), publishes every decision as a
 // RefereeEvent, and at the end writes the match result JSON.
-// --log writes WorldTruth every tick and every GameState change as JSON
-// lines, for later replay.
+// --log FILE.mcap or FILE.jsonl writes the match log (match_record.h:
+// WorldTruth every tick, GameState changes, events, and the robots'
+// beliefs, read from RobotStatus only while it logs: robot_status_feed.h).
 // RefereeCommands are read between ticks and passed to the next tick's
 // step; every one is answered with a RefereeEvent carrying its command_id
 // (type "applied" or "rejected").
@@ -34,7 +35,7 @@ struct RefereeNodeOptions : dds::ProcessOptions {
   double half_s = -1.0;          // > 0 overrides the rules file
   std::string rules_path;        // default <config_dir>/rules/robocup2000.yaml
   std::string result_path;       // empty: no result file
-  std::string log_path;          // empty: no log
+  std::string log_path;          // empty: no log; FILE.mcap or FILE.jsonl
   std::string camera_mode = "blobs";  // recorded in the result
   std::string journal_path;      // empty: no journal
   bool resume = false;           // rebuild from journal_path first
