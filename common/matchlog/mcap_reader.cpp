@@ -42,6 +42,7 @@ class Parser {
         std::memcmp(bytes_.data() + n - magic_n, mcap::kMagic, magic_n) != 0) {
       return fail("truncated: no footer and end magic (was the writer stopped before it closed the log?)", n);
     }
+    if (Status s = check_data_crc_first(); !s.ok()) return s;
     const std::string_view body(bytes_.data() + magic_n, n - 2 * magic_n);
     McapBytesIn in(body);
     bool first = true;
@@ -172,10 +173,39 @@ class Parser {
     return Status::Ok();
   }
 
+  // When the footer locates the DataEnd record (just before the summary),
+  // its CRC is checked before anything in the data section is parsed, so
+  // that no damaged length or size there is acted on. A file laid out
+  // otherwise is checked as it is parsed (on_data_end).
+  Status check_data_crc_first() {
+    const size_t n = bytes_.size();
+    const size_t footer_at = n - mcap::kMagicSize - mcap::kFooterRecordSize;
+    McapBytesIn footer(std::string_view(bytes_).substr(footer_at, mcap::kFooterRecordSize));
+    uint8_t op = 0;
+    uint64_t len = 0, summary_start = 0;
+    if (!footer.u8(&op) || !footer.u64(&len) || !footer.u64(&summary_start)) return Status::Ok();
+    constexpr size_t kDataEndSize = mcap::kRecordPrefixSize + 4;
+    if (static_cast<Opcode>(op) != Opcode::kFooter || len != mcap::kFooterContentSize ||
+        summary_start < mcap::kMagicSize + kDataEndSize || summary_start > footer_at) {
+      return Status::Ok();
+    }
+    const size_t data_end_at = summary_start - kDataEndSize;
+    McapBytesIn data_end(std::string_view(bytes_).substr(data_end_at, kDataEndSize));
+    uint32_t crc = 0;
+    if (!data_end.u8(&op) || !data_end.u64(&len) || !data_end.u32(&crc) ||
+        static_cast<Opcode>(op) != Opcode::kDataEnd || len != 4) {
+      return Status::Ok();
+    }
+    if (crc != 0 && crc32_of(bytes_.data(), data_end_at) != crc) return fail("data section CRC mismatch", data_end_at);
+    data_crc_checked_at_ = data_end_at;
+    return Status::Ok();
+  }
+
   Status on_data_end(std::string_view content, size_t at) {
     McapBytesIn in(content);
     uint32_t crc = 0;
     if (!in.u32(&crc)) return fail("short DataEnd record", at);
+    if (at == data_crc_checked_at_) return Status::Ok();
     if (crc != 0 && crc32_of(bytes_.data(), at) != crc) return fail("data section CRC mismatch", at);
     return Status::Ok();
   }
@@ -202,6 +232,7 @@ class Parser {
   std::vector<LogRecord> records_;
   bool footer_seen_ = false;
   bool data_end_seen_ = false;
+  size_t data_crc_checked_at_ = 0;  // the DataEnd whose CRC check_data_crc_first() verified; 0: none
 };
 
 }  // namespace

@@ -29,6 +29,20 @@ std::string written_log(int ticks, McapWriterOptions o = {}) {
   return s.str();
 }
 
+// The DataEnd's CRC set to 0 ("not available"), as a writer that does not
+// compute it leaves it: damage inside the data section then reaches the
+// chunk checks. DataEnd sits just before the summary the footer points to.
+void drop_data_crc(std::string& bytes) {
+  const size_t footer_at = bytes.size() - 8 - 29;
+  uint64_t summary_start = 0;
+  for (int i = 0; i < 8; ++i) {
+    summary_start |= static_cast<uint64_t>(static_cast<unsigned char>(bytes[footer_at + 9 + i])) << (8 * i);
+  }
+  const size_t crc_at = summary_start - 4;
+  ASSERT_EQ(bytes[crc_at - 9], '\x0F') << "no DataEnd before the summary";
+  for (int i = 0; i < 4; ++i) bytes[crc_at + i] = '\0';
+}
+
 std::string error_of(const std::string& bytes) {
   auto r = read_mcap_bytes(bytes, "log.mcap");
   return r.ok() ? std::string() : r.status().message();
@@ -76,6 +90,8 @@ TEST(McapDamage, AChangedChunkIsACrcMismatch) {
   const size_t at = bytes.find("\"chase_ball\"");
   ASSERT_NE(at, std::string::npos);
   bytes[at + 1] = 'C';
+  EXPECT_NE(error_of(bytes).find("data section CRC mismatch"), std::string::npos) << error_of(bytes);
+  drop_data_crc(bytes);
   EXPECT_NE(error_of(bytes).find("chunk CRC mismatch"), std::string::npos) << error_of(bytes);
 }
 
@@ -84,6 +100,7 @@ TEST(McapDamage, AnUnknownCompressionIsNamed) {
   const size_t at = bytes.find("zstd");
   ASSERT_NE(at, std::string::npos);
   bytes.replace(at, 4, "lz4x");
+  drop_data_crc(bytes);
   EXPECT_NE(error_of(bytes).find("unknown chunk compression \"lz4x\""), std::string::npos) << error_of(bytes);
 }
 
