@@ -1,5 +1,11 @@
 # Evaluation tools behind `legged <tool>-eval` (DESIGN section 9): pure
 # in-process harnesses over the world, robot and referee cores.
+# legged_eval_targets: how every tool judges the targets it states.
+add_library(legged_eval_targets STATIC target_sheet.cpp)
+target_include_directories(legged_eval_targets PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_eval_targets PUBLIC nlohmann_json::nlohmann_json)
+legged_project_target(legged_eval_targets)
+
 # legged_loc_eval: the localisation harness (loc_eval.h), also used by its
 # unit test; legged_loc_eval_command: the CLI and report around it.
 add_library(legged_loc_eval STATIC loc_eval.cpp)
@@ -8,7 +14,7 @@ target_link_libraries(legged_loc_eval PUBLIC legged_sim_bridge legged_localisers
 legged_project_target(legged_loc_eval)
 
 add_library(legged_loc_eval_command STATIC loc_eval_command.cpp)
-target_link_libraries(legged_loc_eval_command PUBLIC legged_loc_eval nlohmann_json::nlohmann_json)
+target_link_libraries(legged_loc_eval_command PUBLIC legged_eval_targets legged_loc_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_loc_eval_command)
 
 # legged_walk_eval: the walk harness (bodies moved by their legs, PWalk).
@@ -18,7 +24,7 @@ target_link_libraries(legged_walk_eval PUBLIC legged_worldsim_core legged_pwalk 
 legged_project_target(legged_walk_eval)
 
 add_library(legged_walk_eval_command STATIC walk_eval_command.cpp)
-target_link_libraries(legged_walk_eval_command PUBLIC legged_walk_eval nlohmann_json::nlohmann_json)
+target_link_libraries(legged_walk_eval_command PUBLIC legged_eval_targets legged_walk_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_walk_eval_command)
 
 # legged_walk_optimise: the walk search (walk_optimise.h, walk_optimise_es.h).
@@ -39,7 +45,7 @@ target_link_libraries(legged_match_eval PUBLIC legged_engine legged_common)
 legged_project_target(legged_match_eval)
 
 add_library(legged_match_eval_command STATIC match_eval_command.cpp)
-target_link_libraries(legged_match_eval_command PUBLIC legged_match_eval nlohmann_json::nlohmann_json)
+target_link_libraries(legged_match_eval_command PUBLIC legged_eval_targets legged_match_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_match_eval_command)
 
 # legged_vision_eval: the onboard vision on held-out rendered images
@@ -50,7 +56,7 @@ target_link_libraries(legged_vision_eval PUBLIC legged_robot_core legged_frame_t
 legged_project_target(legged_vision_eval)
 
 add_library(legged_vision_eval_command STATIC vision_eval_command.cpp)
-target_link_libraries(legged_vision_eval_command PUBLIC legged_vision_eval nlohmann_json::nlohmann_json)
+target_link_libraries(legged_vision_eval_command PUBLIC legged_eval_targets legged_vision_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_vision_eval_command)
 
 # legged_challenge_eval: the RoboCup 2000 challenges in one process
@@ -61,7 +67,7 @@ target_link_libraries(legged_challenge_eval PUBLIC legged_engine legged_sim_brid
 legged_project_target(legged_challenge_eval)
 
 add_library(legged_challenge_command STATIC challenge_command.cpp)
-target_link_libraries(legged_challenge_command PUBLIC legged_challenge_eval nlohmann_json::nlohmann_json)
+target_link_libraries(legged_challenge_command PUBLIC legged_eval_targets legged_challenge_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_challenge_command)
 
 # legged_shootout_eval: the penalty-kick table (shootout_eval.h) over the

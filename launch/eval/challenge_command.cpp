@@ -11,23 +11,29 @@
 
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
+#include "common/core/statistics.h"
+#include "common/core/timing.h"
 #include "launch/eval/challenge_eval.h"
+#include "launch/eval/target_sheet.h"
 
 namespace legged::launch {
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 double target_rate(eval::ChallengeKind k) { return k == eval::ChallengeKind::kStriker ? 0.9 : 0.7; }
 
-// A success as the target counts it.
+// A success as the rules count it: a goal within the limit, without
+// touching an obstacle (obstacles), and after the pass with each robot in
+// its own half throughout (collaboration).
 bool success(eval::ChallengeKind k, const eval::ChallengeOutcome& r) {
-  return r.scored && (k != eval::ChallengeKind::kObstacles || r.contacts == 0);
+  switch (k) {
+    case eval::ChallengeKind::kStriker:
+      return r.scored;
+    case eval::ChallengeKind::kObstacles:
+      return r.scored && r.contacts == 0;
+    case eval::ChallengeKind::kCollaboration:
+      return r.scored && r.passed && r.outside_half_ticks == 0;
+  }
+  return false;
 }
 
 }  // namespace
@@ -56,6 +62,7 @@ void add_challenge_options(CLI::App& sub, ChallengeOptions& o) {
       ->check(CLI::Range(0, 100000));
   sub.add_option("--trial", o.only_trial, "run only trial I (0-based) of the series")->check(CLI::Range(0, 9999));
   sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
+  add_no_targets_flag(sub, &o.no_targets);
 }
 
 int run_challenge_command(ChallengeOptions o) {
@@ -88,7 +95,7 @@ int run_challenge_command(ChallengeOptions o) {
   std::vector<double> times, distances;
   std::map<std::string, int64_t> skills;
   std::map<std::string, int> contact_skills;
-  int successes = 0;
+  int successes = 0, goals = 0;
   eval::ChallengeTrace trace;
   if (o.trace_every_ticks > 0) {
     trace = [&](const eval::ChallengeTraceRow& t) {
@@ -123,6 +130,7 @@ int run_challenge_command(ChallengeOptions o) {
     for (const auto& [k, v] : r.contact_skills) contact_skills[k] += v;
     const bool ok = success(setup.kind, r);
     successes += ok;
+    goals += r.scored;
     if (ok) times.push_back(r.time_s);
     if (!r.scored) distances.push_back(r.ball_to_goal_m);
     char line[256];
@@ -138,7 +146,7 @@ int run_challenge_command(ChallengeOptions o) {
       std::printf("  contacts %d (closest %.2f m)", r.contacts, r.closest_gap_m);
     }
     if (setup.kind == eval::ChallengeKind::kCollaboration) {
-      std::printf("  outside-half %.1f s", r.outside_half_ticks * 0.04);
+      std::printf("  outside-half %.1f s  %s", r.outside_half_ticks * kTickS, r.passed ? "passed" : "no pass");
     }
     std::printf("\n");
     list.push_back({{"index", i},
@@ -150,16 +158,20 @@ int run_challenge_command(ChallengeOptions o) {
                     {"kicks", r.kicks},
                     {"contacts", r.contacts},
                     {"closest_gap_m", r.closest_gap_m},
-                    {"outside_half_ticks", r.outside_half_ticks}});
+                    {"outside_half_ticks", r.outside_half_ticks},
+                    {"passed", r.passed},
+                    {"success", ok}});
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double rate = static_cast<double>(successes) / o.trials;
-  const bool met = rate >= target_rate(setup.kind);
-  std::printf(
-      "%s challenge, team %s, %d trials of %.0f s: %d succeeded (%.0f%%), median time %.1f s; "
-      "target >= %.0f%%: %s; %.1f s wall\n",
-      kind, o.team.c_str(), o.trials, limit_s, successes, 100 * rate, median(times), 100 * target_rate(setup.kind),
-      met ? "met" : "NOT met", wall_s);
+  TargetSheet targets;
+  targets.add({"success_rate", rate, TargetBound::kAtLeast, target_rate(setup.kind), 0.0, TargetUnit::kFraction,
+               std::to_string(successes) + " of " + std::to_string(o.trials)});
+  std::printf("%s challenge, team %s, %d trials of %.0f s: %d succeeded (%.0f%%) as the rules score them, %d scored a "
+              "goal; median time %.1f s; %.1f s wall\n",
+              kind, o.team.c_str(), o.trials, limit_s, successes, 100 * rate, goals, median(times).value_or(0.0),
+              wall_s);
+  targets.print(stdout);
   if (o.skills) {
     int64_t total = 0;
     for (const auto& kv : skills) total += kv.second;
@@ -183,14 +195,14 @@ int run_challenge_command(ChallengeOptions o) {
     j["results"] = list;
     j["summary"] = {{"successes", successes},
                     {"success_rate", rate},
-                    {"median_time_s", median(times)},
-                    {"median_ball_to_goal_m", median(distances)},
-                    {"target_rate", target_rate(setup.kind)},
-                    {"target_met", met}};
+                    {"median_time_s", median(times).value_or(0.0)},
+                    {"goals", goals},
+                    {"median_ball_to_goal_m", median(distances).value_or(0.0)}};
+    j["targets"] = targets.json();
     j["wall_s"] = wall_s;
     std::printf("%s\n", j.dump().c_str());
   }
-  return cli::kExitOk;
+  return targets.exit_code(!o.no_targets);
 }
 
 }  // namespace legged::launch

@@ -53,6 +53,22 @@ double body_gap_m(const Pose2D& a, const Pose2D& b, const BodyDef& body) {
   return dist - body_extent_along(a, u, body) - body_extent_along(b, u * -1.0, body);
 }
 
+double ball_gap_m(const Pose2D& pose, const Vec2& ball_m, double ball_radius_m, const BodyDef& body) {
+  const Vec2 local = (ball_m - pose.position()).rotated(-pose.heading_rad);
+  const double hx = body.length_m / 2.0, hy = body.width_m / 2.0;
+  const double ox = std::abs(local.x) - hx, oy = std::abs(local.y) - hy;
+  const double to_rectangle = ox > 0.0 || oy > 0.0 ? std::hypot(std::max(ox, 0.0), std::max(oy, 0.0)) : std::max(ox, oy);
+  return to_rectangle - ball_radius_m;
+}
+
+void PassWatch::observe(const Vec2& ball_m, const Pose2D& passer, const Pose2D& shooter) {
+  if (ball_x_before_m_ <= 0.0 && ball_m.x > 0.0) crossed_ = true;
+  if (ball_m.x <= 0.0) crossed_ = false;
+  ball_x_before_m_ = ball_m.x;
+  if (ball_gap_m(passer, ball_m, ball_radius_m_, body_) <= kContactGapM) passed_ = false;
+  if (crossed_ && ball_gap_m(shooter, ball_m, ball_radius_m_, body_) <= kContactGapM) passed_ = true;
+}
+
 bool bodies_in_contact(const Pose2D& a, const Pose2D& b, const BodyDef& body) {
   return body_gap_m(a, b, body) <= kContactGapM;
 }
@@ -97,6 +113,8 @@ ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgr
   const Vec2 target = setup.field.goal_centre_m(GoalColour::kYellow);
 
   std::vector<Pose2D> pose_at_tick(out.layout.players.size());
+  // Collaboration: player 0 is the passer, player 1 the shooter.
+  PassWatch pass(setup.field.def().ball_diameter_m / 2.0, setup.robot.body, world.ball().position_m);
   while (out.ticks < limit_ticks) {
     const int64_t tick = world.tick();
     // The truth the trace pairs with the tick's beliefs: before the step.
@@ -137,6 +155,11 @@ ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgr
         }
         touching[slot] = now;
       }
+    }
+    if (setup.kind == ChallengeKind::kCollaboration) {
+      pass.observe(world.ball().position_m, world.robot(out.layout.players[0].wire_id).pose,
+                   world.robot(out.layout.players[1].wire_id).pose);
+      out.passed = pass.passed();
     }
     if (const auto goal = world.ball_in_goal()) {
       out.scored = *goal == GoalColour::kYellow;

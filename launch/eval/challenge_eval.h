@@ -16,7 +16,10 @@
 //           ran out (or when it went into the own goal, which ends the
 //           trial unscored). Also: the kicks, the robot-ticks per skill, the
 //           ticks a collaboration robot's body was outside its half (from
-//           world truth; the rules forbid it), and for the obstacles
+//           world truth; the rules forbid it), whether the collaboration's
+//           pass happened (the ball crossed from the passer's half into the
+//           shooter's, the shooter touched it there, and no other robot
+//           touched it between that touch and the goal), and for the obstacles
 //           challenge the contacts (from world truth: each time a
 //           challenge robot's body comes within kContactGapM of an
 //           obstacle's body, counted once per approach).
@@ -62,6 +65,30 @@ struct ChallengeSetup {
 bool bodies_in_contact(const Pose2D& a, const Pose2D& b, const BodyDef& body);
 // The gap between the two bodies along that line (negative: overlapping).
 double body_gap_m(const Pose2D& a, const Pose2D& b, const BodyDef& body);
+// The gap between a body (rectangle of `body` at `pose`) and the ball (a
+// circle of ball_radius_m at ball_m): exact; negative when they overlap.
+double ball_gap_m(const Pose2D& pose, const Vec2& ball_m, double ball_radius_m, const BodyDef& body);
+
+// The collaboration challenge's pass, watched tick by tick from world
+// truth: the passer plays in the half x <= 0, the shooter in x >= 0. The
+// pass has happened once the shooter touches (ball_gap_m <= kContactGapM)
+// a ball that crossed the halfway line from the passer's half and has not
+// been back since; a touch by the passer afterwards undoes it (the pass
+// must come before the shot).
+class PassWatch {
+ public:
+  PassWatch(double ball_radius_m, const BodyDef& body, const Vec2& ball_start_m)
+      : ball_radius_m_(ball_radius_m), body_(body), ball_x_before_m_(ball_start_m.x) {}
+  void observe(const Vec2& ball_m, const Pose2D& passer, const Pose2D& shooter);
+  bool passed() const { return passed_; }
+
+ private:
+  double ball_radius_m_;
+  BodyDef body_;
+  double ball_x_before_m_;
+  bool crossed_ = false;
+  bool passed_ = false;
+};
 
 // The rules' limit: 180 s for the striker, 240 s for the others.
 double rules_time_limit_s(ChallengeKind kind);
@@ -77,6 +104,7 @@ struct ChallengeOutcome {
   int contacts = 0;                       // obstacles challenge
   double closest_gap_m = 1e9;             // obstacles challenge: the least body_gap_m to an obstacle
   int64_t outside_half_ticks = 0;         // collaboration
+  bool passed = false;                    // collaboration: the pass the rules require, before the goal
   std::map<std::string, int64_t> skills;  // robot-ticks per RobotOutputs::skill
   // Obstacles challenge: the contacts by the skill the robot ran in the tick each began.
   std::map<std::string, int> contact_skills;

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "common/core/geometry.h"
+#include "common/core/statistics.h"
 #include "common/field/kickoff.h"
 #include "launch/sim/brain_world_bridge.h"
 #include "robot/core/robot_brain.h"
@@ -122,14 +123,14 @@ ScenarioResult summarise(LocalisationMethod method, ScenarioKind kind, const Err
   r.scenario = kind;
   r.samples = static_cast<int>(e.position_m.size());
   if (e.position_m.empty()) return r;
-  r.mean_cm = 100.0 * mean_of(e.position_m);
-  r.p95_cm = 100.0 * percentile_of(e.position_m, 0.95);
+  r.mean_cm = 100.0 * mean(e.position_m).value_or(0.0);
+  r.p95_cm = 100.0 * percentile_nearest_rank(e.position_m, 0.95).value_or(0.0);
   r.max_cm = 100.0 * *std::max_element(e.position_m.begin(), e.position_m.end());
-  r.heading_mean_deg = rad_to_deg(mean_of(e.heading_rad));
-  r.heading_p95_deg = rad_to_deg(percentile_of(e.heading_rad, 0.95));
+  r.heading_mean_deg = rad_to_deg(mean(e.heading_rad).value_or(0.0));
+  r.heading_p95_deg = rad_to_deg(percentile_nearest_rank(e.heading_rad, 0.95).value_or(0.0));
   r.ball_samples = static_cast<int>(e.ball_m.size());
-  r.ball_mean_cm = 100.0 * mean_of(e.ball_m);
-  r.ball_p95_cm = 100.0 * percentile_of(e.ball_m, 0.95);
+  r.ball_mean_cm = 100.0 * mean(e.ball_m).value_or(0.0);
+  r.ball_p95_cm = 100.0 * percentile_nearest_rank(e.ball_m, 0.95).value_or(0.0);
   return r;
 }
 
@@ -431,21 +432,6 @@ ScenarioSpec default_spec(ScenarioKind kind) {
 ScenarioResult run_scenario(const LocEvalSetup& setup, LocalisationMethod method, const ScenarioSpec& spec) {
   if (spec.kind == ScenarioKind::kChase) return run_chase(setup, method, spec);
   return run_scripted(setup, method, spec);
-}
-
-double mean_of(const std::vector<double>& v) {
-  if (v.empty()) return 0.0;
-  double sum = 0.0;
-  for (double x : v) sum += x;
-  return sum / static_cast<double>(v.size());
-}
-
-double percentile_of(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double rank = std::ceil(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size()));
-  const size_t index = static_cast<size_t>(std::max(1.0, rank)) - 1;
-  return v[std::min(index, v.size() - 1)];
 }
 
 std::optional<size_t> first_stable(const std::vector<bool>& ok, size_t from, size_t hold) {

@@ -147,9 +147,6 @@ struct ScenarioResult {
 // failure of the caller (the command loads one): the robots see nothing.
 ScenarioResult run_scenario(const LocEvalSetup& setup, LocalisationMethod method, const ScenarioSpec& spec);
 
-// Statistics helpers (exposed for tests).
-double mean_of(const std::vector<double>& v);
-double percentile_of(std::vector<double> v, double p);  // nearest rank, p in [0, 1]
 // The first index i >= from with ok[i..i+hold) all true (and i + hold <= size), or nullopt.
 std::optional<size_t> first_stable(const std::vector<bool>& ok, size_t from, size_t hold);
 

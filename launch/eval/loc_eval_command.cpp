@@ -12,6 +12,7 @@
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
 #include "launch/eval/loc_eval.h"
+#include "launch/eval/target_sheet.h"
 #include "robot/vision/default_colour_table.h"
 
 namespace legged::launch {
@@ -81,6 +82,7 @@ void add_loc_eval_options(CLI::App& sub, LocEvalOptions& o) {
   sub.add_option("--team", o.team, "team config whose walk the robots use")->capture_default_str();
   sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
+  add_no_targets_flag(sub, &o.no_targets);
 }
 
 int run_loc_eval(LocEvalOptions o) {
@@ -177,32 +179,26 @@ int run_loc_eval(LocEvalOptions o) {
                 r.heading_p95_deg, recovery.c_str(), r.ball_mean_cm, r.ball_p95_cm);
   }
 
-  nlohmann::json targets = nlohmann::json::object();
-  auto mean_target = [&](LocalisationMethod m, double limit, const char* key) {
-    double mean = 0.0;
-    std::vector<std::string> used;
-    if (!pooled_mean(results, m, &mean, &used)) return;
-    targets[key] = {{"limit_cm", limit}, {"value_cm", mean}, {"met", mean < limit}, {"scenarios", used}};
-    std::printf("target %-22s %6.1f cm vs < %.0f cm over %zu runs: %s\n", key, mean, limit, used.size(),
-                mean < limit ? "met" : "NOT met");
-  };
-  mean_target(LocalisationMethod::kSeed, kSeedMeanLimitCm, "seed_mean_cm");
-  mean_target(LocalisationMethod::kMcl, kMclMeanLimitCm, "mcl_mean_cm");
-  for (const ScenarioResult& r : results) {
-    if (r.method != LocalisationMethod::kMcl || r.scenario != ScenarioKind::kKidnap) continue;
-    const bool met = r.kidnap_recovery_s && *r.kidnap_recovery_s < kMclKidnapLimitS;
-    targets["mcl_kidnap_recovery_s"] = {
-        {"limit_s", kMclKidnapLimitS},
-        {"value_s", r.kidnap_recovery_s ? nlohmann::json(*r.kidnap_recovery_s) : nlohmann::json(nullptr)},
-        {"met", met}};
-    std::printf("target %-22s %6s s  vs < %.0f s: %s\n", "mcl_kidnap_recovery_s",
-                r.kidnap_recovery_s ? fmt(*r.kidnap_recovery_s).c_str() : "never", kMclKidnapLimitS,
-                met ? "met" : "NOT met");
+  // The targets are stated for the image camera; other modes only report.
+  TargetSheet targets;
+  if (setup.camera == eval::CameraMode::kImage) {
+    auto mean_target = [&](LocalisationMethod m, double limit, const char* key) {
+      double mean = 0.0;
+      std::vector<std::string> used;
+      if (!pooled_mean(results, m, &mean, &used)) return;
+      targets.add({key, mean, TargetBound::kBelow, limit, 0.0, TargetUnit::kCentimetres,
+                   "pooled over " + std::to_string(used.size()) + " runs"});
+    };
+    mean_target(LocalisationMethod::kSeed, kSeedMeanLimitCm, "seed_mean_cm");
+    mean_target(LocalisationMethod::kMcl, kMclMeanLimitCm, "mcl_mean_cm");
+    for (const ScenarioResult& r : results) {
+      if (r.method != LocalisationMethod::kMcl || r.scenario != ScenarioKind::kKidnap) continue;
+      targets.add({"mcl_kidnap_recovery_s", r.kidnap_recovery_s, TargetBound::kBelow, kMclKidnapLimitS, 0.0,
+                   TargetUnit::kSeconds, r.kidnap_recovery_s ? "" : "never recovered"});
+    }
   }
-  if (!targets.empty() && setup.camera != eval::CameraMode::kImage) {
-    std::printf("targets are stated for image camera mode; these figures are %s mode\n",
-                eval::camera_mode_name(setup.camera));
-  }
+  targets.print(stdout, std::string("the targets are stated for the image camera; this run is ") +
+                            eval::camera_mode_name(setup.camera) + " mode");
   std::fprintf(stderr, "loc-eval: %zu runs in %.1f s\n", runs, total_s);
 
   if (o.json) {
@@ -231,11 +227,11 @@ int run_loc_eval(LocEvalOptions o) {
       list.push_back(e);
     }
     j["results"] = list;
-    j["targets"] = targets;
+    j["targets"] = targets.json();
     std::printf("%s\n", j.dump().c_str());
   }
   std::fflush(stdout);
-  return cli::kExitOk;
+  return targets.exit_code(!o.no_targets);
 }
 
 }  // namespace legged::launch

@@ -3,11 +3,13 @@
 // --json one JSON object as the last line of stdout:
 //   {"camera":"blobs|image","seed":N,"motion":"pwalk|thin","results":[{"localiser","scenario","mean_cm",
 //    "p95_cm","heading_mean_deg", ... "kidnap_recovery_s" (kidnap only)}],
-//    "targets":{...}}
-// Targets: seed mean < 15 cm, MCL mean < 10 cm, both over the
-// figure_eight, blocked and chase runs pooled by samples (the kidnap run's
-// mean includes the time lost by design); MCL kidnap recovery < 5 s.
-// Errors: "error: <where>: <what>" on stderr, exit 2 for bad input.
+//    "targets":{key:{"value","bound","limit","met"}}}
+// Targets, judged in image camera mode only (where they are stated): seed
+// mean < 15 cm, MCL mean < 10 cm, both over the figure_eight, blocked and
+// chase runs pooled by samples (the kidnap run's mean includes the time
+// lost by design); MCL kidnap recovery < 5 s.
+// Exit: 0 when every judged target is met (or with --no-targets), 1 when
+// one is missed; errors "error: <where>: <what>" on stderr, exit 2.
 // Progress on stderr, one line per run. --trace FILE writes the per-tick
 // CSV of loc_eval.h's TraceRow (header line first).
 #pragma once
@@ -33,6 +35,7 @@ struct LocEvalOptions {
   std::string team = "unsw";                 // whose walk the robots use
   std::string config_dir;
   bool json = false;
+  bool no_targets = false;  // report without judging: exit 0 whatever the targets
 };
 
 void add_loc_eval_options(CLI::App& sub, LocEvalOptions& o);

@@ -14,6 +14,7 @@
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
 #include "launch/eval/match_eval.h"
+#include "launch/eval/target_sheet.h"
 
 namespace legged::launch {
 namespace {
@@ -79,7 +80,12 @@ void add_match_eval_options(CLI::App& sub, MatchEvalOptions& o) {
   sub.add_flag("--alternate-sides", o.alternate_sides,
                "change colours every other match: matches 2, 4, ... put --home's team in blue (with its\n"
                "teamcomm setting); results stay those of --home's team");
+  sub.add_option("--min-wins", o.min_wins, "target: the home side wins at least N of the matches (exit 1 if not)")
+      ->check(CLI::Range(0, 1000));
+  sub.add_option("--max-losses", o.max_losses, "target: the home side loses at most N of the matches (exit 1 if not)")
+      ->check(CLI::Range(0, 1000));
   sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
+  add_no_targets_flag(sub, &o.no_targets);
 }
 
 int run_match_eval(MatchEvalOptions o) {
@@ -161,6 +167,17 @@ int run_match_eval(MatchEvalOptions o) {
               away_total.goals_by_half[1],
               100.0 * unseen_share(home_total.ball_unseen_ticks, home_total.ball_in_view_ticks),
               100.0 * unseen_share(away_total.ball_unseen_ticks, away_total.ball_in_view_ticks));
+  // Targets only when asked for: a series states what its user expects.
+  TargetSheet targets;
+  if (o.min_wins >= 0) {
+    targets.add({"home_wins", static_cast<double>(wins), TargetBound::kAtLeast, static_cast<double>(o.min_wins), 0.0,
+                 TargetUnit::kCount, "of " + std::to_string(o.matches)});
+  }
+  if (o.max_losses >= 0) {
+    targets.add({"home_losses", static_cast<double>(losses), TargetBound::kAtMost, static_cast<double>(o.max_losses),
+                 0.0, TargetUnit::kCount, "of " + std::to_string(o.matches)});
+  }
+  if (!targets.empty()) targets.print(stdout);
   if (o.skills) {
     for (const auto& [side, skills] : {std::pair{&o.home, &home_total.skills}, std::pair{&o.away, &away_total.skills}}) {
       int64_t total = 0;
@@ -190,10 +207,11 @@ int run_match_eval(MatchEvalOptions o) {
                     {"away_goals_by_half", away_total.goals_by_half},
                     {"home_ball_unseen_share", unseen_share(home_total.ball_unseen_ticks, home_total.ball_in_view_ticks)},
                     {"away_ball_unseen_share", unseen_share(away_total.ball_unseen_ticks, away_total.ball_in_view_ticks)}};
+    j["targets"] = targets.json();
     j["wall_s"] = wall_s;
     std::printf("%s\n", j.dump().c_str());
   }
-  return cli::kExitOk;
+  return targets.exit_code(!o.no_targets);
 }
 
 }  // namespace legged::launch

@@ -15,7 +15,10 @@
 //    "summary":{"home_wins","draws","home_losses","home_goals","away_goals",
 //               "home_possession","away_possession","home_goals_by_half",
 //               "away_goals_by_half","home_ball_unseen_share",
-//               "away_ball_unseen_share"},"wall_s"}
+//               "away_ball_unseen_share"},
+//    "targets":{"home_wins"|"home_losses":{"value","bound","limit","met"}},"wall_s"}
+// Targets are the caller's: --min-wins N and --max-losses N. Exit 1 when
+// one is missed (0 with --no-targets or without targets).
 // "home" is always --home's team; it plays red unless --alternate-sides
 // puts it in blue (matches 2, 4, ...: "home_colour"), with its own
 // teamcomm setting. Goals by half are [first, second]; red attacks the
@@ -49,7 +52,10 @@ struct MatchEvalOptions {
   bool skills = false;  // print the ticks per skill of each side
   bool events = false;  // print every referee event to stderr
   bool alternate_sides = false;  // --home's team in blue in every other match
+  int min_wins = -1;    // >= 0: target, the home side wins at least this many
+  int max_losses = -1;  // >= 0: target, the home side loses at most this many
   bool json = false;
+  bool no_targets = false;  // report without judging: exit 0 whatever the targets
 };
 
 void add_match_eval_options(CLI::App& sub, MatchEvalOptions& o);

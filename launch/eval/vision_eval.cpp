@@ -158,13 +158,6 @@ double LevelResult::class_accuracy(ColourClass c) const {
   return class_pixels[i] ? static_cast<double>(class_correct[i]) / class_pixels[i] : -1.0;
 }
 
-double median_of(std::vector<double> v) {
-  if (v.empty()) return -1.0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 std::vector<LevelResult> run_vision_eval(const FieldModel& field, const RobotModel& model,
                                          std::shared_ptr<const robot::vision::ColourTable> table,
                                          const VisionEvalParams& params, void (*progress)(int, int)) {

@@ -95,9 +95,6 @@ struct LevelResult {
   double robot_precision() const { return robot_reports ? double(robot_correct) / robot_reports : 1.0; }
 };
 
-// The median of `v` (its middle element, the mean of the two middle ones
-// for an even count); -1 for an empty one.
-double median_of(std::vector<double> v);
 
 // progress(level_index, frames_done) is called every 50 frames; may be empty.
 std::vector<LevelResult> run_vision_eval(const FieldModel& field, const RobotModel& model,

@@ -8,6 +8,8 @@
 
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
+#include "common/core/statistics.h"
+#include "launch/eval/target_sheet.h"
 #include "launch/eval/vision_eval.h"
 #include "robot/vision/default_colour_table.h"
 
@@ -17,18 +19,44 @@ namespace {
 
 constexpr uint64_t kDefaultTableTrainingSeed = 2000;  // tools/CMakeLists.txt
 
-struct Target {
-  const char* name;
-  double value;
-  double limit;
-  bool at_least;  // value >= limit; else value <= limit
-};
-
 const eval::LevelResult* level_at(const std::vector<eval::LevelResult>& r, double lighting) {
   for (const auto& l : r) {
     if (std::abs(l.lighting - lighting) < 1e-9) return &l;
   }
   return nullptr;
+}
+
+// The targets at each stated lighting level that was evaluated (the seed's
+// graceful degradation, section 3.1: a table trained at full light still
+// sees in poorer light), and at every level: no beacon or goal misidentified.
+TargetSheet vision_targets(const std::vector<eval::LevelResult>& results) {
+  TargetSheet sheet;
+  auto add = [&](std::string key, std::optional<double> value, TargetBound bound, double limit,
+                 TargetUnit unit = TargetUnit::kFraction) {
+    sheet.add({std::move(key), value, bound, limit, 0.0, unit, ""});
+  };
+  if (const auto* full = level_at(results, 1.0)) {
+    add("pixel_accuracy_full_light", full->pixel_accuracy(), TargetBound::kAtLeast, 0.97);
+    add("ball_recall_full_light", full->ball_recall(), TargetBound::kAtLeast, 0.95);
+    add("false_balls_per_frame_full_light", full->false_balls_per_frame(), TargetBound::kAtMost, 0.01);
+    add("beacon_distance_error_full_light", median(full->beacon_rel_errors), TargetBound::kAtMost, 0.10);
+  }
+  if (const auto* dim = level_at(results, 0.7)) add("pixel_accuracy_70pct_light", dim->pixel_accuracy(), TargetBound::kAtLeast, 0.90);
+  if (const auto* dim = level_at(results, 0.55)) {
+    add("pixel_accuracy_55pct_light", dim->pixel_accuracy(), TargetBound::kAtLeast, 0.90);
+    add("ball_recall_55pct_light", dim->ball_recall(), TargetBound::kAtLeast, 0.95);
+  }
+  if (const auto* dark = level_at(results, 0.4)) {
+    add("ball_recall_40pct_light", dark->ball_recall(), TargetBound::kAtLeast, 0.80);
+    add("false_balls_per_frame_40pct_light", dark->false_balls_per_frame(), TargetBound::kAtMost, 0.02);
+  }
+  for (const auto& l : results) {
+    char key[64];
+    std::snprintf(key, sizeof key, "beacons_and_goals_misidentified_%.0fpct_light", 100.0 * l.lighting);
+    add(key, static_cast<double>(l.beacons_misidentified + l.goals_wrong_colour), TargetBound::kAtMost, 0.0,
+        TargetUnit::kCount);
+  }
+  return sheet;
 }
 
 void progress(int level, int frames_done) {
@@ -61,6 +89,7 @@ void add_vision_eval_options(CLI::App& sub, VisionEvalOptions& o) {
   sub.add_option("--colour-table", o.colour_table, "colour table to evaluate (default: the build's default table)");
   sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
+  add_no_targets_flag(sub, &o.no_targets);
 }
 
 int run_vision_eval(VisionEvalOptions o) {
@@ -95,8 +124,8 @@ int run_vision_eval(VisionEvalOptions o) {
       std::printf(" %s %s", colour_class_name(static_cast<ColourClass>(c)), pct(a).c_str());
       if (a >= 0) classes[colour_class_name(static_cast<ColourClass>(c))] = a;
     }
-    const double ball_err = eval::median_of(r.ball_rel_errors), beacon_err = eval::median_of(r.beacon_rel_errors),
-                 goal_err = eval::median_of(r.goal_rel_errors);
+    const double ball_err = median(r.ball_rel_errors).value_or(-1.0), beacon_err = median(r.beacon_rel_errors).value_or(-1.0),
+                 goal_err = median(r.goal_rel_errors).value_or(-1.0);
     std::printf("\n  ball: recall %s of %d frames with the ball in view within %.1f m, precision %s of %d "
                 "detections\n",
                 pct(r.ball_recall()).c_str(), r.ball_positive_frames, eval::kBallRangeM, pct(r.ball_precision()).c_str(),
@@ -107,10 +136,10 @@ int run_vision_eval(VisionEvalOptions o) {
                 "goals %s (n=%zu, %d not in view)\n",
                 pct(ball_err).c_str(), r.ball_rel_errors.size(), pct(beacon_err).c_str(), r.beacon_rel_errors.size(),
                 r.beacons_misidentified, pct(goal_err).c_str(), r.goal_rel_errors.size(), r.goals_wrong_colour);
-    const double robot_err = eval::median_of(r.robot_rel_errors);
+    const double robot_err = median(r.robot_rel_errors).value_or(-1.0);
     if (!r.beacon_signed_rel_errors.empty()) {
       std::printf("  beacon distance bias (median signed error, + = long): %+.2f%%\n",
-                  100 * eval::median_of(r.beacon_signed_rel_errors));
+                  100 * median(r.beacon_signed_rel_errors).value_or(-1.0));
     }
     std::printf("  robots: recall %s of %d team views within %.1f m, precision %s of %d reports, median relative "
                 "distance error %s (n=%zu)\n",
@@ -129,7 +158,7 @@ int run_vision_eval(VisionEvalOptions o) {
                       {"median_rel_error",
                        {{"ball", ball_err}, {"beacon", beacon_err}, {"goal", goal_err}, {"robot", robot_err}}},
                       {"beacon_median_signed_rel_error",
-                       r.beacon_signed_rel_errors.empty() ? nlohmann::json() : nlohmann::json(eval::median_of(r.beacon_signed_rel_errors))},
+                       r.beacon_signed_rel_errors.empty() ? nlohmann::json() : nlohmann::json(*median(r.beacon_signed_rel_errors))},
                       {"robot_recall", r.robot_recall()},
                       {"robot_positive", r.robot_positive},
                       {"robot_precision", r.robot_precision()},
@@ -138,32 +167,16 @@ int run_vision_eval(VisionEvalOptions o) {
                       {"goals_wrong_colour", r.goals_wrong_colour}});
   }
 
-  std::vector<Target> targets;
-  if (const auto* full = level_at(results, 1.0)) {
-    targets.push_back({"pixel_accuracy_full_light", full->pixel_accuracy(), 0.97, true});
-    targets.push_back({"ball_recall_full_light", full->ball_recall(), 0.95, true});
-    targets.push_back({"false_balls_per_frame_full_light", full->false_balls_per_frame(), 0.01, false});
-    targets.push_back({"beacon_distance_error_full_light", eval::median_of(full->beacon_rel_errors), 0.10, false});
-  }
-  if (const auto* dim = level_at(results, 0.7)) {
-    targets.push_back({"pixel_accuracy_70pct_light", dim->pixel_accuracy(), 0.90, true});
-  }
-  std::printf("\ntargets:\n");
-  nlohmann::json tj = nlohmann::json::object();
-  for (const Target& t : targets) {
-    const bool met = t.value >= 0 && (t.at_least ? t.value >= t.limit : t.value <= t.limit);
-    std::printf("  %-36s %s %s %s  %s\n", t.name, pct(t.value).c_str(), t.at_least ? ">=" : "<=", pct(t.limit).c_str(),
-                met ? "met" : "NOT MET");
-    tj[t.name] = {{"value", t.value}, {"limit", t.limit}, {"met", met}};
-  }
-  if (targets.empty()) std::printf("  (need lighting levels 1.0 and 0.7 to judge them)\n");
+  const TargetSheet targets = vision_targets(results);
+  std::printf("\n");
+  targets.print(stdout, "the targets are stated at lighting levels 1.0, 0.7, 0.55 and 0.4");
   if (o.json) {
     nlohmann::json j{{"seed", o.seed},           {"frames_per_level", o.frames}, {"colour_table", table_path},
                      {"held_out", held_out},     {"noise_sigma", o.noise},       {"levels", levels},
-                     {"targets", tj}};
+                     {"targets", targets.json()}};
     std::printf("%s\n", j.dump().c_str());
   }
-  return cli::kExitOk;
+  return targets.exit_code(!o.no_targets);
 }
 
 }  // namespace legged::launch

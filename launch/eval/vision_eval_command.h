@@ -7,11 +7,16 @@
 //      "ball_recall","ball_precision","ball_positive_frames",
 //      "false_balls_per_frame","no_ball_frames","median_rel_error":{"ball",
 //      "beacon","goal"},"beacons_misidentified","goals_wrong_colour"}],
-//    "targets":{name:{"value","limit","met"}}}
-// Targets: pixel accuracy >= 97 % at full light and >= 90 % at
-// 70 %; ball recall >= 95 %, false balls <= 1 % of frames and beacon
-// distance error <= 10 %, each at full light.
-// Errors: "error: <where>: <what>" on stderr, exit 2. Progress on stderr.
+//    "targets":{name:{"value","bound","limit","met"}}}
+// Targets, each judged when its lighting level was evaluated: pixel
+// accuracy >= 97 % at full light, >= 90 % at 70 % and at 55 %; ball recall
+// >= 95 % at full light and at 55 %, >= 80 % at 40 %; false balls <= 1 % of
+// the frames without a ball at full light, <= 2 % at 40 %; the median beacon
+// distance error <= 10 % at full light; no beacon or goal misidentified at
+// any level.
+// Exit: 0 when every judged target is met (or with --no-targets), 1 when
+// one is missed; errors "error: <where>: <what>" on stderr, exit 2.
+// Progress on stderr.
 #pragma once
 
 #include <cstdint>
@@ -32,6 +37,7 @@ struct VisionEvalOptions {
   std::string colour_table;  // empty: the default table
   std::string config_dir;
   bool json = false;
+  bool no_targets = false;  // report without judging: exit 0 whatever the targets
 };
 
 void add_vision_eval_options(CLI::App& sub, VisionEvalOptions& o);

@@ -10,6 +10,7 @@
 
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
+#include "launch/eval/target_sheet.h"
 #include "launch/eval/walk_calibration.h"
 #include "launch/eval/walk_eval.h"
 
@@ -53,6 +54,7 @@ void add_walk_eval_options(CLI::App& sub, WalkEvalOptions& o) {
                "(achieved = gain x commanded + offset), printed as robot.yaml's odometry_calibration");
   sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
+  add_no_targets_flag(sub, &o.no_targets);
 }
 
 int run_walk_eval(WalkEvalOptions o) {
@@ -97,19 +99,15 @@ int run_walk_eval(WalkEvalOptions o) {
                 r.forward_cm_per_min, r.left_cm_per_min, r.turn_deg_per_s, cmd, r.odometry_position_error_pct,
                 r.odometry_heading_error_deg_per_turn, r.clamped_frames);
   }
-  nlohmann::json targets = nlohmann::json::object();
-  bool all_met = true;
+  TargetSheet targets;
   for (const SpeedTarget& t : kTargets) {
     for (const auto& r : results) {
       if (r.name != t.trial) continue;
-      const bool met = std::abs(r.forward_cm_per_min - t.cm_per_min) <= kTolerance * t.cm_per_min;
-      all_met = all_met && met;
-      targets[t.key] = {{"target", t.cm_per_min}, {"tolerance", kTolerance}, {"value", r.forward_cm_per_min},
-                        {"met", met}};
-      std::printf("target %-30s %6.0f vs %4.0f +-15 %%: %s\n", t.key, r.forward_cm_per_min, t.cm_per_min,
-                  met ? "met" : "NOT met");
+      targets.add({t.key, r.forward_cm_per_min, TargetBound::kWithin, t.cm_per_min, kTolerance,
+                   TargetUnit::kCmPerMinute, ""});
     }
   }
+  targets.print(stdout);
   nlohmann::json fitted = nlohmann::json::object();
   if (o.fit_calibration) {
     std::printf("fitted odometry calibration (achieved = gain x commanded + offset, per step), for robot.yaml:\n");
@@ -171,10 +169,10 @@ int run_walk_eval(WalkEvalOptions o) {
                       {"clamped_frames", r.clamped_frames}});
     }
     j["results"] = list;
-    j["targets"] = targets;
+    j["targets"] = targets.json();
     std::printf("%s\n", j.dump().c_str());
   }
-  return all_met ? cli::kExitOk : cli::kExitFailed;
+  return targets.exit_code(!o.no_targets);
 }
 
 }  // namespace legged::launch

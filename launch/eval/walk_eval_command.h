@@ -5,7 +5,8 @@
 //    "results":[{"name","walk_type","pg","forward_cm_per_min",
 //    "left_cm_per_min","turn_deg_per_s","odometry_position_error_pct",
 //    "odometry_heading_error_deg","odometry_heading_error_deg_per_turn",...}],
-//    "targets":{"fast_trot_forward_cm_per_min":{"target","value","met"},...},
+//    "targets":{"fast_trot_forward_cm_per_min":{"value","bound":"within","limit",
+//    "tolerance_fraction","met"},...},
 //    "odometry_calibration":{"fast_trot":{"forward_gain",...},"trot":{...}},
 //    "fitted_calibration":{"fast_trot":{"forward_gain","forward_offset_cm",
 //    ...,"points":[{"axis","commanded","achieved"}]},"trot":{...}}}
@@ -17,7 +18,7 @@
 // about 850 cm/min, each within 15 %, at full forward stride.
 // --motor-dps, --slip, --ground-mm and --no-noise override the world's leg model for calibration.
 // Errors: "error: <where>: <what>" on stderr, exit 2 for bad input; exit 1
-// when a speed target is missed. Progress on stderr, one line per trial.
+// when a speed target is missed (0 with --no-targets). Progress on stderr, one line per trial.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +41,7 @@ struct WalkEvalOptions {
   bool fit_calibration = false;  // also fit the calibration equations
   std::string config_dir;
   bool json = false;
+  bool no_targets = false;  // report without judging: exit 0 whatever the targets
 };
 
 void add_walk_eval_options(CLI::App& sub, WalkEvalOptions& o);

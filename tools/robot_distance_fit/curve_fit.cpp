@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/core/statistics.h"
+
 namespace legged::tools {
 
 namespace {
@@ -79,9 +81,7 @@ Expected<CurveFitResult> fit_distance_curve(const std::vector<DistanceSample>& s
   double sq = 0.0;
   for (double r : rel) sq += r * r;
   out.rms_relative_error = std::sqrt(sq / rel.size());
-  std::sort(rel.begin(), rel.end());
-  const size_t n = rel.size();
-  out.median_relative_error = n % 2 ? rel[n / 2] : 0.5 * (rel[n / 2 - 1] + rel[n / 2]);
+  out.median_relative_error = median(rel).value_or(0.0);
   return out;
 }
 

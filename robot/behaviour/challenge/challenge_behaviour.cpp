@@ -43,7 +43,7 @@ Vec2 ChallengeBehaviour::aim_of(const WorldState& world) const {
 Vec2 ChallengeBehaviour::line_up_of(const WorldState& world) const {
   const Vec2 aim_team = world.pose_team.to_parent(aim_of(world));
   const Vec2 preferred = line_up_point(world.ball_team_m, aim_team, field_);
-  const LineUpRoom room = line_up_room(field_, params_.half, params_.confinement_margin_m);
+  const LineUpRoom room = line_up_room(field_, params_.half, -params_.half_guard_m);
   return world.pose_team.to_relative(reachable_line_up_point(world.ball_team_m, preferred, room));
 }
 
@@ -67,6 +67,20 @@ TreeInputs ChallengeBehaviour::tree_inputs(const WorldState& world) const {
   t.stay_in_half = params_.half;
   t.confinement_margin_m = params_.confinement_margin_m;
   return t;
+}
+
+WalkCommand ChallengeBehaviour::guard_half(WalkCommand walk, const WorldState& world) const {
+  if (params_.half == HalfConfinement::kAny) return walk;
+  // +1: the line is ahead in +x (the back half's robot), -1: behind it.
+  const double toward_line = params_.half == HalfConfinement::kBack ? 1.0 : -1.0;
+  const double to_line_m = toward_line * (0.0 - world.pose_team.x_m);
+  if (to_line_m > params_.half_guard_m) return walk;
+  const Vec2 step_team = Vec2{walk.forward_m_per_step, walk.left_m_per_step}.rotated(world.pose_team.heading_rad);
+  if (step_team.x * toward_line <= 0.0) return walk;
+  const Vec2 kept = Vec2{0.0, step_team.y}.rotated(-world.pose_team.heading_rad);
+  walk.forward_m_per_step = kept.x;
+  walk.left_m_per_step = kept.y;
+  return walk;
 }
 
 void ChallengeBehaviour::start(const SkillRun& run) {
@@ -118,7 +132,7 @@ BehaviourOutput ChallengeBehaviour::decide(const WorldState& world, const RobotI
   }
 
   BehaviourOutput out;
-  out.walk = step.walk;
+  out.walk = guard_half(step.walk, world);
   out.skill = std::string("challenge.") + challenge_skill_name(ran);
   if (params_.avoid_obstacles) avoid_obstacles(ran, world, in, si, field_, ctx_, &out);
   out.role = teamcomm::Role::kForward;

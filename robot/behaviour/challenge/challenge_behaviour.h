@@ -47,6 +47,8 @@ class ChallengeBehaviour : public Behaviour {
   // receiver (params.receive_pass) believing the ball in the back half the
   // receiving point on the expected pass line (pass_receiving.h).
   Vec2 defence_team_of(const WorldState& world) const;
+  // The walk with the half guard applied (params.half_guard_m; kAny: as is).
+  WalkCommand guard_half(WalkCommand walk, const WorldState& world) const;
 
  private:
   void start(const SkillRun& run);

@@ -13,7 +13,7 @@ ChallengeParams passer_params(const FieldModel& field) {
   p.half = HalfConfinement::kBack;
   p.defence_team_m = {-field.half_length_m() / 2.0, 0.0};
   p.aim = AimKind::kGoalBeacon;
-  p.shoot_from_x_m = -0.25;  // "just before it reaches the halfway line"
+  p.shoot_from_x_m = -0.55;  // "just before it reaches the halfway line"
   p.shoot_range_m = 0.0;     // never by range: the beacon is beyond the goal line
   p.shoot_aim_deg = 20.0;
   return p;

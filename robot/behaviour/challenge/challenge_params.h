@@ -42,6 +42,11 @@ struct ChallengeParams {
   double shoot_aim_deg = 12.0;
   double shoot_from_x_m = 1e9;  // team-frame x; the passer's is just short of halfway
   double confinement_margin_m = 0.05;
+  // The collaboration's half guard: once the believed body centre is within
+  // half_guard_m of the robot's line, no walk step takes it further toward
+  // the line (the step's component across it is dropped), whatever the
+  // skill asks for; turning and stepping along the line are kept.
+  double half_guard_m = 0.15;
   // The collaboration's shooter (pass_receiving.h): while it believes the
   // ball in the back half it waits on the expected pass line at x
   // receive_x_m instead of at defence_team_m.

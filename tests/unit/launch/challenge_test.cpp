@@ -78,6 +78,42 @@ TEST(ChallengeEval, ContactIsTouchingBodiesNotNearOnes) {
   EXPECT_FALSE(bodies_in_contact({0.0, 0.0, 0.0}, {0.22, 0.0, kPi / 2.0}, body));
 }
 
+TEST(ChallengeEval, BallGapIsTheDistanceFromTheBodysRectangleToTheBall) {
+  const BodyDef body;                // 0.24 m long, 0.12 m wide
+  const double r = 0.085 / 2.0;      // the ball's radius
+  // Ahead of the nose, beside the flank, off a corner; turned; inside.
+  EXPECT_NEAR(ball_gap_m({0.0, 0.0, 0.0}, {0.12 + r + 0.01, 0.0}, r, body), 0.01, 1e-9);
+  EXPECT_NEAR(ball_gap_m({0.0, 0.0, 0.0}, {0.0, -(0.06 + r)}, r, body), 0.0, 1e-9);
+  EXPECT_NEAR(ball_gap_m({0.0, 0.0, 0.0}, {0.12 + 0.03, 0.06 + 0.04}, r, body), 0.05 - r, 1e-9);
+  EXPECT_NEAR(ball_gap_m({1.0, 1.0, kPi / 2.0}, {1.0, 1.0 + 0.12 + r + 0.02}, r, body), 0.02, 1e-9);
+  EXPECT_LT(ball_gap_m({0.0, 0.0, 0.0}, {0.05, 0.0}, r, body), -r);
+}
+
+TEST(ChallengeEval, APassIsTheShootersTouchOfABallThatCameAcrossTheHalfwayLine) {
+  const BodyDef body;
+  const double r = 0.085 / 2.0;
+  const Pose2D passer{-0.8, 0.0, 0.0};
+  const Pose2D shooter{0.6, 0.0, kPi};  // facing the ball coming from -x
+  const double touch_x = 0.6 - 0.12 - r;
+  // The ball rolls from the passer's half to the shooter's chest.
+  PassWatch watch(r, body, {-0.5, 0.0});
+  for (double x = -0.5; x < touch_x - kContactGapM - 0.005; x += 0.02) {
+    watch.observe({x, 0.0}, passer, shooter);
+    EXPECT_FALSE(watch.passed()) << x;
+  }
+  watch.observe({touch_x, 0.0}, passer, shooter);
+  EXPECT_TRUE(watch.passed());
+  // The passer touching it afterwards undoes the pass.
+  watch.observe({-0.8 + 0.12 + r, 0.0}, passer, shooter);
+  EXPECT_FALSE(watch.passed());
+
+  // A ball that starts in the shooter's half was never passed.
+  PassWatch no_crossing(r, body, {0.3, 0.0});
+  no_crossing.observe({0.3, 0.0}, passer, shooter);
+  no_crossing.observe({touch_x, 0.0}, passer, shooter);
+  EXPECT_FALSE(no_crossing.passed());
+}
+
 TEST(ChallengeEval, TheSameSeedGivesTheSameTrial) {
   ChallengeSetup setup;
   setup.team.behaviour.kind = BehaviourKind::kSeed;

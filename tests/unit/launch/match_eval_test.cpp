@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <set>
 
 #include "common/config/config_paths.h"
 
@@ -111,9 +112,12 @@ TEST(MatchEval, SwappedSidesSwapsTeamsAndEveryPerSideResult) {
   EXPECT_EQ(p.away.skills.count("a"), 1u);
 }
 
-TEST(MatchEval, SeriesSeedsDiffer) {
-  EXPECT_NE(match_seed(1, 0), match_seed(1, 1));
-  EXPECT_EQ(match_seed(1, 4), match_seed(1, 4));
+TEST(MatchEval, SeriesSeedsDifferByMatchAndBySeries) {
+  std::set<uint64_t> seen;
+  for (int i = 0; i < 200; ++i) seen.insert(match_seed(1, i));
+  EXPECT_EQ(seen.size(), 200u);
+  EXPECT_NE(match_seed(1, 0), match_seed(2, 0));
+  EXPECT_NE(match_seed(1, 0), 1u);  // derived, not the series seed itself
 }
 
 }  // namespace

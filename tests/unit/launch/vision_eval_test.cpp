@@ -16,12 +16,6 @@ struct Models {
   RobotModel robot = *RobotModel::load(config_dir() + "/robot.yaml");
 };
 
-TEST(VisionEval, MedianOfOddEvenAndEmpty) {
-  EXPECT_DOUBLE_EQ(median_of({3.0, 1.0, 2.0}), 2.0);
-  EXPECT_DOUBLE_EQ(median_of({4.0, 1.0, 3.0, 2.0}), 2.5);
-  EXPECT_DOUBLE_EQ(median_of({}), -1.0);
-}
-
 TEST(VisionEval, DefaultTableScoresWellAndDeterministically) {
   const Models m;
   auto table = robot::vision::load_colour_table(robot::vision::default_colour_table_path());

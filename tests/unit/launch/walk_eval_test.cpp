@@ -24,6 +24,22 @@ TEST(WalkEval, SeedParametersGiveTheSeedsSpeedsWithin15Percent) {
   EXPECT_GT(fast.forward_cm_per_min, trot.forward_cm_per_min);
 }
 
+// The speeds come out of the paws: a body moved by its legs loses what its
+// paws slip on the carpet, in proportion (the stride kept is 1 - slip); a
+// body given its speed directly would not notice the slip.
+TEST(WalkEval, TheSpeedIsWhatThePawsDoNotSlip) {
+  WalkEvalSetup setup;
+  setup.measure_s = 6.0;
+  setup.physics.walk_speed_noise_fraction = 0.0;
+  setup.physics.walk_turn_noise_fraction = 0.0;
+  setup.physics.leg_slip_fraction = 0.0;
+  const double grip = run_walk_trial(setup, find("trot_forward")).forward_cm_per_min;
+  setup.physics.leg_slip_fraction = 0.4;
+  const double slipping = run_walk_trial(setup, find("trot_forward")).forward_cm_per_min;
+  ASSERT_GT(grip, 0.0);
+  EXPECT_NEAR(slipping / grip, 0.6, 0.03) << grip << " cm/min gripping, " << slipping << " slipping";
+}
+
 TEST(WalkEval, SlowMotorsLoseSpeedAndTheSameSetupGivesTheSameFigures) {
   WalkEvalSetup setup;
   setup.measure_s = 4.0;

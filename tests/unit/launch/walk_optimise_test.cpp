@@ -104,7 +104,11 @@ TEST(WalkSearch, ConstraintsRefuseInterferingPitchedAndInvalidStances) {
   EXPECT_NE(static_violation(invalid, spec).find("pg"), std::string::npos);
 }
 
-TEST(WalkSearch, ShortSearchKeepsTheDefaultsOrBeatsThemAndIsFeasible) {
+// What the search reports is what its parameters do: the best's speed is
+// that of a fresh trial of the best's parameters, they pass every
+// constraint, and the search claims an improvement exactly when the best
+// is faster than the seed's defaults.
+TEST(WalkSearch, TheBestIsWhatItsParametersWalkAndBeatsTheDefaultsWhenItSaysSo) {
   WalkEvalSetup setup;
   setup.measure_s = 3.0;
   WalkOptimiseSpec spec;
@@ -113,8 +117,16 @@ TEST(WalkSearch, ShortSearchKeepsTheDefaultsOrBeatsThemAndIsFeasible) {
   const WalkOptimiseResult r = optimise_walk(setup, spec, es);
   ASSERT_TRUE(r.seed_defaults.feasible) << r.seed_defaults.violation;
   ASSERT_TRUE(r.best.feasible) << r.best.violation;
-  EXPECT_GE(r.best.trial.forward_cm_per_min, r.seed_defaults.trial.forward_cm_per_min);
   EXPECT_EQ(r.search.evaluations, 12);
+
+  const WalkCandidate again = evaluate_walk(setup, spec, r.best.params);
+  ASSERT_TRUE(again.feasible) << again.violation;
+  EXPECT_EQ(static_violation(r.best.params, spec), "");
+  EXPECT_DOUBLE_EQ(again.trial.forward_cm_per_min, r.best.trial.forward_cm_per_min);
+  const bool improved = r.search.improvements.size() > 1;  // the first accepted point is x0
+  EXPECT_EQ(improved, r.best.trial.forward_cm_per_min > r.seed_defaults.trial.forward_cm_per_min)
+      << r.search.improvements.size() << " accepted points; best " << r.best.trial.forward_cm_per_min
+      << " cm/min, defaults " << r.seed_defaults.trial.forward_cm_per_min;
 }
 
 }  // namespace

@@ -165,9 +165,9 @@ TEST(LegLocomotionWorld, BodyWalksOnItsLegsAndStandsWithoutLegFrames) {
 }
 
 // Holds the ball against the chest and plays PWalk's kick.
-Vec2 kick_ball(double success_p, double ball_ahead_m, uint64_t seed_shift, int* kicks) {
+Vec2 kick_ball(double success_p, double ball_ahead_m, int* kicks) {
   auto w = legs_world({0.0, 0.0, 0.0}, success_p);
-  w->place_ball({0.12 + ball_ahead_m + seed_shift * 0.0, 0.0});
+  w->place_ball({0.12 + ball_ahead_m, 0.0});
   pw::PWalk pwalk;
   std::array<RobotCommand, kMaxRobots> cmds{};
   pw::ParaWalkParams kick = pw::default_params(pw::kTrot);
@@ -183,7 +183,7 @@ Vec2 kick_ball(double success_p, double ball_ahead_m, uint64_t seed_shift, int* 
 
 TEST(LegLocomotionWorld, KickLaunchesABallInTheChestZoneForward) {
   int kicks = 0;
-  const Vec2 ball = kick_ball(1.0, 0.045, 0, &kicks);
+  const Vec2 ball = kick_ball(1.0, 0.045, &kicks);
   EXPECT_EQ(kicks, 1);
   EXPECT_GT(ball.x, 0.3);
   EXPECT_LT(std::abs(ball.y), 0.5 * ball.x);
@@ -191,10 +191,10 @@ TEST(LegLocomotionWorld, KickLaunchesABallInTheChestZoneForward) {
 
 TEST(LegLocomotionWorld, KickMissesWhenItFailsOrTheBallIsAway) {
   int kicks = 0;
-  Vec2 ball = kick_ball(0.0, 0.045, 0, &kicks);
+  Vec2 ball = kick_ball(0.0, 0.045, &kicks);
   EXPECT_EQ(kicks, 0);
   EXPECT_LT(ball.x, 0.25);
-  ball = kick_ball(1.0, 0.4, 0, &kicks);  // ball 40 cm ahead: not in the chest zone
+  ball = kick_ball(1.0, 0.4, &kicks);  // ball 40 cm ahead: not in the chest zone
   EXPECT_EQ(kicks, 0);
   EXPECT_NEAR(ball.x, 0.52, 1e-3);
 }

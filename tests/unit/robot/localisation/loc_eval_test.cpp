@@ -103,9 +103,6 @@ TEST(LocEval, ImageModeRunsTheOnboardVisionAndLocalises) {
 }
 
 TEST(LocEvalStats, PercentileIsNearestRankAndStableRunsNeedTheirWholeHold) {
-  EXPECT_DOUBLE_EQ(percentile_of({5, 1, 4, 2, 3}, 0.95), 5.0);
-  EXPECT_DOUBLE_EQ(percentile_of({5, 1, 4, 2, 3}, 0.4), 2.0);
-  EXPECT_DOUBLE_EQ(mean_of({1, 2, 3}), 2.0);
   const std::vector<bool> ok{true, false, true, true, false, true, true, true};
   EXPECT_EQ(first_stable(ok, 1, 3), std::optional<size_t>(5));
   EXPECT_EQ(first_stable(ok, 1, 2), std::optional<size_t>(2));
