@@ -15,6 +15,8 @@ legged_add_unit_test(launch_vision_eval_test SOURCES vision_eval_test.cpp LIBS l
 add_dependencies(launch_vision_eval_test default_colour_table)
 # The challenge harness and command (`legged challenge`).
 legged_add_unit_test(launch_challenge_test SOURCES challenge_test.cpp LIBS legged_challenge_command)
+# How every evaluation tool judges its targets.
+legged_add_unit_test(launch_eval_targets_test SOURCES target_sheet_test.cpp LIBS legged_eval_targets)
 # The shoot-out kick table and its command (`legged shootout-eval`).
 legged_add_unit_test(launch_shootout_eval_test SOURCES shootout_eval_test.cpp LIBS legged_shootout_eval_command)
 add_subdirectory(scenario)
