@@ -5,6 +5,7 @@ add_library(legged_launch STATIC child_processes.cpp progress_line.cpp match_mon
 target_include_directories(legged_launch PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(legged_launch PUBLIC legged_dds legged_common legged_referee_core legged_engine
                       nlohmann_json::nlohmann_json)
+target_link_libraries(legged_launch PUBLIC legged_view)  # legged match --view (view/live_view.h)
 legged_project_target(legged_launch)
 
 add_subdirectory(sim)
@@ -29,12 +30,15 @@ legged_project_target(legged_ref_command)
 
 add_subdirectory(scenario)
 
+add_subdirectory(view)
+
 add_executable(legged main.cpp)
 target_link_libraries(legged PRIVATE legged_scenario_command)
 target_link_libraries(legged PRIVATE legged_ref_command)
 target_link_libraries(legged PRIVATE legged_launch legged_loc_eval_command legged_walk_eval_command
   legged_walk_optimise_command)
 target_link_libraries(legged PRIVATE legged_tournament_command)
+target_link_libraries(legged PRIVATE legged_view_command)
 target_link_libraries(legged PRIVATE legged_match_eval_command)
 target_link_libraries(legged PRIVATE legged_challenge_command legged_shootout_eval_command)
 target_link_libraries(legged PRIVATE legged_vision_eval_command legged_view_frame_command)

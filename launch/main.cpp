@@ -18,6 +18,7 @@
 #include "launch/ref_command.h"
 #include "launch/scenario/scenario_command.h"
 #include "launch/tournament_command.h"
+#include "launch/view/view_command.h"
 #include "tools/view_frame/view_frame_command.h"
 
 namespace {
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
       "they talk over Fast DDS on this machine only (configs/dds/loopback.xml).\n\n"
       "  legged match [--home unsw --away cmu] [--half 600] [--seed N] [--camera image|blobs] [--realtime]\n"
       "  legged tournament [configs/tournaments/robocup2000.yaml] [--jobs N] [--half S] [--out DIR] [--resume]\n"
+      "  legged view FILE.mcap|FILE.jsonl | --domain N   (watch a match in the browser: docs/viewer.md)\n"
       "  legged ref [--domain N] <command> [args]   (pause, resume, goal red, penalize blue 2, status, ...)\n"
       "  legged scenario FILE.yaml... [--junit OUT.xml] [--json]   (scenario tests: docs/scenarios.md)\n"
       "  legged keys init [--dir DIR]                (DDS-Security keys for --secure: docs/security.md)\n"
@@ -92,6 +94,8 @@ int main(int argc, char** argv) {
       launch::add_vision_eval_options, launch::run_vision_eval);
   add(app, commands, "view-frame", "one frame of what a robot sees as a PNG (camera, classes, objects)",
       launch::add_view_frame_options, launch::run_view_frame);
+  add(app, commands, "view", "watch a match in the browser, live (--domain N) or a replay of its log (FILE)",
+      launch::view::add_view_options, launch::view::run_view);
   add(app, commands, launch::add_tournament_command, launch::run_tournament);
   add(app, commands, launch::add_ref_command, launch::run_ref);
   add(app, commands, launch::add_scenario_command, launch::run_scenarios);

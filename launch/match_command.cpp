@@ -27,6 +27,8 @@
 #include "launch/match_result.h"
 #include "launch/restart_policy.h"
 #include "launch/supervisor.h"
+#include "launch/view/live_view.h"
+#include "launch/view/static_files.h"
 #include "referee/rules/referee_core.h"
 
 namespace legged::launch {
@@ -105,6 +107,10 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
   sub.add_flag("--in-process", o.in_process,
                "play the same match in this one process with the lockstep engine (no DDS): same result,\n"
                "score, events and truth_hash as the eight processes, faster; no --kill/--freeze/--chaos/--manual");
+  sub.add_flag("--view", o.view,
+               "watch the match in the browser while it plays: serves the live view (docs/viewer.md) and\n"
+               "prints its URL on stderr; the page never slows the match");
+  view::add_view_serve_options(sub, o.view_serve);
   sub.add_flag("--manual", o.manual,
                "the referee starts in INITIAL and waits for commands (`legged ref --domain N state ready`)");
 }
@@ -249,6 +255,7 @@ int run_match(MatchOptions o) {
   }
   if (o.in_process) {
     if (Status s = check_in_process_options(o); !s.ok()) return cli::fail(s);
+    if (o.view) return cli::fail("--view: the live view watches a match over DDS, not --in-process");
   }
   if (o.domain_id == -1) o.domain_id = 1 + static_cast<int>(getpid() % 200);
   if (o.result_path.empty()) {
@@ -268,6 +275,15 @@ int run_match(MatchOptions o) {
     // The operator needs the domain to drive the match.
     std::fprintf(stderr, "match: manual, on DDS domain %d: drive it with `legged ref --domain %d state ready` ...\n",
                  o.domain_id, o.domain_id);
+  }
+  std::unique_ptr<view::LiveView> live_view;
+  if (o.view) {
+    view::LiveViewDef def{o.domain_id, o.dds_profile, o.config_dir, view::default_web_dir(executable_dir()),
+                          o.view_serve};
+    auto started = view::LiveView::start(def);
+    if (!started) return cli::fail(started.status());
+    live_view = std::move(*started);
+    std::fprintf(stderr, "match: watch it at %s\n", live_view->url().c_str());
   }
   const auto wall_start = Clock::now();
   MatchMonitor monitor(o.domain_id, o.dds_profile, home_display, away_display, 2.0 * o.half_s, !o.quiet);

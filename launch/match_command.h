@@ -24,6 +24,7 @@
 
 #include "common/dds/security_settings.h"
 #include "engine/in_process_match.h"
+#include "launch/view/view_options.h"
 
 namespace CLI {
 class App;
@@ -68,6 +69,8 @@ struct MatchOptions {
   std::string identity = "operator";    // --identity: the launcher's own keys (operator or tournament)
   bool in_process = false;              // one process, the lockstep engine (in_process_match.h)
   engine::OrderSource in_process_orders;  // in process: the operator's orders (a scenario's actions)
+  bool view = false;                    // --view: serve the live view (launch/view/live_view.h)
+  view::ViewServeOptions view_serve;    // --view-bind, --view-port
 };
 
 // Adds the `match` subcommand's options to `sub`, bound to `o`.

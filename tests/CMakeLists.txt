@@ -17,3 +17,4 @@ endforeach()
 # The match log's tests (common/matchlog) and its MCAP reference-reader test.
 add_subdirectory(unit/common/matchlog)
 add_subdirectory(integration)
+add_subdirectory(browser)  # the match view in headless Chromium (tests/browser)

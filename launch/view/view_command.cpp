@@ -8,9 +8,9 @@
 #include "common/config/config_paths.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/shutdown.h"
+#include "common/matchlog/log_reader.h"
 #include "launch/child_processes.h"
 #include "launch/view/live_view.h"
-#include "launch/view/log_source.h"
 #include "launch/view/replay_channel.h"
 #include "launch/view/static_files.h"
 #include "launch/view/view_server.h"
@@ -40,7 +40,7 @@ void serve_until_stopped() {
 int run_replay(const ViewOptions& o, const std::string& web_dir) {
   auto field = FieldModel::load(o.config_dir + "/field.yaml");
   if (!field) return cli::fail(field.status());
-  auto records = load_match_log(o.log_path);
+  auto records = matchlog::read_log(o.log_path);
   if (!records) return cli::fail("FILE: " + records.status().message());
   auto index = ReplayIndex::build(*records);
   if (!index) return cli::fail("FILE: " + o.log_path + ": " + index.status().message());

@@ -8,11 +8,17 @@
 const { spawn } = require('child_process');
 const fs = require('fs');
 const path = require('path');
-const puppeteer = require(path.resolve(process.env.LEGGED_BROWSER_NODE_MODULES || 'node_modules', 'puppeteer-core'));
+const MODULES = path.resolve(process.env.LEGGED_BROWSER_NODE_MODULES || 'node_modules');
+if (!fs.existsSync(path.join(MODULES, 'puppeteer-core'))) {
+  console.error(`FAIL: puppeteer-core is not installed in ${MODULES} (./run test installs tests/browser with npm ci)`);
+  process.exit(1);
+}
+const puppeteer = require(path.join(MODULES, 'puppeteer-core'));
 
 const BIN = process.env.LEGGED_BIN_DIR;
 const SOURCE = process.env.LEGGED_SOURCE_DIR;
 const OUT = process.env.LEGGED_TEST_OUT || fs.mkdtempSync('/tmp/legged-browser-');
+fs.mkdirSync(OUT, { recursive: true });
 // The view shows the field plus this margin on every side (docs/viewer.md).
 const VIEW_MARGIN_M = 0.3;
 
@@ -53,7 +59,10 @@ async function launchBrowser() {
     args: ['--no-sandbox', '--disable-gpu', '--no-first-run', '--no-default-browser-check',
            '--disable-background-networking', '--disable-component-update', '--disable-extensions',
            '--disable-sync', '--metrics-recording-only', '--disable-default-apps',
-           '--proxy-server=direct://', '--proxy-bypass-list=*'],
+           '--proxy-server=direct://', '--proxy-bypass-list=*', '--no-pings', '--dns-prefetch-disable',
+           // Nothing may leave the machine: no media-router discovery (SSDP, mDNS), no name lookups.
+           '--disable-features=MediaRouter,DialMediaRouteProvider,OptimizationHints,Translate',
+           '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1'],
   });
 }
 

@@ -6,7 +6,9 @@
 // robots and ball as the log's truth has them, draw the beliefs where the
 // robots' statuses put them, and show a clicked robot's camera at least 5
 // times a second; the match must not be slowed by the stalled client (its
-// wall time against the same match without a view, played just before).
+// wall time against the same match watched by the page alone, played just
+// before: the page's own drawing shares the machine's cores with the match
+// in both).
 'use strict';
 
 const fs = require('fs');
@@ -35,16 +37,33 @@ function rxQueueBytes(localPort, remotePort) {
 }
 
 async function main() {
-  const reference = await h.runLegged(matchArgs(domainBase + 1, 'live-reference'));
-  if (reference.code !== 0) h.fail(`the reference match failed (${reference.code}): ${reference.stderr}`);
-  const refWall = JSON.parse(fs.readFileSync(path.join(h.OUT, 'live-reference.json'), 'utf8')).wall_s;
+  const browser = await h.launchBrowser();
+  try {
+    await watched(browser);
+  } finally {
+    await browser.close();
+  }
+}
 
+// The same match watched by the page alone: the reference wall time.
+async function referenceWall(browser) {
+  const ref = h.startLegged([...matchArgs(domainBase + 1, 'live-reference'), '--view', '--view-port', '0'],
+                            /watch it at (http:\/\/127\.0\.0\.1:(\d+)\/)/);
+  const [, url] = await ref.ready;
+  const page = await h.openPage(browser, url);
+  const result = await ref.exited;
+  await page.close();
+  if (result.code !== 0) h.fail(`the reference match failed (${result.code}): ${result.stderr}`);
+  return JSON.parse(fs.readFileSync(path.join(h.OUT, 'live-reference.json'), 'utf8')).wall_s;
+}
+
+async function watched(browser) {
+  const refWall = await referenceWall(browser);
   const log = path.join(h.OUT, 'live.jsonl');
   const match = h.startLegged([...matchArgs(domainBase + 2, 'live'), '--view', '--view-port', '0', '--log', log],
                               /watch it at (http:\/\/127\.0\.0\.1:(\d+)\/)/);
   const [, url, port] = await match.ready;
   const stalled = await stalledClient(Number(port), '/ws/match', { camera: 0 });
-  const browser = await h.launchBrowser();
   const snapshots = [];
   let cameraTicks = [];
   let finalTick = null;
@@ -141,12 +160,11 @@ async function main() {
     // The stalled client stalled, and the match was not slowed by it.
     const wall = JSON.parse(fs.readFileSync(path.join(h.OUT, 'live.json'), 'utf8')).wall_s;
     if (stalledRx < 65536) h.fail(`the stalled client's receive queue held only ${stalledRx} bytes: it never stalled`);
-    if (wall > refWall * 1.5 + 2) h.fail(`the watched match took ${wall.toFixed(1)} s, the same match unwatched ${refWall.toFixed(1)} s`);
+    if (wall > refWall * 1.5 + 2) h.fail(`with a stalled client the match took ${wall.toFixed(1)} s, without it ${refWall.toFixed(1)} s`);
     console.log(`live: ok (${snapshots.length} samples, ticks ${drawnTicks[0]}..${finalTick}, ${distinct.length} camera views ` +
                 `in 2 s, ${checkedBeliefs} of ${drawnBeliefs} beliefs checked against the log, stalled client holding ${stalledRx} bytes, wall ${wall.toFixed(1)} s vs ${refWall.toFixed(1)} s unwatched)`);
   } finally {
     stalled.destroy();
-    await browser.close();
     match.child.kill('SIGTERM');
     await match.exited;
   }

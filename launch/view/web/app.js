@@ -28,6 +28,10 @@
     else if (m.kind === 'frame') onFrame(m);
     else if (m.kind === 'camera') onCamera(m);
   };
+  // DOM writes only when the value changes: unchanged text costs no layout.
+  function setText(e, text) { if (e.textContent !== text) e.textContent = text; }
+  function setData(e, key, value) { const v = String(value); if (e.dataset[key] !== v) e.dataset[key] = v; }
+
   function send(obj) { if (ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(obj)); }
 
   function onHello(m) {
@@ -50,7 +54,16 @@
       replay.tick = f.tick;
       if (replay.wanted !== f.tick) requestTick(replay.wanted);
     }
-    draw(f);
+    scheduleDraw();
+  }
+
+  // Frames are drawn at most once per animation frame: a burst of frames
+  // costs one drawing of the newest.
+  let drawScheduled = false;
+  function scheduleDraw() {
+    if (drawScheduled) return;
+    drawScheduled = true;
+    requestAnimationFrame(() => { drawScheduled = false; if (lastFrame) draw(lastFrame); });
   }
 
   function draw(f) {
@@ -58,31 +71,29 @@
     const g = f.game;
     if (g) {
       const red = g.teams[0], blue = g.teams[1];
-      $('team-red').textContent = red.name;
-      $('team-blue').textContent = blue.name;
-      $('score').textContent = `${red.score} - ${blue.score}`;
-      $('score').dataset.red = red.score;
-      $('score').dataset.blue = blue.score;
-      $('half').textContent = `half ${g.half}`;
-      $('half').dataset.half = g.half;
-      $('state').textContent = g.state;
-      $('state').dataset.state = g.state;
-      $('paused').hidden = !g.paused;
+      setText($('team-red'), red.name);
+      setText($('team-blue'), blue.name);
+      setText($('score'), `${red.score} - ${blue.score}`);
+      setData($('score'), 'red', red.score);
+      setData($('score'), 'blue', blue.score);
+      setText($('half'), `half ${g.half}`);
+      setData($('half'), 'half', g.half);
+      setText($('state'), g.state);
+      setData($('state'), 'state', g.state);
+      if ($('paused').hidden === g.paused) $('paused').hidden = !g.paused;
     }
-    $('clock').textContent = clockText(f.clock_s);
-    $('clock').dataset.clockS = f.clock_s.toFixed(2);
-    $('tick').textContent = `tick ${f.tick}`;
-    $('tick').dataset.tick = f.tick;
+    setText($('clock'), clockText(f.clock_s));
+    setData($('clock'), 'clockS', f.clock_s.toFixed(2));
+    setText($('tick'), `tick ${f.tick}`);
+    setData($('tick'), 'tick', f.tick);
     LeggedField.drawTruth(f.truth, g, selectCamera);
     LeggedField.drawBeliefs(f.statuses, $('toggle-belief').checked);
     drawRobotTable(f);
     drawEvents(f.events);
-    if (mode === 'replay') {
-      $('scrub').value = f.tick;
-    }
+    if (mode === 'replay' && $('scrub').value !== String(f.tick)) $('scrub').value = f.tick;
     view.framesDrawn += 1;
     view.drawnTick = f.tick;
-    document.body.dataset.tick = f.tick;
+    setData(document.body, 'tick', f.tick);
   }
 
   function drawRobotTable(f) {
@@ -103,16 +114,20 @@
       const team = f.game ? f.game.teams[id < 3 ? 0 : 1] : null;
       const penalized = team ? !!team.penalized[id % 3] : false;
       const active = truth ? truth.active : true;
-      tr.querySelector('.st').textContent = penalized ? 'penalized' : (active ? 'playing' : 'inactive');
-      tr.classList.toggle('inactive', !active);
-      tr.classList.toggle('selected', cameraRobot === id);
+      setText(tr.querySelector('.st'), penalized ? 'penalized' : (active ? 'playing' : 'inactive'));
+      if (tr.classList.contains('inactive') === active) tr.classList.toggle('inactive', !active);
+      if (tr.classList.contains('selected') !== (cameraRobot === id)) tr.classList.toggle('selected', cameraRobot === id);
       const s = f.statuses[id];
-      tr.querySelector('.sk').textContent = s ? s.skill : '';
-      tr.querySelector('.cf').textContent = s ? Number(s.belief.confidence).toFixed(2) : '';
+      setText(tr.querySelector('.sk'), s ? s.skill : '');
+      setText(tr.querySelector('.cf'), s ? Number(s.belief.confidence).toFixed(0) : '');
     }
   }
 
+  let eventsKey = '';
   function drawEvents(events) {
+    const key = events.length ? `${events.length}|${JSON.stringify(events[events.length - 1])}` : '';
+    if (key === eventsKey) return;
+    eventsKey = key;
     const list = $('events');
     list.replaceChildren();
     for (let i = events.length - 1; i >= 0; --i) {
@@ -164,6 +179,8 @@
   }
 
   $('toggle-belief').addEventListener('change', () => { if (lastFrame) draw(lastFrame); });
+  // A frame in the background tab (no animation frames) is still drawn.
+  setInterval(() => { if (drawScheduled && document.hidden && lastFrame) { drawScheduled = false; draw(lastFrame); } }, 250);
 
   // ---- replay timeline ----
   function setupTimeline(t) {

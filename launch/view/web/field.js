@@ -95,22 +95,27 @@ const LeggedField = (() => {
     return g;
   }
 
+  function set(e, name, value) {
+    const v = String(value);
+    if (e.getAttribute(name) !== v) e.setAttribute(name, v);
+  }
+
   function place(g, cls, x, y, heading) {
     const [px, py] = toPx(x, y);
     const body = g.querySelector(`.${cls}-body`);
-    body.setAttribute('cx', px);
-    body.setAttribute('cy', py);
+    set(body, 'cx', px);
+    set(body, 'cy', py);
     const line = g.querySelector(`.${cls}-heading`);
     const r = ROBOT_RADIUS_M * PX_PER_M * 1.6;
-    line.setAttribute('x1', px);
-    line.setAttribute('y1', py);
-    line.setAttribute('x2', px + r * Math.cos(heading));
-    line.setAttribute('y2', py - r * Math.sin(heading));
+    set(line, 'x1', px);
+    set(line, 'y1', py);
+    set(line, 'x2', px + r * Math.cos(heading));
+    set(line, 'y2', py - r * Math.sin(heading));
     const text = g.querySelector('text');
-    if (text) { text.setAttribute('x', px); text.setAttribute('y', py); }
-    g.dataset.xM = x;
-    g.dataset.yM = y;
-    g.dataset.headingRad = heading;
+    if (text) { set(text, 'x', px); set(text, 'y', py); }
+    set(g, 'data-x-m', x);
+    set(g, 'data-y-m', y);
+    set(g, 'data-heading-rad', heading);
   }
 
   function drawTruth(truth, game, onRobotClick) {
@@ -118,14 +123,14 @@ const LeggedField = (() => {
     if (!truth) return;
     for (const r of truth.robots) {
       const g = marker(truthLayer, 'robot', r.id, onRobotClick);
-      g.querySelector('.robot-body').setAttribute('fill', teamColour(r.id));
+      set(g.querySelector('.robot-body'), 'fill', teamColour(r.id));
       place(g, 'robot', r.x_m, r.y_m, r.heading_rad);
       const team = game && game.teams ? game.teams[r.id < 3 ? 0 : 1] : null;
       const penalized = team ? !!team.penalized[r.id % 3] : false;
-      g.classList.toggle('inactive', !r.active);
-      g.classList.toggle('penalized', penalized);
-      g.dataset.active = r.active;
-      g.dataset.penalized = penalized;
+      if (g.classList.contains('inactive') === r.active) g.classList.toggle('inactive', !r.active);
+      if (g.classList.contains('penalized') !== penalized) g.classList.toggle('penalized', penalized);
+      set(g, 'data-active', r.active);
+      set(g, 'data-penalized', penalized);
     }
     let ball = document.getElementById('ball');
     if (!ball) {
@@ -133,40 +138,38 @@ const LeggedField = (() => {
                             stroke: '#000', 'stroke-width': 2 }, truthLayer);
     }
     const [bx, by] = toPx(truth.ball[0], truth.ball[1]);
-    ball.setAttribute('cx', bx);
-    ball.setAttribute('cy', by);
-    ball.dataset.xM = truth.ball[0];
-    ball.dataset.yM = truth.ball[1];
+    set(ball, 'cx', bx);
+    set(ball, 'cy', by);
+    set(ball, 'data-x-m', truth.ball[0]);
+    set(ball, 'data-y-m', truth.ball[1]);
   }
 
   // Each robot's belief (pose, confidence as opacity, its ball) when shown.
   function drawBeliefs(statuses, show) {
     if (!field) return;
-    beliefLayer.hidden = !show;
-    beliefLayer.style.display = show ? '' : 'none';
-    if (!show) { beliefLayer.replaceChildren(); return; }
+    if (!show) { if (beliefLayer.firstChild) beliefLayer.replaceChildren(); return; }
     for (let id = 0; id < statuses.length; ++id) {
       const s = statuses[id];
       let g = beliefLayer.querySelector(`g.belief[data-id="${id}"]`);
       let ballMark = beliefLayer.querySelector(`circle.belief-ball[data-id="${id}"]`);
       if (!s) { if (g) g.remove(); if (ballMark) ballMark.remove(); continue; }
       g = marker(beliefLayer, 'belief', id);
-      g.querySelector('.belief-body').setAttribute('stroke', teamColour(id));
+      set(g.querySelector('.belief-body'), 'stroke', teamColour(id));
       place(g, 'belief', s.belief.x_m, s.belief.y_m, s.belief.heading_rad);
       const conf = Math.max(0, Math.min(1, s.belief.confidence > 1 ? s.belief.confidence / 1000 : s.belief.confidence));
-      g.setAttribute('opacity', 0.35 + 0.65 * conf);
-      g.dataset.confidence = s.belief.confidence;
-      g.dataset.tick = s.tick;
+      set(g, 'opacity', (0.35 + 0.65 * conf).toFixed(2));
+      set(g, 'data-confidence', s.belief.confidence);
+      set(g, 'data-tick', s.tick);
       if (s.ball_known) {
         if (!ballMark) {
           ballMark = el('circle', { class: 'belief-ball', 'data-id': id, r: field.ball_diameter_m / 2 * PX_PER_M,
                                     fill: 'none', stroke: teamColour(id), 'stroke-width': 3 }, beliefLayer);
         }
         const [px, py] = toPx(s.ball[0], s.ball[1]);
-        ballMark.setAttribute('cx', px);
-        ballMark.setAttribute('cy', py);
-        ballMark.dataset.xM = s.ball[0];
-        ballMark.dataset.yM = s.ball[1];
+        set(ballMark, 'cx', px);
+        set(ballMark, 'cy', py);
+        set(ballMark, 'data-x-m', s.ball[0]);
+        set(ballMark, 'data-y-m', s.ball[1]);
       } else if (ballMark) {
         ballMark.remove();
       }

@@ -20,3 +20,4 @@ legged_add_unit_test(launch_eval_targets_test SOURCES target_sheet_test.cpp LIBS
 # The shoot-out kick table and its command (`legged shootout-eval`).
 legged_add_unit_test(launch_shootout_eval_test SOURCES shootout_eval_test.cpp LIBS legged_shootout_eval_command)
 add_subdirectory(scenario)
+add_subdirectory(view)

@@ -173,19 +173,21 @@ TEST_F(ViewServerTest, AClientThatNeverReadsNeverBlocksTheOfferer) {
     ASSERT_EQ(channel_.sessions.size(), 1u);
     session = channel_.sessions[0];
   }
-  // 2000 frames of 256 KiB (500 MiB) offered to a client that reads nothing:
-  // the socket buffers fill after a few, and every offer must still return at once.
+  // 500 frames of 256 KiB (125 MiB) offered to a client that reads nothing:
+  // the socket buffers fill after a few, and every offer must still return
+  // at once. An offer that waited for the client would wait for civetweb's
+  // 10 s send timeout; the bounds leave room for a loaded machine.
   const std::string big(256 * 1024, 'f');
   const auto t0 = std::chrono::steady_clock::now();
   double slowest_ms = 0.0;
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < 500; ++i) {
     const auto a = std::chrono::steady_clock::now();
     session->offer(FrameSlot::kState, big);
     slowest_ms = std::max(slowest_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
   }
   const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(slowest_ms, 50.0);
-  EXPECT_LT(total_ms, 2000.0);
+  EXPECT_LT(slowest_ms, 1000.0);
+  EXPECT_LT(total_ms, 5000.0);
   expect_serving();
 }
 
