@@ -14,7 +14,5 @@ endfunction()
 foreach(module common worldsim robot referee teamcomm engine launch adapters tools)
   add_subdirectory(unit/${module})
 endforeach()
-# The match log's tests (common/matchlog) and its MCAP reference-reader test.
-add_subdirectory(unit/common/matchlog)
 add_subdirectory(integration)
 add_subdirectory(browser)  # the match view in headless Chromium (tests/browser)
