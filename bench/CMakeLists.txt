@@ -60,3 +60,10 @@ target_link_libraries(journal_replay PRIVATE legged_worldsim_journal nlohmann_js
 target_compile_definitions(journal_replay PRIVATE LEGGED_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 legged_project_target(journal_replay)
 add_dependencies(journal_replay worldsim referee robot)
+
+# The match view's cost (launch/view): matches with and without --view and a page, side by side.
+add_executable(view_cost view_cost.cpp)
+target_link_libraries(view_cost PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(view_cost PRIVATE LEGGED_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+legged_project_target(view_cost)
+add_dependencies(view_cost legged)

@@ -32,13 +32,15 @@ void LiveChannel::on_open(const std::shared_ptr<ClientSession>& session) {
 
 void LiveChannel::on_text(const std::shared_ptr<ClientSession>& session, const std::string& text) {
   const nlohmann::json m = nlohmann::json::parse(text, nullptr, false);
-  if (!m.is_object() || !m.contains("camera")) return;  // not a request of ours: ignored
-  int camera = -1;
-  if (m["camera"].is_number_integer()) camera = m["camera"].get<int>();
-  if (camera < 0 || camera >= kRobots) camera = -1;
+  if (!m.is_object()) return;  // not a request of ours: ignored
   std::lock_guard<std::mutex> lock(mu_);
   auto it = clients_.find(session->id());
-  if (it != clients_.end()) it->second.camera = camera;
+  if (it == clients_.end()) return;
+  if (m.contains("camera")) {
+    int camera = m["camera"].is_number_integer() ? m["camera"].get<int>() : -1;
+    it->second.camera = camera >= 0 && camera < kRobots ? camera : -1;
+  }
+  if (m.contains("beliefs") && m["beliefs"].is_boolean()) it->second.beliefs = m["beliefs"].get<bool>();
 }
 
 void LiveChannel::on_close(const std::shared_ptr<ClientSession>& session) {
@@ -62,6 +64,12 @@ void LiveChannel::publish_loop() {
       for (const auto& [id, c] : clients_) clients.push_back(c);
     }
     if (!clients.empty()) {
+      for (const Client& c : clients) {
+        if (c.beliefs) {
+          source_.watch_statuses();
+          break;
+        }
+      }
       const bool newer = [&] {
         auto frame = source_.state().frame_if_newer(&seen);
         if (frame) last_frame = std::move(*frame);

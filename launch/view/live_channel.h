@@ -2,7 +2,8 @@
 // hello (the field), then the newest frame of the match (frame_shape.h) at
 // most kFramePeriod apart, and, for the robot it asked for with
 // {"camera": wire id} ({"camera": null} to stop), that robot's camera view
-// (camera_view.h) at most kCameraPeriod apart. Only the newest of each is
+// (camera_view.h) at most kCameraPeriod apart. The robots' statuses (the
+// beliefs) are read from the first {"beliefs": true} of any client on. Only the newest of each is
 // ever pending for a client (ClientSession), so the page shows the newest
 // state of a match of any speed and never falls behind.
 //
@@ -52,6 +53,7 @@ class LiveChannel : public WebSocketChannel {
     std::shared_ptr<ClientSession> session;
     int camera = -1;  // wire id, -1: none
     bool has_frame = false;  // has been offered the newest frame
+    bool beliefs = false;    // asked for the robots' beliefs
   };
   void publish_loop();
 

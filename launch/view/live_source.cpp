@@ -34,6 +34,7 @@ struct LiveSource::Impl {
   dds::TopicReader<msg::RefereeEvent, msg::RefereeEventPubSubType> events;
   dds::TopicReader<msg::RobotStatus, msg::RobotStatusPubSubType> status;
   std::array<std::unique_ptr<CameraFeed>, kRobots> cameras;
+  bool status_watched = false;
 
   ~Impl() {
     truth.close_callbacks();
@@ -59,20 +60,30 @@ Expected<std::unique_ptr<LiveSource>> LiveSource::create(int domain_id, const st
   dds::DdsContext& c = *m.ctx;
   for (Status st : {m.truth.init(c, dds::kWorldTruth.name, dds::kWorldTruth.reader_profile),
                     m.game.init(c, dds::kGameState.name, dds::kGameState.reader_profile),
-                    m.events.init(c, dds::kRefereeEvent.name, dds::kRefereeEvent.reader_profile),
-                    m.status.init(c, dds::kRobotStatus.name, kStatusReaderProfile)}) {
+                    m.events.init(c, dds::kRefereeEvent.name, dds::kRefereeEvent.reader_profile)}) {
     if (!st.ok()) return st;
   }
   LatestState* state = &s->state_;
   m.truth.set_on_data(c, [&m, state] { m.truth.take_all([&](const msg::WorldTruth& t) { state->on_truth(t); }); });
   m.game.set_on_data(c, [&m, state] { m.game.take_all([&](const msg::GameState& g) { state->on_game(g); }); });
   m.events.set_on_data(c, [&m, state] { m.events.take_all([&](const msg::RefereeEvent& e) { state->on_event(e); }); });
-  m.status.set_on_data(c, [&m, state] { m.status.take_all([&](const msg::RobotStatus& r) { state->on_status(r); }); });
   // Samples that came before the callbacks were set.
   m.truth.take_all([&](const msg::WorldTruth& t) { state->on_truth(t); });
   m.game.take_all([&](const msg::GameState& g) { state->on_game(g); });
   m.events.take_all([&](const msg::RefereeEvent& e) { state->on_event(e); });
   return s;
+}
+
+Status LiveSource::watch_statuses() {
+  Impl& m = *impl_;
+  if (m.status_watched) return Status::Ok();
+  if (Status st = m.status.init(*m.ctx, dds::kRobotStatus.name, kStatusReaderProfile); !st.ok()) return st;
+  LatestState* state = &state_;
+  m.status.set_on_data(*m.ctx, [&m, state] {
+    m.status.take_all([&](const msg::RobotStatus& r) { state->on_status(r); });
+  });
+  m.status_watched = true;
+  return Status::Ok();
 }
 
 Status LiveSource::watch_camera(int wire) {

@@ -1,12 +1,13 @@
 // The live view's read-only DDS participant ("legged view"): reads
-// WorldTruth, GameState, RefereeEvent and RobotStatus into a LatestState
-// from DDS's own receive threads (set_on_data callbacks), and, for the
-// robots a page asked to see, their SensorFrames (the newest kept). It
+// WorldTruth, GameState and RefereeEvent into a LatestState from DDS's own
+// receive threads (set_on_data callbacks); RobotStatus (six samples a tick)
+// only once a page asked for the beliefs (watch_statuses()), and the
+// SensorFrames only of the robots a page asked to see (the newest kept). It
 // writes nothing, so it can neither steer nor slow the match: every topic
 // it reads is either best effort or taken at once in the callback.
 //
-// Threading: callbacks run on DDS threads; watch_camera() and
-// camera_frame_if_newer() may be called from any one other thread.
+// Threading: callbacks run on DDS threads; watch_statuses(), watch_camera()
+// and camera_frame_if_newer() may be called from any one other thread.
 // Destruction closes the callbacks first (none runs after it).
 #pragma once
 
@@ -27,6 +28,8 @@ class LiveSource {
   ~LiveSource();
 
   LatestState& state() { return state_; }
+  // Starts reading RobotStatus (once; later calls do nothing).
+  Status watch_statuses();
   // Starts reading robot `wire`'s SensorFrame topic (once; later calls do nothing).
   Status watch_camera(int wire);
   // The newest SensorFrame of robot `wire` when its tick is above *seen_tick

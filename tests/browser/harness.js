@@ -62,7 +62,9 @@ async function launchBrowser() {
            '--proxy-server=direct://', '--proxy-bypass-list=*', '--no-pings', '--dns-prefetch-disable',
            // Nothing may leave the machine: no media-router discovery (SSDP, mDNS), no name lookups.
            '--disable-features=MediaRouter,DialMediaRouteProvider,OptimizationHints,Translate',
-           '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1'],
+           '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1',
+           '--webrtc-ip-handling-policy=disable_non_proxied_udp', '--disable-breakpad', '--disable-domain-reliability',
+           '--disable-client-side-phishing-detection'],
   });
 }
 

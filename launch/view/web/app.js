@@ -39,6 +39,12 @@
     document.body.dataset.mode = mode;
     LeggedField.setField(m.field);
     if (mode === 'replay') setupTimeline(m.timeline);
+    // A link may ask for the beliefs (?beliefs=1) and a robot's camera (?camera=ID).
+    const query = new URLSearchParams(location.search);
+    if (query.get('beliefs') === '1') $('toggle-belief').checked = true;
+    if (mode === 'live') send({ beliefs: $('toggle-belief').checked });
+    const camera = Number.parseInt(query.get('camera'), 10);
+    if (mode === 'live' && camera >= 0 && camera < 6 && cameraRobot === null) selectCamera(camera);
     if (lastFrame) draw(lastFrame);
   }
 
@@ -178,7 +184,10 @@
     }
   }
 
-  $('toggle-belief').addEventListener('change', () => { if (lastFrame) draw(lastFrame); });
+  $('toggle-belief').addEventListener('change', () => {
+    send({ beliefs: $('toggle-belief').checked });
+    if (lastFrame) draw(lastFrame);
+  });
   // A frame in the background tab (no animation frames) is still drawn.
   setInterval(() => { if (drawScheduled && document.hidden && lastFrame) { drawScheduled = false; draw(lastFrame); } }, 250);
 

@@ -1,0 +1,234 @@
+// The match view's cost to a match: full blob-camera matches over DDS
+// played side by side in one run, without a view and with `--view` and a
+// page connected, alternating (plain, viewed, viewed, plain, ...) so that
+// a drift in the machine's load falls on both; reports each run's ticks per
+// second and the viewed runs' loss against the plain ones (target: at most
+// 5 %).
+//
+//   build/bin/view_cost [--half 600] [--seed 1] [--pairs 1] [--page browser|socket] [--json]
+//
+// --page browser (default): Debian's chromium, headless, on the page with
+// the beliefs and robot 0's camera shown (?beliefs=1&camera=0), drawing on
+// the same cores as the match; --page socket: a WebSocket client that asks
+// for robot 0's camera and reads every byte without drawing (the view's
+// own cost: its DDS readers, frames and camera views).
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+pid_t spawn(const std::vector<std::string>& args, int stderr_fd) {
+  std::vector<char*> cargs;
+  for (const auto& s : args) cargs.push_back(const_cast<char*>(s.c_str()));
+  cargs.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (stderr_fd >= 0) dup2(stderr_fd, STDERR_FILENO);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    if (stderr_fd < 0) dup2(null, STDERR_FILENO);
+    execvp(cargs[0], cargs.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Reads lines from `fd` until one has the view's URL; returns its port (0: none).
+int read_view_port(int fd, std::string* url) {
+  std::string text;
+  char buf[512];
+  const std::regex re("watch it at (http://127\\.0\\.0\\.1:([0-9]+)/)");
+  while (true) {
+    const ssize_t n = read(fd, buf, sizeof buf);
+    if (n <= 0) return 0;
+    text.append(buf, static_cast<size_t>(n));
+    std::smatch m;
+    if (std::regex_search(text, m, re)) {
+      *url = m[1];
+      return std::stoi(m[2]);
+    }
+  }
+}
+
+// A page without drawing: upgrade, ask for robot 0's camera, read everything.
+void socket_page(int port, std::atomic<bool>* stop, std::atomic<long long>* bytes) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    close(fd);
+    return;
+  }
+  const std::string req =
+      "GET /ws/match HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+      "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n";
+  const std::string payload = "{\"camera\":0}";
+  std::string frame = {static_cast<char>(0x81), static_cast<char>(0x80 | payload.size()), 1, 2, 3, 4};
+  for (size_t i = 0; i < payload.size(); ++i) frame.push_back(static_cast<char>(payload[i] ^ (1 + i % 4)));
+  (void)!write(fd, req.data(), req.size());
+  (void)!write(fd, frame.data(), frame.size());
+  timeval tv{0, 200000};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  char buf[65536];
+  while (!*stop) {
+    const ssize_t n = read(fd, buf, sizeof buf);
+    if (n == 0) break;
+    if (n > 0) *bytes += n;
+  }
+  close(fd);
+}
+
+struct Run {
+  bool viewed = false;
+  double ticks = 0, wall_s = 0;
+  long long page_bytes = 0;
+};
+
+bool play(const std::string& half, const std::string& seed, bool viewed, const std::string& page, Run* out) {
+  const std::string result = "/tmp/legged-view-cost-" + std::to_string(getpid()) + ".json";
+  std::vector<std::string> args = {std::string(LEGGED_BIN_DIR) + "/legged", "match", "--half", half, "--seed", seed,
+                                   "--camera", "blobs", "--quiet", "--result", result};
+  int pipe_fd[2] = {-1, -1};
+  if (viewed) {
+    for (const char* a : {"--view", "--view-port", "0"}) args.push_back(a);
+    if (pipe(pipe_fd) != 0) return false;
+  }
+  const pid_t match = spawn(args, viewed ? pipe_fd[1] : -1);
+  pid_t browser = -1;
+  std::atomic<bool> stop{false};
+  std::atomic<long long> bytes{0};
+  std::thread reader;
+  std::thread drain;
+  if (viewed) {
+    close(pipe_fd[1]);
+    std::string url;
+    const int port = read_view_port(pipe_fd[0], &url);
+    drain = std::thread([fd = pipe_fd[0]] {
+      char b[512];
+      while (read(fd, b, sizeof b) > 0) {
+      }
+      close(fd);
+    });
+    if (port == 0) {
+      std::fprintf(stderr, "error: view_cost: the viewed match printed no URL\n");
+    } else if (page == "browser") {
+      const std::string profile = "/tmp/legged-view-cost-chromium-" + std::to_string(getpid());
+      browser = spawn({"chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+                       "--disable-background-networking", "--disable-component-update", "--no-pings",
+                       "--disable-features=MediaRouter,DialMediaRouteProvider,OptimizationHints,Translate",
+                       "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1", "--window-size=1280,820",
+                       "--user-data-dir=" + profile, url + "?beliefs=1&camera=0"},
+                      -1);
+    } else {
+      reader = std::thread(socket_page, port, &stop, &bytes);
+    }
+  }
+  int status = 0;
+  waitpid(match, &status, 0);
+  stop = true;
+  if (reader.joinable()) reader.join();
+  if (browser > 0) {
+    kill(browser, SIGTERM);
+    waitpid(browser, nullptr, 0);
+  }
+  if (drain.joinable()) drain.join();
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::fprintf(stderr, "error: view_cost: a match failed (exit %d)\n", WEXITSTATUS(status));
+    return false;
+  }
+  std::ifstream in(result);
+  const nlohmann::json r = nlohmann::json::parse(in, nullptr, false);
+  std::remove(result.c_str());
+  if (r.is_discarded()) return false;
+  out->viewed = viewed;
+  out->ticks = r["ticks"].get<double>();
+  out->wall_s = r["wall_s"].get<double>();
+  out->page_bytes = bytes;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string half = "600", seed = "1", page = "browser";
+  int pairs = 1;
+  bool json_out = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--half" && i + 1 < argc) {
+      half = argv[++i];
+    } else if (a == "--seed" && i + 1 < argc) {
+      seed = argv[++i];
+    } else if (a == "--pairs" && i + 1 < argc) {
+      pairs = std::atoi(argv[++i]);
+      if (pairs < 1 || pairs > 20) {
+        std::fprintf(stderr, "error: view_cost: --pairs: '%s' is not 1..20\n", argv[i]);
+        return 2;
+      }
+    } else if (a == "--page" && i + 1 < argc) {
+      page = argv[++i];
+      if (page != "browser" && page != "socket") {
+        std::fprintf(stderr, "error: view_cost: --page: '%s' is not browser or socket\n", page.c_str());
+        return 2;
+      }
+    } else if (a == "--json") {
+      json_out = true;
+    } else if (a == "--help" || a == "-h") {
+      std::puts(
+          "view_cost [--half S] [--seed N] [--pairs P] [--page browser|socket] [--json]: full blob-camera\n"
+          "matches over DDS without and with --view and a page connected, alternating; reports the loss");
+      return 0;
+    } else {
+      std::fprintf(stderr, "error: view_cost: unknown argument '%s' (see --help)\n", a.c_str());
+      return 2;
+    }
+  }
+  std::vector<Run> runs;
+  for (int p = 0; p < pairs; ++p) {
+    for (int k = 0; k < 2; ++k) {
+      const bool viewed = (p % 2 == 0) ? k == 1 : k == 0;
+      Run r;
+      if (!play(half, seed, viewed, page, &r)) return 1;
+      std::printf("%s: %.0f ticks in %.1f s = %.0f ticks/s\n", viewed ? "viewed" : "plain ", r.ticks, r.wall_s,
+                  r.ticks / r.wall_s);
+      std::fflush(stdout);
+      runs.push_back(r);
+    }
+  }
+  double plain_ticks = 0, plain_wall = 0, viewed_ticks = 0, viewed_wall = 0;
+  nlohmann::json list = nlohmann::json::array();
+  for (const Run& r : runs) {
+    (r.viewed ? viewed_ticks : plain_ticks) += r.ticks;
+    (r.viewed ? viewed_wall : plain_wall) += r.wall_s;
+    list.push_back({{"viewed", r.viewed}, {"ticks", r.ticks}, {"wall_s", r.wall_s}, {"ticks_per_s", r.ticks / r.wall_s}});
+  }
+  const double plain_rate = plain_ticks / plain_wall, viewed_rate = viewed_ticks / viewed_wall;
+  const double loss_pct = 100.0 * (1.0 - viewed_rate / plain_rate);
+  std::printf("view cost (%s page): plain %.0f ticks/s, viewed %.0f ticks/s: %.1f %% lost (target at most 5 %%)\n",
+              page.c_str(), plain_rate, viewed_rate, loss_pct);
+  if (json_out) {
+    std::printf("%s\n", nlohmann::json{{"page", page}, {"half_s", half}, {"seed", seed}, {"runs", list},
+                                       {"plain_ticks_per_s", plain_rate}, {"viewed_ticks_per_s", viewed_rate},
+                                       {"loss_pct", loss_pct}}
+                            .dump()
+                            .c_str());
+  }
+  return 0;
+}
