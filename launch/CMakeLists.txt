@@ -10,17 +10,13 @@ legged_project_target(legged_launch)
 
 add_subdirectory(sim)
 
-# The in-process penalty kick of the tournament's shoot-outs (tournament/shootout_kick.h).
-add_library(legged_shootout_kick STATIC tournament/shootout_kick.cpp)
-target_include_directories(legged_shootout_kick PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_shootout_kick PUBLIC legged_tournament legged_engine)
-legged_project_target(legged_shootout_kick)
-
 add_subdirectory(eval)
 
-# `legged tournament` (tournament_command.h) with its in-process shoot-out kicks.
-add_library(legged_tournament_command STATIC tournament_command.cpp tournament/tournament_progress.cpp)
-target_link_libraries(legged_tournament_command PUBLIC legged_launch legged_shootout_kick)
+# `legged tournament` (tournament_command.h): starts the tournament referee
+# and the world and robots of every match it schedules; --view its page.
+add_library(legged_tournament_command STATIC tournament_command.cpp tournament/tournament_progress.cpp
+  tournament/tournament_watch.cpp tournament/fixture_processes.cpp tournament/tournament_page.cpp)
+target_link_libraries(legged_tournament_command PUBLIC legged_launch legged_tournament_files legged_view)
 legged_project_target(legged_tournament_command)
 
 # `legged ref` (ref_command.h): inject a referee command over DDS.

@@ -170,7 +170,8 @@ const std::string& team_teamcomm(const MatchOptions& o, TeamColour team) {
   return own.empty() ? o.teamcomm : own;
 }
 
-// The eight processes, in start order, with their arguments.
+}  // namespace
+
 std::vector<SupervisedProcess> match_processes(const MatchOptions& o, const std::string& referee_result,
                                                const std::string& logs_dir) {
   const std::string& bin = o.bin_dir;
@@ -208,6 +209,8 @@ std::vector<SupervisedProcess> match_processes(const MatchOptions& o, const std:
   }
   return out;
 }
+
+namespace {
 
 // Journals of the world and the referee (and anything they keep beside them).
 void remove_journals(const std::string& logs_dir) {

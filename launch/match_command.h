@@ -24,6 +24,7 @@
 
 #include "common/dds/security_settings.h"
 #include "engine/in_process_match.h"
+#include "launch/supervisor.h"
 #include "launch/view/view_options.h"
 
 namespace CLI {
@@ -75,6 +76,12 @@ struct MatchOptions {
 
 // Adds the `match` subcommand's options to `sub`, bound to `o`.
 void add_match_options(CLI::App& sub, MatchOptions& o);
+
+// The eight processes of a match, in start order (worldsim, referee, the
+// six robots), with their arguments: the referee writes `referee_result`,
+// logs, journals and timings go under `logs_dir`. `o` is validated.
+std::vector<SupervisedProcess> match_processes(const MatchOptions& o, const std::string& referee_result,
+                                               const std::string& logs_dir);
 
 // Runs the match; returns the exit code (0 finished, 1 aborted or a
 // process ended with an error, 2 bad input: nothing is started).

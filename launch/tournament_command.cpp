@@ -3,11 +3,13 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
@@ -21,8 +23,14 @@
 #include "common/field/field_model.h"
 #include "launch/child_processes.h"
 #include "launch/restart_policy.h"
-#include "launch/tournament/shootout_kick.h"
+#include "launch/supervisor.h"
+#include "launch/tournament/fixture_processes.h"
+#include "launch/tournament/tournament_page.h"
 #include "launch/tournament/tournament_progress.h"
+#include "launch/tournament/tournament_watch.h"
+#include "launch/view/static_files.h"
+#include "referee/app/tournament/tournament_files.h"
+#include "referee/rules/referee_core.h"
 #include "referee/tournament/render.h"
 #include "referee/tournament/tournament.h"
 #include "referee/tournament/tournament_json.h"
@@ -31,11 +39,14 @@ namespace legged::launch {
 
 namespace tour = referee::tournament;
 using Clock = std::chrono::steady_clock;
-using nlohmann::json;
+using std::chrono::milliseconds;
 
 CLI::App* add_tournament_command(CLI::App& app, TournamentOptions& o) {
   CLI::App* sub = app.add_subcommand(
-      "tournament", "play a whole tournament: the draw, the pools, the knockout, every match over DDS");
+      "tournament",
+      "play a whole tournament: the draw, the pools, the knockout, every match over DDS; the tournament\n"
+      "referee (`referee --tournament`) runs it and referees every match, this command starts each\n"
+      "match's world and robots and shows the progress it reads from the TournamentState topic");
   sub->add_option("tournament", o.tournament_path, "tournament config (default configs/tournaments/robocup2000.yaml)");
   sub->add_option("--jobs", o.jobs, "matches played at once (each is 8 processes)")->capture_default_str();
   sub->add_option_function<double>(
@@ -47,6 +58,14 @@ CLI::App* add_tournament_command(CLI::App& app, TournamentOptions& o) {
   sub->add_flag("--resume", o.resume, "continue from --out's state.json; finished matches are not replayed");
   sub->add_option("--domain-base", o.domain_base,
                   "first DDS domain id; match slots use domain-base .. domain-base+jobs-1 (default: from the pid)");
+  sub->add_option("--tournament-domain", o.tournament_domain,
+                  "DDS domain of the referee's TournamentState (default: domain-base + jobs)");
+  sub->add_option("--camera", o.camera, "every match's camera mode, as `legged match --camera`")
+      ->check(CLI::IsMember({"image", "blobs"}))
+      ->capture_default_str();
+  sub->add_option("--match-logs", o.match_logs,
+                  "the referee writes each match's log as matches/<id>.jsonl or .mcap (`legged match --log`)")
+      ->check(CLI::IsMember({"jsonl", "mcap"}));
   sub->add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub->add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
   sub->add_option("--kick-s", o.kick_s, "simulated seconds of one penalty kick")->capture_default_str();
@@ -54,66 +73,35 @@ CLI::App* add_tournament_command(CLI::App& app, TournamentOptions& o) {
   sub->add_option("--match-tries", o.match_tries,
                   "plays of a match that ends aborted (from its seed) before the tournament gives up")
       ->capture_default_str();
-  sub->add_option("--restart", o.restart, "each match's `legged match --restart`: on-failure or never")
+  sub->add_option("--restart", o.restart,
+                  "each match's world and robots, as `legged match --restart`: on-failure or never")
       ->capture_default_str();
-  sub->add_option("--max-restarts", o.max_restarts, "each match's `legged match --max-restarts`")
+  sub->add_option("--max-restarts", o.max_restarts, "each match's world and robots, as `legged match --max-restarts`")
       ->capture_default_str();
   dds::add_secure_options(*sub, o.security);
-  sub->add_option("--bin-dir", o.bin_dir, "each match's `legged match --bin-dir` (default: beside legged)");
+  sub->add_option("--bin-dir", o.bin_dir, "run referee, worldsim and robot from here (default: beside legged)");
+  sub->add_flag("--view", o.view,
+                "serve the tournament's page in the browser (pool tables, knockout tree, live scores, a replay\n"
+                "of every finished match; docs/tournament.md) and keep serving it after the end until Ctrl-C");
+  view::add_view_serve_options(*sub, o.view_serve);
   return sub;
 }
 
 namespace {
 
 constexpr int kMaxJobs = 16;
-constexpr int kMaxDomain = 232;
+constexpr int kMaxDomain = dds::kMaxDomainId;
 constexpr int kMaxMatchTries = 10;
+// How long a finished match's world and robots get to end by themselves.
+constexpr milliseconds kEndGrace{15000};
 
 struct Context {
   TournamentOptions o;
-  std::string out;  // output directory
-  std::string state_path;
-  FieldModel field;
-  RobotModel robot;
+  referee::TournamentFiles files;
   std::map<std::string, TeamConfig> teams;
   int domain_base = 0;
+  int tournament_domain = 0;
 };
-
-Status write_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) return Status::Error("--out: cannot write " + tmp);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return Status::Error("--out: cannot write " + path + ": " + ec.message());
-  return Status::Ok();
-}
-
-Status save_state(const Context& c, const tour::Tournament& t) {
-  const std::pair<std::string, std::string> files[] = {
-      {c.state_path, tour::to_json(t).dump(2) + "\n"},
-      {c.out + "/pools.md", tour::pool_tables_markdown(t)},
-      {c.out + "/pools.json", tour::pool_tables_json(t).dump(2) + "\n"},
-      {c.out + "/bracket.md", tour::bracket_markdown(t)},
-      {c.out + "/bracket.json", tour::bracket_json(t).dump(2) + "\n"},
-      {c.out + "/report.md", tour::report_markdown(t)},
-  };
-  for (const auto& [path, text] : files) {
-    if (Status s = write_file(path, text); !s.ok()) return s;
-  }
-  return Status::Ok();
-}
-
-std::string match_path(const Context& c, const std::string& id, const char* ext) {
-  return c.out + "/matches/" + id + ext;
-}
-
-std::string result_line(const tour::Fixture& f, const tour::MatchResult& r) {
-  return f.id + "  " + f.home + " " + tour::score_text(r) + " " + f.away;
-}
 
 Status validate(Context* c, tour::TournamentDef* def) {
   TournamentOptions& o = c->o;
@@ -123,12 +111,6 @@ Status validate(Context* c, tour::TournamentDef* def) {
   }
   if (auto mode = parse_restart_mode(o.restart); !mode) return mode.status();
   if (Status s = check_restart_policy({RestartMode::kOnFailure, o.max_restarts, 100}); !s.ok()) return s;
-  for (const char* b : {"worldsim", "referee", "robot"}) {
-    const std::string path = o.bin_dir + "/" + b;
-    if (!o.bin_dir.empty() && access(path.c_str(), X_OK) != 0) {
-      return Status::Error("--bin-dir: " + path + ": not an executable");
-    }
-  }
   if (o.jobs < 1 || o.jobs > kMaxJobs) {
     return Status::Error("--jobs: " + std::to_string(o.jobs) + " must be 1.." + std::to_string(kMaxJobs));
   }
@@ -142,6 +124,15 @@ Status validate(Context* c, tour::TournamentDef* def) {
   if (o.domain_base != -1 && (o.domain_base < 0 || o.domain_base + o.jobs - 1 > kMaxDomain)) {
     return Status::Error("--domain-base: " + std::to_string(o.domain_base) + " with --jobs " + std::to_string(o.jobs) +
                          " leaves 0.." + std::to_string(kMaxDomain));
+  }
+  if (o.tournament_domain != -1) {
+    if (Status s = dds::check_domain_id(o.tournament_domain); !s.ok()) {
+      return Status::Error("--tournament-domain: " + std::to_string(o.tournament_domain) + " is out of range 0.." +
+                           std::to_string(kMaxDomain));
+    }
+  } else if (o.domain_base != -1 && o.domain_base + o.jobs > kMaxDomain) {
+    return Status::Error("--domain-base: " + std::to_string(o.domain_base) + " with --jobs " + std::to_string(o.jobs) +
+                         " leaves no domain for the tournament's state (give --tournament-domain)");
   }
   if (o.tournament_path.empty()) o.tournament_path = o.config_dir + "/tournaments/robocup2000.yaml";
   if (!std::filesystem::is_regular_file(o.tournament_path)) {
@@ -159,183 +150,65 @@ Status validate(Context* c, tour::TournamentDef* def) {
     if (!team) return team.status();
     c->teams[name] = *team;
   }
-  auto field = FieldModel::load(o.config_dir + "/field.yaml");
-  if (!field) return field.status();
-  c->field = *field;
-  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
-  if (!robot) return robot.status();
-  c->robot = *robot;
+  // Every config the processes will read is checked here, so a bad file is
+  // reported once, as bad input, before anything starts.
+  if (auto field = FieldModel::load(o.config_dir + "/field.yaml"); !field) return field.status();
+  if (auto robot = RobotModel::load(o.config_dir + "/robot.yaml"); !robot) return robot.status();
+  if (auto rules = referee::RulesDef::load(o.config_dir + "/rules/robocup2000.yaml"); !rules) return rules.status();
   if (!std::filesystem::exists(o.dds_profile))
     return Status::Error("--dds-profile: " + o.dds_profile + ": no such file");
-  if (c->out.empty()) {
-    c->out = "results/tournament-" + def->name + "-seed" + std::to_string(def->seed);
+  if (o.bin_dir.empty()) o.bin_dir = executable_dir();
+  for (const char* b : {"worldsim", "referee", "robot"}) {
+    const std::string path = o.bin_dir + "/" + b;
+    if (access(path.c_str(), X_OK) != 0) return Status::Error("--bin-dir: " + path + ": not an executable");
   }
-  c->state_path = c->out + "/state.json";
+  if (c->files.out.empty()) c->files.out = "results/tournament-" + def->name + "-seed" + std::to_string(def->seed);
   return Status::Ok();
 }
 
-// The tournament to go on with: the saved state (--resume), else a new draw.
-Expected<tour::Tournament> open_tournament(const Context& c, const tour::TournamentDef& def, bool* resumed) {
-  *resumed = false;
-  if (c.o.resume && std::filesystem::exists(c.state_path)) {
-    std::ifstream in(c.state_path);
-    json j = json::parse(in, nullptr, false);
-    if (j.is_discarded()) return Status::Error("resume: " + c.state_path + ": not JSON");
-    auto t = tour::tournament_from_json(j);
-    if (!t) return Status::Error(c.state_path + ": " + t.status().message());
-    const tour::TournamentDef& saved = t->def();
-    if (saved.seed != def.seed) {
-      return Status::Error("--seed: " + std::to_string(def.seed) + " differs from the resumed tournament's " +
-                           std::to_string(saved.seed));
-    }
-    if (saved.half_s != def.half_s) {
-      return Status::Error("--half: " + std::to_string(def.half_s) + " differs from the resumed tournament's " +
-                           std::to_string(saved.half_s));
-    }
-    if (saved.teams != def.teams) {
-      return Status::Error("resume: " + c.state_path + " is a tournament of other teams than " + c.o.tournament_path);
-    }
-    *resumed = true;
-    return t;
-  }
-  return tour::Tournament::create(def);
+std::string number_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
 }
 
-// Writes matches/<id>.json for every forfeit (recorded by the tournament
-// from the config, never played).
-Status write_forfeits(const Context& c, const tour::Tournament& t) {
-  for (const tour::Fixture& f : t.fixtures()) {
-    const tour::MatchResult* r = t.result(f.id);
-    if (!r || r->forfeit == tour::ForfeitBy::kNone) continue;
-    const char* by = r->forfeit == tour::ForfeitBy::kHome   ? "home"
-                     : r->forfeit == tour::ForfeitBy::kAway ? "away"
-                                                            : "both";
-    json j{{"match_id", f.id},
-           {"stage", tour::stage_name(f.stage)},
-           {"home", f.home},
-           {"away", f.away},
-           {"score", {r->home_goals, r->away_goals}},
-           {"status", "forfeit"},
-           {"forfeit_by", by},
-           {"seed", f.match_seed}};
-    if (Status s = write_file(match_path(c, f.id, ".json"), j.dump(2) + "\n"); !s.ok()) return s;
+// `referee --tournament`: the same tournament, output, domains and configs.
+std::vector<std::string> referee_argv(const Context& c, const tour::TournamentDef& def) {
+  const TournamentOptions& o = c.o;
+  std::vector<std::string> argv{o.bin_dir + "/referee",
+                                "--tournament", o.tournament_path,
+                                "--jobs", std::to_string(o.jobs),
+                                "--half", number_text(def.half_s),
+                                "--seed", std::to_string(def.seed),
+                                "--out", c.files.out,
+                                "--domain", std::to_string(c.tournament_domain),
+                                "--domain-base", std::to_string(c.domain_base),
+                                "--config-dir", o.config_dir,
+                                "--dds-profile", o.dds_profile,
+                                "--camera", o.camera,
+                                "--kick-s", number_text(o.kick_s),
+                                "--match-tries", std::to_string(o.match_tries)};
+  if (o.resume) argv.push_back("--resume");
+  if (!o.match_logs.empty()) {
+    argv.push_back("--match-logs");
+    argv.push_back(o.match_logs);
   }
-  return Status::Ok();
-}
-
-std::vector<std::string> match_argv(const Context& c, const tour::Fixture& f, double half_s, int domain) {
-  char half[32];
-  std::snprintf(half, sizeof half, "%.17g", half_s);
-  std::vector<std::string> argv{executable_dir() + "/legged",
-          "match",
-          "--home",
-          f.home,
-          "--away",
-          f.away,
-          "--half",
-          half,
-          "--seed",
-          std::to_string(f.match_seed),
-          "--result",
-          match_path(c, f.id, ".json"),
-          "--domain",
-          std::to_string(domain),
-          "--config-dir",
-          c.o.config_dir,
-          "--dds-profile",
-          c.o.dds_profile,
-          "--restart",
-          c.o.restart,
-          "--max-restarts",
-          std::to_string(c.o.max_restarts),
-          "--quiet"};
-  if (!c.o.bin_dir.empty()) {
-    argv.push_back("--bin-dir");
-    argv.push_back(c.o.bin_dir);
-  }
-  if (c.o.security.secure) {
-    for (const std::string& a : {std::string("--secure"), std::string("--keys-dir"), c.o.security.keys_dir,
-                                 std::string("--identity"), std::string("tournament")}) {
+  if (o.security.secure) {
+    for (const std::string& a : {std::string("--secure"), std::string("--keys-dir"), o.security.keys_dir}) {
       argv.push_back(a);
     }
   }
   return argv;
 }
 
-// Reads a finished match's result; decides a drawn knockout match by a
-// shoot-out and adds it (and the match's place in the tournament) to the
-// result file.
-Expected<tour::MatchResult> read_result(const Context& c, const tour::Tournament& t, const tour::Fixture& f,
-                                        int tries) {
-  const std::string path = match_path(c, f.id, ".json");
-  std::ifstream in(path);
-  json r = json::parse(in, nullptr, false);
-  in.close();
-  if (r.is_discarded() || !r.contains("score")) return Status::Error(f.id + ": no readable result at " + path);
-  if (r.value("status", "") != "finished") return Status::Error(f.id + ": match status " + r.value("status", "?"));
-  if (r.value("home", "") != f.home || r.value("away", "") != f.away) {
-    return Status::Error(f.id + ": " + path + " is a match of other teams");
-  }
-  tour::MatchResult result;
-  result.home_goals = r["score"][0].get<int>();
-  result.away_goals = r["score"][1].get<int>();
-  r["match_id"] = f.id;
-  r["stage"] = tour::stage_name(f.stage);
-  r["tries"] = tries;
-  if (f.knockout() && result.home_goals == result.away_goals) {
-    ShootoutSetup s{c.field,
-                    c.robot,
-                    c.teams.at(f.home),
-                    c.teams.at(f.away),
-                    f.match_seed,
-                    c.o.kick_s,
-                    t.def().max_sudden_death_rounds};
-    const auto start = Clock::now();
-    auto shootout = simulate_shootout(s);
-    if (!shootout) return Status::Error(f.id + ": shoot-out: " + shootout.status().message());
-    result.shootout = *shootout;
-    r["shootout"] = {{"home_kicks", shootout->home_kicks},
-                     {"away_kicks", shootout->away_kicks},
-                     {"score", {shootout->home_goals(), shootout->away_goals()}},
-                     {"kick_s", c.o.kick_s},
-                     {"wall_s", std::chrono::duration<double>(Clock::now() - start).count()}};
-    if (shootout->by_lot) r["shootout"]["by_lot"] = *shootout->by_lot == tour::Side::kHome ? "home" : "away";
-  }
-  if (Status s = write_file(path, r.dump(2) + "\n"); !s.ok()) return s;
-  return result;
-}
-
-// A match whose launcher failed after the final whistle (a process ended
-// with an error) still has its finished result.
-bool finished_result(const Context& c, const std::string& id) {
-  std::ifstream in(match_path(c, id, ".json"));
-  const json r = json::parse(in, nullptr, false);
-  return r.is_object() && r.value("status", "") == "finished";
-}
-
-// Why a `legged match` child failed: its result's aborted_reason when it
-// wrote one, else its exit code.
-std::string failed_try_reason(const Context& c, const std::string& id, int exit_code) {
-  std::ifstream in(match_path(c, id, ".json"));
-  const json r = json::parse(in, nullptr, false);
-  if (r.is_object() && r.value("status", "") == "aborted") {
-    return "aborted: " + r.value("aborted_reason", std::string("?"));
-  }
-  return "`legged match` exited with code " + std::to_string(exit_code);
-}
-
-// Moves a failed try's result and logs aside as <id>.try<K>.*, so the next
-// try starts clean and nothing of the failed one is lost.
-void keep_failed_try(const Context& c, const std::string& id, int k) {
-  const std::string tag = ".try" + std::to_string(k);
-  for (const char* ext : {".json", ".log", ".logs"}) {
-    const std::string from = match_path(c, id, ext);
-    const std::string to = match_path(c, id, (tag + ext).c_str());
-    std::error_code ec;
-    if (!std::filesystem::exists(from, ec)) continue;
-    std::filesystem::remove_all(to, ec);
-    std::filesystem::rename(from, to, ec);
-  }
+// The tournament as the referee last saved it (its state.json).
+std::optional<tour::Tournament> read_saved(const Context& c) {
+  std::ifstream in(c.files.state_path());
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded()) return std::nullopt;
+  auto t = tour::tournament_from_json(j);
+  if (!t) return std::nullopt;
+  return *t;
 }
 
 void print_summary(const tour::Tournament& t, const std::string& out, double wall_s) {
@@ -359,138 +232,258 @@ void print_summary(const tour::Tournament& t, const std::string& out, double wal
   std::printf("results: %s  (%.1f s wall this run)\n", out.c_str(), wall_s);
 }
 
-struct Running {
-  tour::Fixture fixture;
-  int slot = 0;
-  Clock::time_point start;
-};
-
-int play(Context& c, tour::Tournament& t, bool resumed) {
-  const auto run_start = Clock::now();
-  int forfeits = 0;
-  for (const tour::Fixture& f : t.fixtures()) {
-    const tour::MatchResult* r = t.result(f.id);
-    if (r && r->forfeit != tour::ForfeitBy::kNone) ++forfeits;
+// The tournament's run from the launcher's side: the referee process, the
+// world and robots of every match it schedules, the progress.
+class TournamentLauncher {
+ public:
+  TournamentLauncher(Context& c, const tour::TournamentDef& def, const tour::Tournament& start)
+      : c_(c), def_(def), progress_(!c.o.quiet, isatty(STDERR_FILENO) == 1) {
+    for (const tour::Fixture& f : start.fixtures()) {
+      const tour::MatchResult* r = start.result(f.id);
+      if (r && r->forfeit == tour::ForfeitBy::kNone) already_played_.insert(f.id);
+    }
+    sample_.total = referee::playable_count(start);
+    sample_.done = referee::played_count(start);
   }
-  TournamentProgressSample sample;
-  sample.total = tour::kMatchCount - forfeits;
-  auto count_played = [&] {
-    int n = 0;
+
+  int run(bool resumed) {
+    start_ = Clock::now();
+    if (resumed) {
+      progress_.note("resuming " + c_.files.state_path() + ": " + std::to_string(sample_.done) + "/" +
+                     std::to_string(sample_.total) + " matches already played");
+    }
+    if (c_.o.view) {
+      TournamentPageDef def{c_.o.view_serve,    view::default_web_dir(executable_dir()),
+                            executable_dir() + "/legged", c_.o.config_dir, c_.o.dds_profile,
+                            c_.files.out};
+      auto page = TournamentPage::start(def);
+      if (!page) return cli::fail(page.status());
+      page_ = std::move(*page);
+      progress_.note("watch it at " + page_->url());
+    }
+    const std::string referee_log = c_.files.out + "/referee.log";
+    if (Status s = referee_.spawn("referee", referee_argv(c_, def_), referee_log); !s.ok()) {
+      return cli::fail("tournament: " + s.message(), cli::kExitFailed);
+    }
+    auto watch = TournamentWatch::create(c_.tournament_domain, c_.o.dds_profile);
+    if (!watch) {
+      referee_.stop_all();
+      return cli::fail("tournament: cannot watch the TournamentState: " + watch.status().message(), cli::kExitFailed);
+    }
+    watch_ = std::move(*watch);
+
+    std::optional<int> referee_exit;
+    bool interrupted = false;
+    while (!referee_exit) {
+      if (dds::shutdown_requested()) {
+        interrupted = true;
+        break;
+      }
+      for (const ChildProcess& p : referee_.poll()) referee_exit = p.exit_code;
+      if (watch_->poll()) {
+        react(*watch_->latest());
+        if (page_) page_->update(*watch_->latest());
+      }
+      step_fixtures();
+      refresh_sample();
+      progress_.tick(sample_, sample_.elapsed_s);
+      std::this_thread::sleep_for(milliseconds(20));
+    }
+    if (!interrupted && watch_->poll()) react(*watch_->latest());
+    // The matches still running end by themselves or are stopped: the
+    // referee is gone, nothing will be decided for them.
+    for (auto& [id, f] : fixtures_) f->end(*referee_exit == 0 ? kEndGrace : milliseconds(0), false);
+    for (auto& f : fixtures_) ending_.push_back(std::move(f.second));
+    fixtures_.clear();
+    if (interrupted) {
+      referee_.stop_all();  // on SIGTERM the referee saves the state and stops its matches
+      for (auto& f : ending_) f->end(milliseconds(0), false);
+    }
+    while (std::any_of(ending_.begin(), ending_.end(), [](const auto& f) { return !f->ended(); })) {
+      step_fixtures();
+      std::this_thread::sleep_for(milliseconds(20));
+    }
+    auto saved = read_saved(c_);
+    if (saved) announce_all(*saved);
+    progress_.finish();
+    const std::string then = "; the state so far is in " + c_.files.state_path() + " (continue with --resume)";
+    if (interrupted) return cli::fail("tournament: interrupted" + then, cli::kExitFailed);
+    if (*referee_exit != 0 || !saved || !saved->finished()) {
+      std::string why = "the tournament referee exited with code " + std::to_string(*referee_exit);
+      const std::string tail = tail_of(referee_log, 6);
+      if (!tail.empty()) why += "; the end of " + referee_log + ":\n" + tail;
+      return cli::fail("tournament: " + why + then,
+                       *referee_exit == cli::kExitBadInput ? cli::kExitBadInput : cli::kExitFailed);
+    }
+    print_summary(*saved, c_.files.out, elapsed());
+    if (page_) serve_until_interrupted();
+    return cli::kExitOk;
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  // --view after the end: the page (and its replays) until Ctrl-C.
+  void serve_until_interrupted() {
+    if (watch_->poll()) page_->update(*watch_->latest());
+    std::fflush(stdout);
+    progress_.note("finished; the page stays at " + page_->url() + " until Ctrl-C");
+    while (!dds::shutdown_requested()) std::this_thread::sleep_for(milliseconds(100));
+  }
+
+  bool domain_busy(int domain) const {
+    for (const auto& [id, f] : fixtures_) {
+      if (f->domain() == domain && !f->ended()) return true;
+    }
+    for (const auto& f : ending_) {
+      if (f->domain() == domain && !f->ended()) return true;
+    }
+    return false;
+  }
+
+  void retire(const std::string& id, milliseconds grace, bool finished) {
+    auto it = fixtures_.find(id);
+    if (it == fixtures_.end()) return;
+    it->second->end(grace, finished);
+    ending_.push_back(std::move(it->second));
+    fixtures_.erase(it);
+  }
+
+  // Follows the referee's schedule (the protocol in idl/tournament.idl).
+  void react(const msg::TournamentState& state) {
+    live_.clear();
+    for (const msg::TournamentMatch& m : state.matches()) {
+      const std::string id = m.id().to_string();
+      if (id.empty()) continue;
+      const bool in_play = m.status() == msg::MATCH_STATUS_SCHEDULED || m.status() == msg::MATCH_STATUS_PLAYING;
+      auto it = fixtures_.find(id);
+      if (it != fixtures_.end() && (!in_play || it->second->launch().attempt != m.attempt())) {
+        // Finished: its processes end by themselves; given up or played
+        // again: the old attempt's are stopped.
+        const bool finished = m.status() == msg::MATCH_STATUS_FINISHED;
+        retire(id, finished ? kEndGrace : milliseconds(0), finished);
+      }
+      if (m.status() == msg::MATCH_STATUS_FINISHED) announce(id);
+      if (!in_play) continue;
+      live_.push_back(live_text(m));
+      if (fixtures_.count(id) || started_.count({id, m.attempt()})) continue;
+      if (domain_busy(m.domain())) continue;  // the last match on it is still ending; next poll
+      start_fixture(state, m);
+    }
+  }
+
+  static std::string live_text(const msg::TournamentMatch& m) {
+    if (m.status() != msg::MATCH_STATUS_PLAYING) return m.id().to_string();
+    char text[96];
+    std::snprintf(text, sizeof text, "%s %u-%u h%u %s", m.id().c_str(), m.home_goals(), m.away_goals(), m.half(),
+                  format_duration(m.half_remaining_s()).c_str());
+    return text;
+  }
+
+  void start_fixture(const msg::TournamentState& state, const msg::TournamentMatch& m) {
+    const std::string id = m.id().to_string();
+    started_.insert({id, m.attempt()});
+    started_at_[id] = Clock::now();
+    FixtureLaunch l;
+    l.id = id;
+    l.attempt = m.attempt();
+    MatchOptions& mo = l.match;
+    mo.home = m.home_team().to_string();
+    mo.away = m.away_team().to_string();
+    mo.half_s = state.half_s();
+    mo.seed = m.seed();
+    mo.camera = c_.o.camera;
+    mo.domain_id = m.domain();
+    mo.config_dir = c_.o.config_dir;
+    mo.dds_profile = c_.o.dds_profile;
+    mo.restart = c_.o.restart;
+    mo.max_restarts = c_.o.max_restarts;
+    mo.bin_dir = c_.o.bin_dir;
+    mo.security = c_.o.security;
+    auto display = [&](const std::string& team) {
+      auto t = c_.teams.find(team);
+      return t == c_.teams.end() ? team : t->second.display_name;
+    };
+    l.home_display = display(mo.home);
+    l.away_display = display(mo.away);
+    l.logs_dir = c_.files.match_path(id, ".logs");
+    std::error_code ec;
+    std::filesystem::create_directories(l.logs_dir, ec);
+    auto f = std::make_unique<FixtureProcesses>(std::move(l));
+    if (Status s = f->start(); !s.ok()) {
+      progress_.note(id + ": cannot start its processes: " + s.message());
+      f->end(milliseconds(0), false);
+      ending_.push_back(std::move(f));
+      return;
+    }
+    fixtures_[id] = std::move(f);
+  }
+
+  void step_fixtures() {
+    for (auto& [id, f] : fixtures_) {
+      f->step();
+      if (f->aborted() && !aborted_noted_.count({id, f->launch().attempt})) {
+        aborted_noted_.insert({id, f->launch().attempt});
+        progress_.note(id + ": try " + std::to_string(f->launch().attempt) + " aborted: " + f->aborted_reason() +
+                       "; its referee will play it again or give up");
+      }
+    }
+    for (auto& f : ending_) f->step();
+    ending_.erase(std::remove_if(ending_.begin(), ending_.end(), [](const auto& f) { return f->ended(); }),
+                  ending_.end());
+  }
+
+  // One progress line per match finished in this run, with its result as
+  // the referee saved it.
+  void announce(const std::string& id) {
+    if (already_played_.count(id) || announced_.count(id)) return;
+    auto saved = read_saved(c_);
+    if (!saved) return;  // the next state's announce or the end's reads it again
+    const tour::MatchResult* r = saved->result(id);
+    auto f = saved->fixture(id);
+    if (!r || !f) return;
+    announced_.insert(id);
+    ++sample_.done;
+    ++sample_.done_this_run;
+    refresh_sample();
+    std::string line = id + "  " + f->home + " " + tour::score_text(*r) + " " + f->away;
+    if (auto at = started_at_.find(id); at != started_at_.end()) {
+      char took[32];
+      std::snprintf(took, sizeof took, "  (%.1f s)", std::chrono::duration<double>(Clock::now() - at->second).count());
+      line += took;
+    }
+    progress_.match_done(sample_, line);
+  }
+
+  void announce_all(const tour::Tournament& t) {
     for (const tour::Fixture& f : t.fixtures()) {
       const tour::MatchResult* r = t.result(f.id);
-      if (r && r->forfeit == tour::ForfeitBy::kNone) ++n;
+      if (r && r->forfeit == tour::ForfeitBy::kNone) announce(f.id);
     }
-    return n;
-  };
-  sample.done = count_played();
-  TournamentProgress progress(!c.o.quiet, isatty(STDERR_FILENO) == 1);
-  if (resumed) {
-    progress.note("resuming " + c.state_path + ": " + std::to_string(sample.done) + "/" + std::to_string(sample.total) +
-                  " matches already played");
   }
 
-  ChildProcesses procs;
-  std::map<std::string, Running> running;
-  std::map<std::string, int> tries;  // plays of each match started this run
-  std::set<int> free_slots;
-  for (int s = 0; s < c.o.jobs; ++s) free_slots.insert(s);
-  std::string failure;
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - run_start).count(); };
-  auto refresh_sample = [&] {
-    sample.elapsed_s = elapsed();
-    sample.running.clear();
-    for (const auto& [id, r] : running) sample.running.push_back(id);
-  };
+  void refresh_sample() {
+    sample_.elapsed_s = elapsed();
+    sample_.running = live_;
+  }
 
-  while (!t.finished()) {
-    if (dds::shutdown_requested()) {
-      failure = "interrupted";
-      break;
-    }
-    if (failure.empty()) {
-      for (const tour::Fixture& f : t.next_matches()) {
-        if (free_slots.empty()) break;
-        if (running.count(f.id)) continue;
-        const int slot = *free_slots.begin();
-        std::error_code ec;
-        std::filesystem::remove(match_path(c, f.id, ".json"), ec);
-        Status s =
-            procs.spawn(f.id, match_argv(c, f, t.def().half_s, c.domain_base + slot), match_path(c, f.id, ".log"));
-        if (!s.ok()) {
-          failure = f.id + ": " + s.message();
-          break;
-        }
-        free_slots.erase(slot);
-        running[f.id] = Running{f, slot, Clock::now()};
-        ++tries[f.id];
-      }
-    }
-    if (running.empty()) {
-      if (failure.empty()) failure = "no match is playable but the tournament is not finished";
-      break;
-    }
-    for (const ChildProcess& child : procs.poll()) {
-      auto it = running.find(child.name);
-      if (it == running.end()) continue;
-      const Running done = it->second;
-      running.erase(it);
-      free_slots.insert(done.slot);
-      const double wall_s = std::chrono::duration<double>(Clock::now() - done.start).count();
-      if (child.exit_code != 0 && !finished_result(c, done.fixture.id)) {
-        const std::string id = done.fixture.id;
-        const std::string why = failed_try_reason(c, id, child.exit_code);
-        // Bad input fails every try alike, and a Ctrl-C stops the tournament.
-        if (child.exit_code == cli::kExitBadInput || dds::shutdown_requested() || tries[id] >= c.o.match_tries) {
-          failure = id + ": " + why + (tries[id] > 1 ? " (try " + std::to_string(tries[id]) + " of " +
-                                                           std::to_string(c.o.match_tries) + ")"
-                                                     : "") +
-                    " (see " + child.log_path + ")";
-          continue;
-        }
-        keep_failed_try(c, id, tries[id]);
-        progress.note(id + ": try " + std::to_string(tries[id]) + " failed: " + why + "; playing it again from seed " +
-                      std::to_string(done.fixture.match_seed) + " (kept as " +
-                      match_path(c, id, (".try" + std::to_string(tries[id]) + ".json").c_str()) + ")");
-        continue;  // not recorded: next_matches() offers it again
-      }
-      auto result = read_result(c, t, done.fixture, tries[done.fixture.id]);
-      if (!result) {
-        failure = result.status().message();
-        continue;
-      }
-      if (Status s = t.record(done.fixture.id, *result); !s.ok()) {
-        failure = s.message();
-        continue;
-      }
-      if (Status s = save_state(c, t); !s.ok()) {
-        failure = s.message();
-        continue;
-      }
-      ++sample.done;
-      ++sample.done_this_run;
-      refresh_sample();
-      char took[32];
-      std::snprintf(took, sizeof took, "  (%.1f s)", wall_s);
-      progress.match_done(sample, result_line(done.fixture, *result) + took);
-    }
-    if (!failure.empty() && running.empty()) break;
-    refresh_sample();
-    progress.tick(sample, sample.elapsed_s);
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  if (!running.empty()) {
-    // A failure or Ctrl-C: the other matches are stopped, not waited for.
-    procs.stop_all();
-  }
-  progress.finish();
-  if (!failure.empty()) {
-    return cli::fail(
-        "tournament: " + failure + "; the state so far is in " + c.state_path + " (continue with --resume)",
-        cli::kExitFailed);
-  }
-  print_summary(t, c.out, elapsed());
-  return cli::kExitOk;
-}
+  Context& c_;
+  const tour::TournamentDef& def_;
+  TournamentProgress progress_;
+  TournamentProgressSample sample_;
+  ChildProcesses referee_;
+  std::unique_ptr<TournamentWatch> watch_;
+  std::unique_ptr<TournamentPage> page_;
+  std::map<std::string, std::unique_ptr<FixtureProcesses>> fixtures_;  // the attempt in play, by match id
+  std::vector<std::unique_ptr<FixtureProcesses>> ending_;
+  std::set<std::pair<std::string, int>> started_;        // (match id, attempt)
+  std::set<std::pair<std::string, int>> aborted_noted_;
+  std::map<std::string, Clock::time_point> started_at_;
+  std::set<std::string> already_played_;  // before this run
+  std::set<std::string> announced_;
+  std::vector<std::string> live_;
+  Clock::time_point start_;
+};
 
 }  // namespace
 
@@ -503,29 +496,36 @@ int run_tournament(TournamentOptions o) {
   if (o.security.secure) {
     if (o.security.keys_dir.empty()) o.security.keys_dir = dds::default_keys_dir(o.config_dir);
     o.security.keys_dir = std::filesystem::absolute(o.security.keys_dir).string();
-    // Refused here, once, rather than by every match.
+    // Refused here, once, rather than by every process.
     if (Status s = dds::configure_security(o.security, o.config_dir, dds::SecurityIdentity::tournament()); !s.ok()) {
       return cli::fail(s);
     }
   }
-  c.out = o.out_dir;
+  if (o.view && o.match_logs.empty()) o.match_logs = "mcap";  // every finished match gets a replay
+  c.files.out = o.out_dir;
   c.o = o;
   tour::TournamentDef def;
   if (Status s = validate(&c, &def); !s.ok()) return cli::fail(s);
-  if (c.o.domain_base == -1)
+  if (c.o.domain_base == -1) {
     c.domain_base = 1 + static_cast<int>(getpid() % (kMaxDomain - c.o.jobs));
-  else
+  } else {
     c.domain_base = c.o.domain_base;
-
+  }
+  c.tournament_domain = c.o.tournament_domain != -1 ? c.o.tournament_domain : c.domain_base + c.o.jobs;
+  if (c.tournament_domain >= c.domain_base && c.tournament_domain < c.domain_base + c.o.jobs) {
+    return cli::fail("--tournament-domain: " + std::to_string(c.tournament_domain) + " is one of the match domains " +
+                     std::to_string(c.domain_base) + ".." + std::to_string(c.domain_base + c.o.jobs - 1));
+  }
+  // The resumed state is checked here too, so a mismatch is bad input
+  // before anything starts; the referee reads it again itself.
   bool resumed = false;
-  auto t = open_tournament(c, def, &resumed);
+  auto t = referee::open_tournament(c.files, def, c.o.tournament_path, c.o.resume, &resumed);
   if (!t) return cli::fail(t.status());
   std::error_code ec;
-  std::filesystem::create_directories(c.out + "/matches", ec);
-  if (ec) return cli::fail("--out: cannot create " + c.out + "/matches: " + ec.message());
-  if (Status s = write_forfeits(c, *t); !s.ok()) return cli::fail(s, cli::kExitFailed);
-  if (Status s = save_state(c, *t); !s.ok()) return cli::fail(s, cli::kExitFailed);
-  return play(c, *t, resumed);
+  std::filesystem::create_directories(c.files.matches_dir(), ec);
+  if (ec) return cli::fail("--out: cannot create " + c.files.matches_dir() + ": " + ec.message());
+  TournamentLauncher launcher(c, def, *t);
+  return launcher.run(resumed);
 }
 
 }  // namespace legged::launch

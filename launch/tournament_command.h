@@ -1,31 +1,38 @@
 // `legged tournament`: plays a whole tournament (configs/tournaments/) as
-// real matches over DDS, one `legged match` child process per match.
+// real matches over DDS. The tournament itself is the referee's: this
+// command starts `referee --tournament` (referee/app/tournament/
+// tournament_referee.h), which holds the state machine, referees every
+// match in its own threads on the match's own domain and publishes
+// TournamentState on the tournament's domain. For each match that state
+// schedules, this command starts the match's worldsim and six robots on
+// that match's domain and supervises them as `legged match` does
+// (launch/tournament/fixture_processes.h); it shows the progress it reads
+// from TournamentState.
 //
-// Draws the pools from the tournament's seed (or --seed), records the
-// config's forfeits without playing them, and plays every other match as
-// `legged match --quiet` in its own DDS domain (domain_base + slot, one
-// slot per concurrent match, --jobs at once). A drawn knockout match goes
-// to a penalty shoot-out simulated in process (launch/tournament/
-// shootout_kick.h). After every match the state is saved, so --resume goes
-// on from there without replaying a finished match.
+// Domains: match slot k plays on domain-base + k (k < jobs), the
+// tournament's state is on --tournament-domain (default domain-base + jobs).
+// A match whose world or robots cannot be kept alive is played again by the
+// referee from its seed, up to --match-tries plays in all; the failed try's
+// files are kept as matches/<id>.try<K>.*. When every try failed, or the
+// referee fails, the tournament stops (exit 1; --resume continues).
 //
-// Each match is supervised by its `legged match` (--restart and
-// --max-restarts are passed on, launch/supervisor.h). A match that ends
-// aborted (or its launcher fails) is played again from its seed, up to
-// --match-tries times in all; the failed try's files are kept as
-// matches/<id>.try<K>.json, .log and .logs/. Only when every try failed
-// does the tournament stop (exit 1; --resume continues, the match gets
-// --match-tries fresh tries).
-//
-// Output, under --out (default results/tournament-<name>-seed<N>/):
+// Output, under --out (default results/tournament-<name>-seed<N>/), written
+// by the referee (referee/app/tournament/tournament_files.h):
 //   state.json                the tournament state (referee/tournament/tournament_json.h)
-//   matches/<id>.json         each match's result (`legged match`'s, plus
-//                             match_id, stage, tries and any shoot-out); forfeits too
+//   matches/<id>.json         each match's result (the referee's, plus match_id,
+//                             stage, tries, domain and any shoot-out); forfeits too
+//   matches/<id>.logs/        the match's process logs, and supervision.json
+//                             (this command's record of its processes and restarts)
+//   matches/<id>.jsonl|.mcap  the match's log, with --match-logs
 //   matches/<id>.try<K>.*     the result and logs of a failed try K
-//   matches/<id>.log, .logs/  the match launcher's output and process logs
 //   pools.md, pools.json      the pool tables
 //   bracket.md, bracket.json  the knockout bracket (and placings when known)
 //   report.md                 all of it in one page
+//   referee.log               the tournament referee's output
+// --view serves the tournament's page (launch/tournament/tournament_page.h:
+// tables, bracket, live scores, a replay of every finished match; the
+// match logs are then written as .mcap unless --match-logs says otherwise)
+// and keeps serving it after the tournament until Ctrl-C.
 // Exit codes: 0 finished, 1 a match failed or interrupted (the state so far
 // is saved; --resume continues), 2 bad input (nothing is played).
 #pragma once
@@ -35,6 +42,7 @@
 #include <string>
 
 #include "common/dds/security_settings.h"
+#include "launch/view/view_options.h"
 
 namespace CLI {
 class App;
@@ -52,13 +60,18 @@ struct TournamentOptions {
   int domain_base = -1;  // -1: picked from the process id
   std::string config_dir;
   std::string dds_profile;
-  double kick_s = 15.0;  // simulated seconds per penalty kick (shootout_kick.h)
+  int tournament_domain = -1;  // -1: domain_base + jobs
+  std::string camera = "image";  // every match's camera mode (`legged match --camera`'s default)
+  std::string match_logs;        // "", "jsonl" or "mcap": the referee writes matches/<id>.<ext>
+  double kick_s = 15.0;  // simulated seconds per penalty kick (referee/app/tournament/shootout_kick.h)
   bool quiet = false;    // no progress on stderr
   int match_tries = 2;   // plays of a match before the tournament gives up on it
-  std::string restart = "on-failure";  // each `legged match --restart`
-  int max_restarts = 3;                // each `legged match --max-restarts`
-  std::string bin_dir;                 // each `legged match --bin-dir` (empty: its default)
-  dds::SecureOptions security;         // each `legged match --secure --keys-dir`, as the tournament runner
+  std::string restart = "on-failure";  // each match's world and robots, as `legged match --restart`
+  int max_restarts = 3;                // as `legged match --max-restarts`
+  std::string bin_dir;                 // referee, worldsim and robot from here (empty: beside legged)
+  dds::SecureOptions security;         // every process's --secure --keys-dir; this one as the tournament runner
+  bool view = false;                   // --view: serve the tournament's page (launch/tournament/tournament_page.h)
+  view::ViewServeOptions view_serve;   // --view-bind, --view-port
 };
 
 // Adds the `tournament` subcommand to `app`, bound to `o`; returns it.

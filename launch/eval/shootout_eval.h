@@ -1,6 +1,6 @@
 // The shoot-out kick table: how often each team's striker scores a
 // penalty kick against each kind of goalie, with the in-process kick
-// simulator the tournament's shoot-outs use (launch/tournament/shootout_kick.h).
+// simulator the tournament's shoot-outs use (referee/app/tournament/shootout_kick.h).
 //
 // REQUIRES: a ShootoutEvalSetup: the field, the robot, the strikers' team
 //           configs, the goalies (a team config that plays, one held on its
@@ -24,7 +24,18 @@
 #include "common/config/robot_model.h"
 #include "common/config/team_config.h"
 #include "common/field/field_model.h"
-#include "launch/tournament/shootout_kick.h"
+#include "referee/app/tournament/shootout_kick.h"
+
+namespace legged::launch {
+// The tournament referee's penalty kick and shoot-out, evaluated here.
+using referee::kick_seed;
+using referee::KickOutcome;
+using referee::KickSetup;
+using referee::kKickDurationS;
+using referee::ShootoutSetup;
+using referee::simulate_kick;
+using referee::simulate_shootout;
+}  // namespace legged::launch
 
 namespace legged::launch::eval {
 

@@ -1,7 +1,7 @@
 // `legged shootout-eval`: the penalty-kick table of the tournament's
 // shoot-outs (shootout_eval.h): for each striker team and each goalie, the
 // goals scored in --kicks seeded kicks, simulated in process with the real
-// world and robot brains (launch/tournament/shootout_kick.h).
+// world and robot brains (referee/app/tournament/shootout_kick.h).
 //
 //   --strikers a,b,...   team configs that take the kicks (default: all of
 //                        configs/teams)
@@ -22,7 +22,7 @@
 #include <cstdint>
 #include <string>
 
-#include "launch/tournament/shootout_kick.h"
+#include "referee/app/tournament/shootout_kick.h"
 
 namespace CLI {
 class App;
@@ -35,7 +35,7 @@ struct ShootoutEvalOptions {
   std::string goalies = "cmu,unsw,held:cmu";
   int kicks = 10;
   uint64_t seed = 7;
-  double duration_s = kKickDurationS;
+  double duration_s = referee::kKickDurationS;
   std::string config_dir;
   bool json = false;
 };

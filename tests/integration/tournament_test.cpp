@@ -1,17 +1,79 @@
 // `legged tournament` end to end over DDS: a whole RoboCup 2000 tournament
 // with 2 s halves, two matches at once, finishes with a champion, writes
-// every file, and --resume on the finished output replays nothing. Also its
-// bad input. Wall time about a minute on two cores.
+// every file, and --resume on the finished output replays nothing. The
+// tournament referee's TournamentState: a reader that joins late gets the
+// state in force (transient local), and while matches play it names them
+// with their live score and clock. Also its bad input. Wall time about two
+// minutes on two cores.
 #include <gtest/gtest.h>
 
-#include <filesystem>
+#include <signal.h>
 
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include "common/dds/dds_context.h"
+#include "common/dds/topics.h"
 #include "tests/integration/process_runner.h"
+#include "tournamentPubSubTypes.h"
 
 namespace legged::itest {
 namespace {
 
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
 using std::chrono::seconds;
+
+constexpr const char* kProfile = "configs/dds/loopback.xml";
+
+// A TournamentState reader joining the tournament's domain when created.
+class StateReader {
+ public:
+  explicit StateReader(int domain) {
+    auto ctx = dds::DdsContext::create(domain, kProfile, "legged tournament test reader");
+    EXPECT_TRUE(ctx.ok()) << ctx.status().message();
+    if (!ctx.ok()) return;
+    ctx_ = std::move(*ctx);
+    const Status s = reader_.init(*ctx_, dds::kTournamentState.name, dds::kTournamentState.reader_profile);
+    EXPECT_TRUE(s.ok()) << s.message();
+  }
+  // Every sample that arrives within `timeout`, in order.
+  std::vector<msg::TournamentState> take_for(milliseconds timeout) {
+    std::vector<msg::TournamentState> out;
+    if (!ctx_) return out;
+    const auto until = Clock::now() + timeout;
+    while (Clock::now() < until) {
+      reader_.wait(milliseconds(50));
+      reader_.take_all([&](const msg::TournamentState& m) { out.push_back(m); });
+    }
+    return out;
+  }
+  // The first sample, waiting at most `timeout`.
+  std::optional<msg::TournamentState> first(milliseconds timeout) {
+    const auto until = Clock::now() + timeout;
+    std::optional<msg::TournamentState> got;
+    while (ctx_ && !got && Clock::now() < until) {
+      reader_.wait(milliseconds(50));
+      reader_.take_all([&](const msg::TournamentState& m) {
+        if (!got) got = m;
+      });
+    }
+    return got;
+  }
+
+ private:
+  std::unique_ptr<dds::DdsContext> ctx_;
+  dds::TopicReader<msg::TournamentState, msg::TournamentStatePubSubType> reader_;
+};
+
+const msg::TournamentMatch* match_of(const msg::TournamentState& m, const std::string& id) {
+  for (const auto& x : m.matches()) {
+    if (x.id() == id) return &x;
+  }
+  return nullptr;
+}
 
 TEST(Tournament, ShortTournamentFinishesWritesItsFilesAndResumesWithoutReplaying) {
   const std::string out = fresh_dir("tournament") + "/out";
@@ -62,6 +124,114 @@ TEST(Tournament, ShortTournamentFinishesWritesItsFilesAndResumesWithoutReplaying
   EXPECT_EQ(std::filesystem::last_write_time(out + "/matches/final.json"), final_written);
   const size_t champion_at = r.out.find("champion: ");
   EXPECT_EQ(again.out.substr(again.out.find("champion: "), 40), r.out.substr(champion_at, 40));
+}
+
+// The referee alone (no launcher, so no world ever comes): it schedules the
+// first two matches and then waits for their worlds, publishing nothing
+// more. A reader that joins seconds later must still get that state, from
+// the writer's history.
+TEST(Tournament, AReaderThatJoinsLateGetsTheStateInForceFromTheWritersHistory) {
+  const std::string out = fresh_dir("tournament_late") + "/out";
+  const int base = test_domain(3);
+  const int domain = test_domain(5);
+  const pid_t referee = start_binary({"referee", "--tournament", "configs/tournaments/robocup2000.yaml", "--half", "2",
+                                      "--jobs", "2", "--domain", std::to_string(domain), "--domain-base",
+                                      std::to_string(base), "--out", out},
+                                     fresh_dir("tournament_late_log") + "/referee.log");
+  std::this_thread::sleep_for(seconds(4));
+  StateReader late(domain);
+  const std::optional<msg::TournamentState> got = late.first(milliseconds(5000));
+  // Nothing changes while the matches wait for their worlds: no further
+  // revision comes, so the one received was the stored one.
+  const std::vector<msg::TournamentState> more = late.take_for(milliseconds(2000));
+  kill(referee, SIGTERM);
+  EXPECT_EQ(wait_pid(referee, seconds(30)), 1) << "an interrupted tournament exits 1";
+  ASSERT_TRUE(got) << "a late reader got no TournamentState";
+  EXPECT_TRUE(more.empty()) << more.size() << " more revisions while nothing changed";
+  EXPECT_GE(got->revision(), 2u);
+  EXPECT_FALSE(got->finished());
+  int scheduled = 0;
+  for (const auto& m : got->matches()) {
+    if (m.status() != msg::MATCH_STATUS_SCHEDULED) continue;
+    ++scheduled;
+    EXPECT_TRUE(m.domain() == base || m.domain() == base + 1) << m.id() << " on domain " << m.domain();
+    EXPECT_EQ(m.attempt(), 1) << m.id();
+    EXPECT_FALSE(m.home_team().to_string().empty()) << m.id();
+  }
+  EXPECT_EQ(scheduled, 2);
+  const msg::TournamentMatch* a1 = match_of(*got, "pool-A-1");
+  ASSERT_NE(a1, nullptr);
+  EXPECT_EQ(a1->status(), msg::MATCH_STATUS_SCHEDULED);
+  const msg::TournamentMatch* forfeit = match_of(*got, "pool-C-1");
+  ASSERT_NE(forfeit, nullptr);
+  EXPECT_EQ(forfeit->status(), msg::MATCH_STATUS_FORFEIT);
+  const msg::TournamentMatch* final_match = match_of(*got, "final");
+  ASSERT_NE(final_match, nullptr);
+  EXPECT_EQ(final_match->status(), msg::MATCH_STATUS_WAITING);
+  EXPECT_EQ(final_match->domain(), -1);
+}
+
+// While `legged tournament` plays, a reader that joins late sees the
+// matches being played with their live score and clock; the score it saw
+// live never exceeds the match's result, and a finished match's state
+// names its result file and its final score.
+TEST(Tournament, TheStateNamesTheMatchesBeingPlayedWithTheirLiveScore) {
+  const std::string out = fresh_dir("tournament_live") + "/out";
+  const int base = test_domain(6);
+  const pid_t launcher = start_binary({"legged", "tournament", "--half", "20", "--jobs", "2", "--out", out,
+                                       "--domain-base", std::to_string(base)},
+                                      fresh_dir("tournament_live_log") + "/tournament.log");
+  std::this_thread::sleep_for(seconds(5));
+  StateReader late(base + 2);  // the tournament's domain: domain-base + jobs
+  struct Seen {
+    int64_t first_tick = -1, last_tick = -1;
+    int home = 0, away = 0;  // the highest live score seen
+    int domain = -1;
+    std::optional<msg::TournamentMatch> finished;
+  };
+  std::map<std::string, Seen> seen;
+  const auto until = Clock::now() + seconds(120);
+  auto finished_after_playing = [&] {
+    int n = 0;
+    for (const auto& [id, s] : seen) n += s.finished && s.first_tick >= 0 ? 1 : 0;
+    return n;
+  };
+  while (Clock::now() < until && finished_after_playing() < 2) {
+    for (const msg::TournamentState& st : late.take_for(milliseconds(200))) {
+      for (const auto& m : st.matches()) {
+        Seen& s = seen[m.id().to_string()];
+        if (m.status() == msg::MATCH_STATUS_PLAYING && m.tick() >= 0) {
+          if (s.first_tick < 0) s.first_tick = m.tick();
+          EXPECT_GE(m.tick(), s.last_tick) << m.id() << ": the live clock went back";
+          s.last_tick = m.tick();
+          s.home = std::max<int>(s.home, m.home_goals());
+          s.away = std::max<int>(s.away, m.away_goals());
+          s.domain = m.domain();
+          EXPECT_TRUE(m.half() == 1 || m.half() == 2) << m.id();
+          EXPECT_GE(m.half_remaining_s(), 0.0) << m.id();
+          EXPECT_LE(m.half_remaining_s(), 20.0) << m.id();
+        }
+        if (m.status() == msg::MATCH_STATUS_FINISHED && !s.finished) s.finished = m;
+      }
+    }
+  }
+  kill(launcher, SIGTERM);
+  EXPECT_EQ(wait_pid(launcher, seconds(60)), 1) << "an interrupted tournament exits 1";
+  ASSERT_GE(finished_after_playing(), 2) << "no two matches were seen playing and then finished";
+  for (const auto& [id, s] : seen) {
+    if (!s.finished || s.first_tick < 0) continue;
+    EXPECT_GT(s.last_tick, s.first_tick) << id << ": its live clock never moved";
+    EXPECT_TRUE(s.domain == base || s.domain == base + 1) << id << " played on domain " << s.domain;
+    const nlohmann::json result = read_json(s.finished->result_path().to_string());
+    ASSERT_FALSE(result.is_discarded()) << id << ": " << s.finished->result_path().to_string();
+    EXPECT_EQ(result.value("match_id", ""), id);
+    EXPECT_EQ(result["score"][0].get<int>(), s.finished->home_goals()) << id;
+    EXPECT_EQ(result["score"][1].get<int>(), s.finished->away_goals()) << id;
+    EXPECT_LE(s.home, s.finished->home_goals()) << id << ": a live score above the result";
+    EXPECT_LE(s.away, s.finished->away_goals()) << id << ": a live score above the result";
+    EXPECT_EQ(result["ticks"].get<int64_t>(), s.finished->tick() + 1) << id << ": the last tick decided";
+  }
+  EXPECT_TRUE(std::filesystem::exists(out + "/state.json"));
 }
 
 TEST(Tournament, BadInputIsRefusedBeforeAnythingIsPlayed) {

@@ -2,10 +2,10 @@
 # the penalty kick of its shoot-outs, played on the lockstep engine
 # (shootout_kick.h): the referee process links the engine for these set
 # pieces only (docs/architecture.md).
-add_library(legged_referee_shootout_kick STATIC shootout_kick.cpp)
-target_include_directories(legged_referee_shootout_kick PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_referee_shootout_kick PUBLIC legged_tournament legged_engine)
-legged_project_target(legged_referee_shootout_kick)
+add_library(legged_shootout_kick STATIC shootout_kick.cpp)
+target_include_directories(legged_shootout_kick PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_shootout_kick PUBLIC legged_tournament legged_engine)
+legged_project_target(legged_shootout_kick)
 
 # The tournament's files and its TournamentState sample (no DDS, no thread).
 add_library(legged_tournament_files STATIC tournament_files.cpp tournament_state_msg.cpp)
@@ -15,6 +15,6 @@ legged_project_target(legged_tournament_files)
 
 add_library(legged_tournament_referee STATIC tournament_referee.cpp fixture_referee.cpp fixture_result.cpp)
 target_include_directories(legged_tournament_referee PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_tournament_referee PUBLIC legged_referee_node legged_tournament_files legged_referee_shootout_kick
+target_link_libraries(legged_tournament_referee PUBLIC legged_referee_node legged_tournament_files legged_shootout_kick
                       legged_dds)
 legged_project_target(legged_tournament_referee)

@@ -226,7 +226,9 @@ class TournamentRun {
       auto seen = live_.find(id);
       if (seen == live_.end() || seen->second.tick != l.tick || seen->second.status != l.status) moved = true;
     }
-    if (dirty_ || now - last_publish_ >= milliseconds(1000) || (moved && now - last_publish_ >= milliseconds(200))) {
+    // Nothing is republished while nothing changes: a late reader gets the
+    // newest revision from the writer's history (transient local).
+    if (dirty_ || (moved && now - last_publish_ >= milliseconds(200))) {
       publish();
     }
   }

@@ -20,9 +20,11 @@
 // the failed try's files are kept as matches/<id>.try<K>.*.
 //
 // Publication: a new revision whenever a match is scheduled, starts or
-// ends, at most 5 a second while live scores and clocks move, and one a
-// second regardless; the last one says finished (or failed) and stays
-// readable for about a second before the process ends.
+// ends, and at most 5 a second while live scores and clocks move; nothing
+// while nothing changes (a reader that joins late gets the newest revision
+// from the writer's history: transient local, keep last 1). The last one
+// says finished (or failed) and stays readable for about a second before
+// the process ends.
 //
 // Exit codes: 0 the tournament finished, 1 it failed or was interrupted
 // (the state so far is saved; --resume goes on), 2 bad input (nothing is

@@ -3,7 +3,7 @@ legged_add_unit_test(launch_tests
     supervisor_test.cpp
   LIBS legged_launch)
 legged_add_unit_test(tournament_launch_tests
-  SOURCES tournament_teams_test.cpp shootout_kick_test.cpp tournament_progress_test.cpp
+  SOURCES tournament_teams_test.cpp tournament_progress_test.cpp tournament_page_test.cpp
   LIBS legged_tournament_command)
 # The walk-eval harness and the walk optimiser.
 legged_add_unit_test(launch_walk_eval_test SOURCES walk_eval_test.cpp LIBS legged_walk_eval)

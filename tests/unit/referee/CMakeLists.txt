@@ -13,5 +13,6 @@ legged_add_unit_test(referee_tick_gate_test SOURCES tick_gate_test.cpp LIBS legg
 target_include_directories(referee_tick_gate_test PRIVATE ${CMAKE_SOURCE_DIR})
 # The tournament referee's parts: its penalty kick on the engine, its files
 # and its TournamentState sample.
+legged_add_unit_test(referee_shootout_kick_test SOURCES app/tournament/shootout_kick_test.cpp LIBS legged_shootout_kick)
 legged_add_unit_test(referee_tournament_state_msg_test SOURCES app/tournament/tournament_state_msg_test.cpp
   LIBS legged_tournament_files)

@@ -1,11 +1,11 @@
 // The penalty kick simulator of `legged tournament` (shootout_kick.h).
-#include "launch/tournament/shootout_kick.h"
+#include "referee/app/tournament/shootout_kick.h"
 
 #include <gtest/gtest.h>
 
 #include "common/config/config_paths.h"
 
-namespace legged::launch {
+namespace legged::referee {
 namespace {
 
 KickSetup setup_for(const std::string& striker, const std::optional<std::string>& goalie, uint64_t seed) {
@@ -86,4 +86,4 @@ TEST(ShootoutKick, ShootoutIsDeterministicAndValid) {
 }
 
 }  // namespace
-}  // namespace legged::launch
+}  // namespace legged::referee
