@@ -131,9 +131,11 @@ class RobotLoop {
                                cli::kExitFailed);
         break;
       }
-      if (o_.incarnation > 0 && last_tick_ < 0 && !frame_pending_ && Clock::now() - last_hello_ > milliseconds(100)) {
+      if (o_.incarnation > 0 && last_tick_ < 0 && !frame_pending_ && Clock::now() - last_hello_ > milliseconds(100) &&
+          team_may_start()) {
         // A rebooted robot mid-match: the world sends no start probe any
-        // more, so say hello until a frame comes.
+        // more, so say hello until a frame comes (once its team's message
+        // endpoints have matched, as at the start).
         say_hello();
         last_hello_ = Clock::now();
       }
@@ -208,8 +210,8 @@ class RobotLoop {
     });
     // The world's start probe: answer with the hello (worldsim's start
     // handshake), which proves both directions of this robot's data path.
-    if (probed && !stopping_) say_hello();
     std::lock_guard<std::mutex> lock(mu_);
+    if (probed && !stopping_ && team_may_start()) say_hello();
     if (asked_again && !got && !frame_pending_ && !stopping_) {
       // A restarted world asks again for the tick answered last: the same
       // answer, so the match stays the one it was.
@@ -273,6 +275,27 @@ class RobotLoop {
     last_tick_ = t;
   }
 
+  // Before the first frame: the hello is said once the whole
+  // team's message endpoints have matched (with DDS-Security, once every
+  // teammate is authenticated), so that no teammate's report of the first
+  // ticks is lost to a handshake still under way. After kTeamMatchHold the
+  // robot answers anyway: a teammate that never comes is counted silent
+  // by the team channel, as in any match. Under mu_ (the frame callback's
+  // start probes, or a rebooted robot's loop); it takes only the team
+  // channel's own lock besides.
+  bool team_may_start() {
+    if (!team_ || team_->whole_team_matched()) return true;
+    const auto now = Clock::now();
+    if (!team_hold_since_) team_hold_since_ = now;
+    if (now - *team_hold_since_ < kTeamMatchHold) return false;
+    if (!team_hold_given_up_) {
+      team_hold_given_up_ = true;
+      std::fprintf(stderr, "robot %s: the whole team's message endpoints did not match within %lld s; starting anyway\n",
+                   o_.id.name().c_str(), static_cast<long long>(std::chrono::duration_cast<std::chrono::seconds>(kTeamMatchHold).count()));
+    }
+    return true;
+  }
+
   void say_hello() {
     msg::ActuatorCommand hello;
     to_actuator_command(o_.id, -1, RobotOutputs{}, &hello);
@@ -302,6 +325,9 @@ class RobotLoop {
   std::atomic<int64_t> last_tick_{-1};
   Clock::time_point last_frame_{};
   Clock::time_point last_hello_{};
+  static constexpr std::chrono::seconds kTeamMatchHold{20};
+  std::optional<Clock::time_point> team_hold_since_;  // the first probe that found the team unmatched
+  bool team_hold_given_up_ = false;
   const Clock::time_point started_;
   const Clock::time_point looping_at_ = Clock::now();
   std::optional<Clock::time_point> first_frame_at_;  // of a pending frame: mu_

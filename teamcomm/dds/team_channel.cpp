@@ -17,6 +17,10 @@ Status TeamChannel::init(dds::DdsContext& ctx) {
   return reader_.init(ctx, topic, dds::kTeamMessageReaderProfile);
 }
 
+bool TeamChannel::whole_team_matched() const {
+  return writer_.matched() >= kPlayersPerTeam && reader_.matched() >= kPlayersPerTeam;
+}
+
 void TeamChannel::take_reports() {
   const std::vector<legged::msg::TeamMessage> samples = reader_.take_samples();  // before mu_: take_all's lock order
   std::lock_guard<std::mutex> lock(mu_);

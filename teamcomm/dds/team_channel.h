@@ -23,6 +23,10 @@
 //     teammates are marked silent (logged) and the cycle may run;
 //   - deliver(tick) for RobotInputs::teammates (recorded in the digest);
 //   - publish_if_due(last_cycled_tick, tick, report): the send rule;
+//   - whole_team_matched(): whether this robot's writer and reader have
+//     each matched the whole team's (its own included: DDS matches a
+//     participant's endpoints with each other), i.e. discovery, and with
+//     DDS-Security the authentication, of every teammate is done;
 //   - stats_json() for the robot's timing JSON.
 #pragma once
 
@@ -68,6 +72,7 @@ class TeamChannel {
   bool waiting() const;
   std::vector<TeamReport> deliver(int64_t tick);
   bool publish_if_due(int64_t last_cycled_tick, int64_t tick, TeamReport report);
+  bool whole_team_matched() const;
 
   // {"sent":..,"accepted":..,"refused":{cause:count},"waits":..,"gave_up":..,
   //  "delivered_reports":..,"delivery_digest":"<hex>",

@@ -64,16 +64,19 @@ LanRun play_on_lan(const NetnsLan& lan, const std::string& dir, const std::strin
                             "/" + name + ".json" + secure + " > " + dir + "/" + name + ".log 2>&1";
   auto intruder = [&](const std::string& what, const std::string& log) {
     return "timeout 60 ip netns exec " + lan.ns("intruder") + " " + bin + "/security_probe --domain " +
-           std::to_string(domain) + " --dds-profile " + lan_xml + " --seconds 3 " + what + " > " + dir + "/" + log +
+           std::to_string(domain) + " --dds-profile " + lan_xml + " --seconds 20 " + what + " > " + dir + "/" + log +
            " 2>&1";
   };
-  const pid_t m = spawn_shell(match);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // The intruder is up before the match starts and stays for 20 s: a plain
+  // match of 10 s halves is over in a few seconds of wall time, sooner
+  // than a late intruder's multicast discovery would find the robots.
   // Plain, the intruder only reads (its commands would be obeyed and change
   // the match); secure, it also tries to command the referee.
   const pid_t r = spawn_shell(intruder(keys.empty() ? "read-team --team blue --default-partition" : "read-team --team blue",
                                        name + "-intruder-read.log"));
   const pid_t w = keys.empty() ? -1 : spawn_shell(intruder("write-referee-command", name + "-intruder-write.log"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  const pid_t m = spawn_shell(match);
   LanRun out;
   EXPECT_EQ(wait_pid(r, std::chrono::seconds(90)), 0);
   if (w > 0) {
