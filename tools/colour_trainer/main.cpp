@@ -34,9 +34,17 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000000))
       ->capture_default_str();
   app.add_flag("--no-negative", no_negative, "keep cells where unclassified training pixels dominate");
+  legged::tools::LightGrowth growth;
+  app.add_option("--grow-light", growth.factors,
+                 "also train each pixel as under these dimmer lights (factors in (0,1), e.g. 0.8,0.6,0.45,0.3), "
+                 "chroma anywhere between scaled and kept (trainer.h)")
+      ->delimiter(',');
   app.add_flag("--json", json, "print a JSON summary as the last line of stdout");
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   params.negative_evidence = !no_negative;
+  if (const std::string problem = legged::tools::light_growth_problem(growth); !problem.empty()) {
+    return legged::cli::fail("colour_trainer: --grow-light: " + problem);
+  }
 
   std::vector<legged::tools::FrameSet> sets;
   for (const std::string& d : dirs) {
@@ -52,6 +60,18 @@ int main(int argc, char** argv) {
   legged::tools::TrainReport report;
   auto table = legged::tools::train_colour_table(pixels, params, &report);
   if (!table.ok()) return legged::cli::fail(table.status());
+  if (!growth.factors.empty()) {
+    legged::tools::TrainingPixels grown_pixels(params.plane_boundaries);
+    for (const auto& set : sets) {
+      for (const auto& f : set.frames) {
+        legged::tools::add_with_light_growth(&grown_pixels, f.yuv.data(), f.labels.data(), f.labels.size(), growth);
+      }
+    }
+    auto grown = legged::tools::train_colour_table(grown_pixels, params, &report);
+    if (!grown.ok()) return legged::cli::fail(grown.status());
+    table = legged::tools::fill_unclassified_cells(table.value(), grown.value());
+    if (!table.ok()) return legged::cli::fail(table.status());
+  }
   if (auto s = table.value().save(out); !s.ok()) return legged::cli::fail(s, legged::cli::kExitFailed);
 
   legged::tools::Accuracy all;

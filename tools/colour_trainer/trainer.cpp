@@ -126,6 +126,49 @@ void TrainingPixels::add(const uint8_t* yuv, const ColourClass* labels, size_t n
   pixels_ += n;
 }
 
+Expected<ColourTable> fill_unclassified_cells(const ColourTable& measured, const ColourTable& grown) {
+  if (measured.plane_boundaries() != grown.plane_boundaries()) {
+    return Status::Error("trainer: the measured and the grown tables have other planes");
+  }
+  ColourTable out = measured;
+  for (int p = 0; p < out.plane_count(); ++p) {
+    for (int u = 0; u < ColourTable::kUvCells; ++u) {
+      for (int v = 0; v < ColourTable::kUvCells; ++v) {
+        const auto uu = static_cast<uint8_t>(u), vv = static_cast<uint8_t>(v);
+        if (out.at(p, uu, vv) == ColourClass::kUnclassified) out.set(p, uu, vv, grown.at(p, uu, vv));
+      }
+    }
+  }
+  return out;
+}
+
+std::string light_growth_problem(const LightGrowth& growth) {
+  for (double k : growth.factors) {
+    if (!(k > 0.0 && k < 1.0)) return "light factor " + std::to_string(k) + " is not in (0, 1)";
+  }
+  if (growth.chroma_samples < 2) return "chroma samples must be at least 2";
+  return "";
+}
+
+void add_with_light_growth(TrainingPixels* pixels, const uint8_t* yuv, const ColourClass* labels, size_t n,
+                           const LightGrowth& growth) {
+  pixels->add(yuv, labels, n);
+  std::vector<uint8_t> dim(3 * n);
+  for (double k : growth.factors) {
+    for (int i = 0; i < growth.chroma_samples; ++i) {
+      const double s = k + (1.0 - k) * i / (growth.chroma_samples - 1);
+      for (size_t p = 0; p < n; ++p) {
+        const uint8_t* in = yuv + 3 * p;
+        uint8_t* out = dim.data() + 3 * p;
+        out[0] = static_cast<uint8_t>(std::lround(k * in[0]));
+        out[1] = static_cast<uint8_t>(std::clamp(std::lround(128.0 + s * (in[1] - 128.0)), 0L, 255L));
+        out[2] = static_cast<uint8_t>(std::clamp(std::lround(128.0 + s * (in[2] - 128.0)), 0L, 255L));
+      }
+      pixels->add(dim.data(), labels, n);
+    }
+  }
+}
+
 Expected<ColourTable> train_colour_table(const TrainingPixels& pixels, const TrainerParams& params,
                                          TrainReport* report) {
   if (Status s = ColourTable::validate_boundaries(params.plane_boundaries); !s.ok()) {

@@ -27,6 +27,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "common/core/colour_class.h"
@@ -66,6 +67,35 @@ class TrainingPixels {
   std::vector<std::unique_ptr<std::vector<uint32_t>>> hist_;  // plane * classes + class -> 65536 counts
   uint64_t pixels_ = 0;
 };
+
+// Growing the colour regions toward poorer light (seed 3.1: a table that
+// still sees, with less accuracy, when lights go off). Dimming a scene's
+// light by a factor k scales each pixel's Y by k; what it does to the
+// chroma depends on the camera: a linear sensor scales (U-128, V-128) by k
+// too (constant chromaticity), a camera that holds its saturation keeps
+// them. Neither extreme is assumed: for each factor k each labelled pixel
+// is also added as the pixels (k Y, 128 + s (U-128), 128 + s (V-128)) for
+// chroma_samples values of s spread evenly over [k, 1], so every plane
+// below the trained light gets each class's region over that whole band,
+// and the usual hull, overlap and negative-evidence steps of the trainer
+// apply to them as to measured pixels (unclassified pixels are dimmed too,
+// so background clutter clears cells in the dark planes as well).
+struct LightGrowth {
+  std::vector<double> factors;  // each in (0, 1); empty: no growth
+  int chroma_samples = 5;       // >= 2: s = k .. 1
+};
+// Checks factors in (0, 1) and chroma_samples >= 2 ("" when valid).
+std::string light_growth_problem(const LightGrowth& growth);
+// Adds the n pixels as TrainingPixels::add does, and their dimmed copies.
+void add_with_light_growth(TrainingPixels* pixels, const uint8_t* yuv, const ColourClass* labels, size_t n,
+                           const LightGrowth& growth);
+
+// The measured table first: every cell `measured` classifies keeps its
+// class, and only the cells it left unclassified take `grown`'s (a table
+// trained with light growth from the same pixels), so the growth never
+// overrides what the training light showed. Both must have the same planes.
+Expected<robot::vision::ColourTable> fill_unclassified_cells(const robot::vision::ColourTable& measured,
+                                                             const robot::vision::ColourTable& grown);
 
 struct TrainReport {
   int polygons = 0;

@@ -112,6 +112,50 @@ TEST(ColourTrainer, SameFramesGiveTheSameTable) {
   EXPECT_EQ(render_frame_set(field, model, p).value().frames[7].yuv, set.value().frames[7].yuv);
 }
 
+// Light growth adds each pixel dimmed by every factor, with its chroma
+// anywhere between scaled by the factor and kept.
+TEST(ColourTrainer, LightGrowthAddsDimmedPixelsOverTheChromaBand) {
+  TrainingPixels pixels(ColourTable::default_plane_boundaries());
+  const uint8_t yuv[3] = {200, 178, 98};  // chroma (+50, -30)
+  const ColourClass label[1] = {ColourClass::kOrange};
+  LightGrowth growth;
+  growth.factors = {0.5};
+  growth.chroma_samples = 3;  // s = 0.5, 0.75, 1
+  add_with_light_growth(&pixels, yuv, label, 1, growth);
+  EXPECT_EQ(pixels.pixel_count(), 4u);
+  const int bright = ColourTable().plane_of(200), dim = ColourTable().plane_of(100);
+  const auto* b = pixels.histogram(bright, ColourClass::kOrange);
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ((*b)[(178u << 8) + 98], 1u);
+  const auto* d = pixels.histogram(dim, ColourClass::kOrange);
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ((*d)[(153u << 8) + 113], 1u);  // s = 0.5: (+25, -15)
+  EXPECT_EQ((*d)[(166u << 8) + 106], 1u);  // s = 0.75: (+37.5, -22.5), rounded
+  EXPECT_EQ((*d)[(178u << 8) + 98], 1u);   // s = 1: the chroma kept
+
+  growth.factors = {1.0};
+  EXPECT_NE(light_growth_problem(growth), "");
+  growth.factors = {0.5};
+  growth.chroma_samples = 1;
+  EXPECT_NE(light_growth_problem(growth), "");
+}
+
+// The grown table only fills what the measured one left unclassified.
+TEST(ColourTrainer, TheMeasuredTableWinsOverTheGrownOne) {
+  ColourTable measured, grown;
+  measured.set(3, 10, 20, ColourClass::kOrange);
+  grown.set(3, 10, 20, ColourClass::kPink);
+  grown.set(3, 11, 20, ColourClass::kPink);
+  const auto merged = fill_unclassified_cells(measured, grown);
+  ASSERT_TRUE(merged.ok());
+  EXPECT_EQ(merged->at(3, 10, 20), ColourClass::kOrange);
+  EXPECT_EQ(merged->at(3, 11, 20), ColourClass::kPink);
+  EXPECT_EQ(merged->at(3, 12, 20), ColourClass::kUnclassified);
+  const auto other = ColourTable::create({0, 128, 256});
+  ASSERT_TRUE(other.ok());
+  EXPECT_FALSE(fill_unclassified_cells(measured, *other).ok());
+}
+
 TEST(ColourTrainer, RejectsBadParameters) {
   TrainingPixels px(TrainerParams().plane_boundaries);
   TrainerParams bad;
