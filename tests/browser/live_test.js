@@ -63,7 +63,7 @@ async function watched(browser) {
   const match = h.startLegged([...matchArgs(domainBase + 2, 'live'), '--view', '--view-port', '0', '--log', log],
                               /watch it at (http:\/\/127\.0\.0\.1:(\d+)\/)/);
   const [, url, port] = await match.ready;
-  const stalled = await stalledClient(Number(port), '/ws/match', { camera: 0 });
+  const stalled = await stalledClient(Number(port), '/ws/match', { camera: 1 });  // the page's robot: the same work, only never read
   const snapshots = [];
   let cameraTicks = [];
   let finalTick = null;
@@ -76,6 +76,8 @@ async function watched(browser) {
     // The camera of red-2 (wire 1): click its marker on the field.
     await page.click('#truth-layer g.robot[data-id="1"] .robot-body');
     const t0 = Date.now();
+    const shot = path.join(h.OUT, 'viewer-live.png');
+    let shotTaken = false;
     let done = false;
     match.exited.then(() => { done = true; });
     while (!done) {
@@ -83,8 +85,13 @@ async function watched(browser) {
       const board = await h.scoreboard(page);
       if (drawn.tick === board.tick) snapshots.push({ drawn, board });
       if (board.state === 'finished') break;
+      if (!shotTaken && board.tick > 450 && cameraTicks.length > 0) {
+        shotTaken = true;  // mid-match, beliefs on, the camera panel open
+        await page.screenshot({ path: shot });
+        if (process.env.LEGGED_VIEW_LIVE_SCREENSHOT) fs.copyFileSync(shot, process.env.LEGGED_VIEW_LIVE_SCREENSHOT);
+      }
       await new Promise((r) => setTimeout(r, 100));
-      if (Date.now() - t0 > 2000 && cameraTicks.length === 0) {
+      if (Date.now() - t0 > 2000 && cameraTicks.length === 0) {  // the camera views of the first 2 s
         cameraTicks = await page.evaluate(() => window.leggedView.cameraTicks.slice());
       }
       if (stalledRx < 0 || stalledRx < 65536) stalledRx = Math.max(stalledRx, rxQueueBytes(stalled.localPort, Number(port)));
@@ -97,9 +104,6 @@ async function watched(browser) {
     await match.exited;  // the final frame is drawn before the launcher ends
     await new Promise((r) => setTimeout(r, 200));
     finalTick = await page.evaluate(() => Number(document.body.dataset.tick));
-    const shot = path.join(h.OUT, 'viewer-live.png');
-    await page.screenshot({ path: shot });
-    if (process.env.LEGGED_VIEW_LIVE_SCREENSHOT) fs.copyFileSync(shot, process.env.LEGGED_VIEW_LIVE_SCREENSHOT);
     if (page.errors.length) h.fail(`the page reported errors: ${page.errors.join('; ')}`);
 
     await match.exited;
@@ -162,7 +166,7 @@ async function watched(browser) {
     if (stalledRx < 65536) h.fail(`the stalled client's receive queue held only ${stalledRx} bytes: it never stalled`);
     if (wall > refWall * 1.5 + 2) h.fail(`with a stalled client the match took ${wall.toFixed(1)} s, without it ${refWall.toFixed(1)} s`);
     console.log(`live: ok (${snapshots.length} samples, ticks ${drawnTicks[0]}..${finalTick}, ${distinct.length} camera views ` +
-                `in 2 s, ${checkedBeliefs} of ${drawnBeliefs} beliefs checked against the log, stalled client holding ${stalledRx} bytes, wall ${wall.toFixed(1)} s vs ${refWall.toFixed(1)} s unwatched)`);
+                `in 2 s, ${checkedBeliefs} of ${drawnBeliefs} beliefs checked against the log, stalled client holding ${stalledRx} bytes, wall ${wall.toFixed(1)} s vs ${refWall.toFixed(1)} s without the stalled client)`);
   } finally {
     stalled.destroy();
     match.child.kill('SIGTERM');
