@@ -19,6 +19,7 @@
 #include "common/field/field_model.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/shutdown.h"
+#include "common/matchlog/log_writer.h"
 #include "launch/in_process_match.h"
 #include "launch/child_processes.h"
 #include "launch/fault_schedule.h"
@@ -53,7 +54,9 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   sub.add_option("--result", o.result_path, "result JSON (default results/match-<home>-<away>-seed<N>.json)");
-  sub.add_option("--log", o.log_path, "record WorldTruth every tick and GameState changes as JSON lines");
+  sub.add_option("--log", o.log_path,
+                 "match log: FILE.mcap (MCAP, zstd; Foxglove reads it) or FILE.jsonl (JSON lines): WorldTruth\n"
+                 "every tick, GameState changes, events, each robot's belief 12.5 times a second (docs/logs.md)");
   sub.add_option("--domain", o.domain_id, "DDS domain id 0..232 (default: one picked for this match)");
   sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
@@ -150,6 +153,9 @@ Status validate(MatchOptions& o, std::string* home_display, std::string* away_di
   if (auto robot = RobotModel::load(o.config_dir + "/robot.yaml"); !robot) return robot.status();
   if (auto rules = referee::RulesDef::load(o.config_dir + "/rules/robocup2000.yaml"); !rules) return rules.status();
   if (!std::filesystem::exists(o.dds_profile)) return Status::Error("--dds-profile: " + o.dds_profile + ": no such file");
+  if (!o.log_path.empty()) {
+    if (auto format = matchlog::log_format_of(o.log_path); !format) return format.status();
+  }
   return Status::Ok();
 }
 
