@@ -14,7 +14,8 @@ add_executable(integration_tests
   dds_lock_order_test.cpp
   fault_tolerance_test.cpp
   scenario_test.cpp
-  one_engine_test.cpp)
+  one_engine_test.cpp
+  match_log_test.cpp)
 target_link_libraries(integration_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   legged_dds  # teamcomm_test injects TeamMessages itself
   legged_tournament_idl)  # tournament_test reads TournamentState
@@ -34,7 +35,7 @@ endif()
 
 include(${CMAKE_SOURCE_DIR}/tests/scenarios/scenarios.cmake)  # one test per tests/scenarios/*.yaml
 
-foreach(suite DdsGlue ShortMatch Determinism Lifecycle BadInput RefCommand Tournament Teamcomm Vision FaultTolerance Scenario OneEngine)
+foreach(suite DdsGlue ShortMatch Determinism Lifecycle BadInput RefCommand Tournament Teamcomm Vision FaultTolerance Scenario OneEngine MatchLog)
   add_test(NAME integration.${suite}
            COMMAND ${_wrap} $<TARGET_FILE:integration_tests> --gtest_filter=${suite}.*
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
