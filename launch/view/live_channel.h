@@ -33,7 +33,7 @@ class ColourTable;
 namespace legged::launch::view {
 
 inline constexpr std::chrono::milliseconds kFramePeriod{40};
-inline constexpr std::chrono::milliseconds kCameraPeriod{150};
+inline constexpr std::chrono::milliseconds kCameraPeriod{120};
 
 class LiveChannel : public WebSocketChannel {
  public:

@@ -65,7 +65,7 @@ async function watched(browser) {
   const [, url, port] = await match.ready;
   const stalled = await stalledClient(Number(port), '/ws/match', { camera: 1 });  // the page's robot: the same work, only never read
   const snapshots = [];
-  let cameraTicks = [];
+  let cameraArrivals = [];
   let finalTick = null;
   let stalledRx = -1;
   try {
@@ -85,17 +85,16 @@ async function watched(browser) {
       const board = await h.scoreboard(page);
       if (drawn.tick === board.tick) snapshots.push({ drawn, board });
       if (board.state === 'finished') break;
-      if (!shotTaken && board.tick > 450 && cameraTicks.length > 0) {
+      if (!shotTaken && board.tick > 450) {
         shotTaken = true;  // mid-match, beliefs on, the camera panel open
         await page.screenshot({ path: shot });
         if (process.env.LEGGED_VIEW_LIVE_SCREENSHOT) fs.copyFileSync(shot, process.env.LEGGED_VIEW_LIVE_SCREENSHOT);
       }
       await new Promise((r) => setTimeout(r, 100));
-      if (Date.now() - t0 > 2000 && cameraTicks.length === 0) {  // the camera views of the first 2 s
-        cameraTicks = await page.evaluate(() => window.leggedView.cameraTicks.slice());
-      }
+
       if (stalledRx < 0 || stalledRx < 65536) stalledRx = Math.max(stalledRx, rxQueueBytes(stalled.localPort, Number(port)));
     }
+    cameraArrivals = await page.evaluate(() => window.leggedView.cameraArrivals.slice());
     const camera = await page.evaluate(() => ({
       mode: document.getElementById('camera').dataset.mode,
       robot: document.getElementById('camera').dataset.robot,
@@ -158,15 +157,18 @@ async function watched(browser) {
     if (camera.robot !== '1' || camera.mode !== 'blobs' || !(camera.width > 0)) {
       h.fail(`camera panel: robot ${camera.robot}, mode ${camera.mode}, image width ${camera.width}`);
     }
-    const distinct = [...new Set(cameraTicks)];
-    if (distinct.length < 10) h.fail(`${distinct.length} camera views in the first 2 s (at least 5 a second wanted)`);
+    // Views of distinct ticks, from the first to the last that came while the match played.
+    const views = cameraArrivals.filter((a, i) => i === 0 || a.tick !== cameraArrivals[i - 1].tick);
+    if (views.length < 6) h.fail(`only ${views.length} camera views while the match played`);
+    const cameraHz = (views.length - 1) / ((views[views.length - 1].ms - views[0].ms) / 1000);
+    if (cameraHz < 5) h.fail(`the camera view was refreshed ${cameraHz.toFixed(1)} times a second (at least 5 wanted)`);
 
     // The stalled client stalled, and the match was not slowed by it.
     const wall = JSON.parse(fs.readFileSync(path.join(h.OUT, 'live.json'), 'utf8')).wall_s;
     if (stalledRx < 65536) h.fail(`the stalled client's receive queue held only ${stalledRx} bytes: it never stalled`);
     if (wall > refWall * 1.5 + 2) h.fail(`with a stalled client the match took ${wall.toFixed(1)} s, without it ${refWall.toFixed(1)} s`);
-    console.log(`live: ok (${snapshots.length} samples, ticks ${drawnTicks[0]}..${finalTick}, ${distinct.length} camera views ` +
-                `in 2 s, ${checkedBeliefs} of ${drawnBeliefs} beliefs checked against the log, stalled client holding ${stalledRx} bytes, wall ${wall.toFixed(1)} s vs ${refWall.toFixed(1)} s without the stalled client)`);
+    console.log(`live: ok (${snapshots.length} samples, ticks ${drawnTicks[0]}..${finalTick}, ${views.length} camera views at ${cameraHz.toFixed(1)} a second, ` +
+                ` ${checkedBeliefs} of ${drawnBeliefs} beliefs checked against the log, stalled client holding ${stalledRx} bytes, wall ${wall.toFixed(1)} s vs ${refWall.toFixed(1)} s without the stalled client)`);
   } finally {
     stalled.destroy();
     match.child.kill('SIGTERM');

@@ -13,7 +13,7 @@
   let timeline = null;
   let lastFrame = null;
   let cameraRobot = null;
-  const view = { framesDrawn: 0, drawnTick: null, cameraTicks: [] };
+  const view = { framesDrawn: 0, drawnTick: null, cameraArrivals: [] };  // arrivals: {tick, ms}
   window.leggedView = view;
 
   // Replay play clock: the page owns it and asks the server for the tick.
@@ -156,6 +156,7 @@
     cameraRobot = cameraRobot === id ? null : id;
     send({ camera: cameraRobot });
     $('camera').hidden = cameraRobot === null;
+    $('camera-hint').hidden = cameraRobot !== null;
     $('camera').dataset.robot = cameraRobot === null ? '' : cameraRobot;
     if (cameraRobot !== null) $('camera-robot').textContent = LeggedField.robotName(cameraRobot);
   }
@@ -166,8 +167,8 @@
     const img = $('camera-img');
     const info = $('camera-info');
     $('camera').dataset.tick = m.tick;
-    view.cameraTicks.push(m.tick);
-    if (view.cameraTicks.length > 50) view.cameraTicks.shift();
+    view.cameraArrivals.push({ tick: m.tick, ms: performance.now() });
+    if (view.cameraArrivals.length > 500) view.cameraArrivals.shift();
     if (m.error) { info.textContent = `tick ${m.tick}: ${m.error}`; return; }
     img.src = 'data:image/png;base64,' + m.png;
     $('camera').dataset.mode = m.mode;
