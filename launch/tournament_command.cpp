@@ -262,7 +262,8 @@ class TournamentLauncher {
       progress_.note("watch it at " + page_->url());
     }
     const std::string referee_log = c_.files.out + "/referee.log";
-    if (Status s = referee_.spawn("referee", referee_argv(c_, def_), referee_log); !s.ok()) {
+    // Appended to on --resume: the earlier runs' referee output is kept.
+    if (Status s = referee_.spawn("referee", referee_argv(c_, def_), referee_log, c_.o.resume); !s.ok()) {
       return cli::fail("tournament: " + s.message(), cli::kExitFailed);
     }
     auto watch = TournamentWatch::create(c_.tournament_domain, c_.o.dds_profile);
@@ -289,15 +290,18 @@ class TournamentLauncher {
       progress_.tick(sample_, sample_.elapsed_s);
       std::this_thread::sleep_for(milliseconds(20));
     }
+    // On SIGTERM the referee stops its matches and saves the state; it is
+    // gone before any world or robot is stopped, so nothing more is decided.
+    if (interrupted) referee_.stop_all();
     if (!interrupted && watch_->poll()) react(*watch_->latest());
-    // The matches still running end by themselves or are stopped: the
-    // referee is gone, nothing will be decided for them.
-    for (auto& [id, f] : fixtures_) f->end(*referee_exit == 0 ? kEndGrace : milliseconds(0), false);
+    // A match still running after a finished tournament ends by itself;
+    // after a failure or an interrupt it is stopped at once.
+    const bool referee_finished = !interrupted && referee_exit && *referee_exit == 0;
+    for (auto& [id, f] : fixtures_) f->end(referee_finished ? kEndGrace : milliseconds(0), false);
     for (auto& f : fixtures_) ending_.push_back(std::move(f.second));
     fixtures_.clear();
-    if (interrupted) {
-      referee_.stop_all();  // on SIGTERM the referee saves the state and stops its matches
-      for (auto& f : ending_) f->end(milliseconds(0), false);
+    if (!referee_finished) {
+      for (auto& f : ending_) f->stop_now();
     }
     while (std::any_of(ending_.begin(), ending_.end(), [](const auto& f) { return !f->ended(); })) {
       step_fixtures();

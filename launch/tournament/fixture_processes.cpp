@@ -61,6 +61,13 @@ void FixtureProcesses::remove_journals() const {
   }
 }
 
+void FixtureProcesses::stop_now() {
+  if (ended_) return;
+  if (!ending_) finished_ = false;
+  ending_ = true;
+  end_by_ = Clock::now();
+}
+
 void FixtureProcesses::write_supervision() const {
   nlohmann::json processes = nlohmann::json::array();
   for (const ProcessRecord& p : sup_->processes()) {

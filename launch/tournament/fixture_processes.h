@@ -44,6 +44,8 @@ class FixtureProcesses {
   void step();
   // `finished`: the match ended with its final whistle (its journals go).
   void end(std::chrono::milliseconds grace, bool finished);
+  // Stops its processes at the next step(), also when it was already ending.
+  void stop_now();
   bool ended() const { return ended_; }
   bool aborted() const { return sup_->state() == Supervisor::State::kAborted; }
   const std::string& aborted_reason() const { return sup_->aborted_reason(); }

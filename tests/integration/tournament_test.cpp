@@ -7,7 +7,11 @@
 // minutes on two cores.
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <map>
@@ -67,6 +71,32 @@ class StateReader {
   std::unique_ptr<dds::DdsContext> ctx_;
   dds::TopicReader<msg::TournamentState, msg::TournamentStatePubSubType> reader_;
 };
+
+// GET http://127.0.0.1:port/path; the status line and body ("" when no
+// answer).
+std::string http_get(int port, const std::string& path) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return "";
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  std::string reply;
+  if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
+    const std::string req = "GET " + path + " HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n";
+    if (write(fd, req.data(), req.size()) == static_cast<ssize_t>(req.size())) {
+      char buf[4096];
+      for (ssize_t n; (n = read(fd, buf, sizeof buf)) > 0;) reply.append(buf, static_cast<size_t>(n));
+    }
+  }
+  close(fd);
+  return reply;
+}
+
+std::string http_body(const std::string& reply) {
+  const size_t at = reply.find("\r\n\r\n");
+  return at == std::string::npos ? "" : reply.substr(at + 4);
+}
 
 const msg::TournamentMatch* match_of(const msg::TournamentState& m, const std::string& id) {
   for (const auto& x : m.matches()) {
@@ -234,12 +264,66 @@ TEST(Tournament, TheStateNamesTheMatchesBeingPlayedWithTheirLiveScore) {
   EXPECT_TRUE(std::filesystem::exists(out + "/state.json"));
 }
 
+// --view: the page and the state it reads, while the first matches play:
+// the tables and the matches in play with their live score, and a replay
+// refused for a match not yet played.
+TEST(Tournament, ViewServesThePageWithTheStateOfTheMatchesBeingPlayed) {
+  const std::string out = fresh_dir("tournament_view") + "/out";
+  const int base = test_domain(6);
+  const int port = 20000 + 10 * test_domain(9);
+  const pid_t launcher = start_binary({"legged", "tournament", "--half", "20", "--jobs", "2", "--out", out,
+                                       "--domain-base", std::to_string(base), "--view", "--view-port",
+                                       std::to_string(port)},
+                                      fresh_dir("tournament_view_log") + "/tournament.log");
+  nlohmann::json state;
+  bool playing = false;
+  const auto until = Clock::now() + seconds(60);
+  while (Clock::now() < until && !playing) {
+    std::this_thread::sleep_for(milliseconds(300));
+    state = nlohmann::json::parse(http_body(http_get(port, "/api/tournament")), nullptr, false);
+    if (state.is_discarded() || !state.contains("matches")) continue;
+    for (const auto& m : state["matches"]) playing = playing || m.value("status", "") == "playing";
+  }
+  const std::string page = http_get(port, "/tournament");
+  const std::string replay = http_get(port, "/api/replay?match=final");
+  kill(launcher, SIGTERM);
+  EXPECT_EQ(wait_pid(launcher, seconds(60)), 1) << "an interrupted tournament exits 1";
+  ASSERT_TRUE(playing) << "the page's state never showed a match being played: " << state.dump();
+  EXPECT_NE(page.find("200 OK"), std::string::npos) << page.substr(0, 200);
+  EXPECT_NE(page.find("tournament.js"), std::string::npos) << page.substr(0, 400);
+  EXPECT_EQ(state["pools"].size(), 4u);
+  EXPECT_EQ(state["matches"].size(), 20u);
+  for (const auto& m : state["matches"]) {
+    if (m["status"] != "playing") continue;
+    EXPECT_TRUE(m["domain"] == base || m["domain"] == base + 1) << m.dump();
+    EXPECT_GE(m["tick"].get<int>(), 0) << m.dump();
+    EXPECT_FALSE(m["home"].get<std::string>().empty()) << m.dump();
+    EXPECT_TRUE(m.contains("home_goals") && m.contains("half_remaining_s")) << m.dump();
+  }
+  EXPECT_NE(replay.find("404"), std::string::npos) << replay;
+  EXPECT_NE(replay.find("is not finished"), std::string::npos) << replay;
+}
+
 TEST(Tournament, BadInputIsRefusedBeforeAnythingIsPlayed) {
   expect_bad_input(run_binary({"legged", "tournament", "no/such/tournament.yaml"}, seconds(30)),
                    "error: tournament: no/such/tournament.yaml: no such file");
   expect_bad_input(run_binary({"legged", "tournament", "--jobs", "0"}, seconds(30)), "error: --jobs: ");
   expect_bad_input(run_binary({"legged", "tournament", "--half", "0"}, seconds(30)), "error: --half: ");
   expect_bad_input(run_binary({"legged", "tournament", "--half", "-1"}, seconds(30)), "error: --half: ");
+  // The tournament referee's own.
+  expect_bad_input(run_binary({"referee", "--tournament", "no/such/tournament.yaml"}, seconds(30)),
+                   "error: --tournament: no/such/tournament.yaml: no such file");
+  expect_bad_input(run_binary({"referee", "--jobs", "2"}, seconds(30)), "error: --jobs: needs --tournament FILE");
+  expect_bad_input(run_binary({"referee", "--tournament", "configs/tournaments/robocup2000.yaml", "--journal", "j"},
+                              seconds(30)),
+                   "error: --tournament: --journal is for a single match");
+  expect_bad_input(run_binary({"referee", "--tournament", "configs/tournaments/robocup2000.yaml", "--jobs", "0"},
+                              seconds(30)),
+                   "error: --jobs: ");
+  expect_bad_input(run_binary({"referee", "--tournament", "configs/tournaments/robocup2000.yaml", "--domain", "7",
+                               "--domain-base", "6", "--jobs", "2"},
+                              seconds(30)),
+                   "error: --domain: 7 is one of the match domains 6..7");
 }
 
 }  // namespace

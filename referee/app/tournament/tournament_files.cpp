@@ -1,5 +1,7 @@
 #include "referee/app/tournament/tournament_files.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -20,6 +22,17 @@ std::string TournamentFiles::match_path(const std::string& id, const std::string
 
 std::string TournamentFiles::referee_result_path(const std::string& id) const {
   return match_path(id, ".logs") + "/referee-result.json";
+}
+
+Status lock_output(const TournamentFiles& files) {
+  const std::string path = files.out + "/referee.lock";
+  const int fd = open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+  if (fd < 0) return Status::Error("--out: cannot open " + path);
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    close(fd);
+    return Status::Error("--out: " + files.out + " is in use by another tournament referee");
+  }
+  return Status::Ok();  // the descriptor stays open: the lock lasts as long as the process
 }
 
 Status write_file_atomically(const std::string& path, const std::string& text) {

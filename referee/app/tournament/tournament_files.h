@@ -30,6 +30,12 @@ struct TournamentFiles {
   std::string referee_result_path(const std::string& id) const;
 };
 
+// Takes the output directory for this process (an exclusive lock on
+// DIR/referee.lock, held until the process ends): a second tournament
+// referee on the same directory is refused instead of writing over the
+// first one's files.
+Status lock_output(const TournamentFiles& files);
+
 // Writes `text` to `path` atomically.
 Status write_file_atomically(const std::string& path, const std::string& text);
 

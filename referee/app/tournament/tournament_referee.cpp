@@ -271,6 +271,7 @@ int run_tournament_referee(TournamentRefereeOptions o) {
   std::error_code ec;
   std::filesystem::create_directories(s.files.matches_dir(), ec);
   if (ec) return cli::fail("--out: cannot create " + s.files.matches_dir() + ": " + ec.message());
+  if (Status st = lock_output(s.files); !st.ok()) return cli::fail(st, cli::kExitFailed);
   if (Status st = write_forfeits(s.files, *t); !st.ok()) return cli::fail(st, cli::kExitFailed);
   if (Status st = save_tournament(s.files, *t); !st.ok()) return cli::fail(st, cli::kExitFailed);
   if (resumed) {
