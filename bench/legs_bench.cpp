@@ -19,7 +19,7 @@ namespace ws = legged::worldsim;
 
 std::vector<std::array<pw::JointFrame, 5>> recorded_ticks(int n) {
   pw::PWalk walk;
-  pw::ParaWalkParams p = pw::default_params(pw::kFastTrot);
+  pw::ParaWalkParams p = pw::default_params(legged::WalkType::kFastTrot);
   p.forward_cm = 8.0;
   p.turn_ccw_deg = 5.0;
   std::vector<std::array<pw::JointFrame, 5>> ticks;
@@ -58,7 +58,7 @@ void BM_WorldTickSixRobotsOnLegs(benchmark::State& state) {
     for (auto& c : cmds) {
       c.present = true;
       c.has_leg_frames = true;
-      c.walk_type = pw::kFastTrot;
+      c.walk_type = legged::WalkType::kFastTrot;
       for (int k = 0; k < 5; ++k) c.leg_frames[k] = ticks[t][k].leg_rad;
     }
     world.step(cmds);

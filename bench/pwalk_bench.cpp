@@ -15,7 +15,7 @@ using namespace legged::body;          // NOLINT: benchmark file, not a header
 using namespace legged::robot::pwalk;  // NOLINT: benchmark file, not a header
 
 void BM_LocusAndIkFourLegsOneFrame(benchmark::State& state) {
-  const ParaWalkParams p = default_params(kFastTrot);
+  const ParaWalkParams p = default_params(legged::WalkType::kFastTrot);
   const StepMotion motion{40.0, 10.0, 0.1};
   std::array<PawLocus, kNumLegs> locus;
   std::array<LegModel, kNumLegs> model;
@@ -43,7 +43,7 @@ BENCHMARK(BM_LocusAndIkFourLegsOneFrame);
 
 void BM_PWalkTick(benchmark::State& state) {
   PWalk walk;
-  const ParaWalkParams p = make_para_walk(kFastTrot, 4, 1, 10, 73, 97, 16, 19, 33, 20, -35, 20);
+  const ParaWalkParams p = make_para_walk(legged::WalkType::kFastTrot, 4, 1, 10, 73, 97, 16, 19, 33, 20, -35, 20);
   for (auto _ : state) {
     walk.request(p);
     auto frames = walk.next_tick();

@@ -67,7 +67,7 @@ struct OdometryCalibration {
   double turn_gain = 1.0;
   double turn_offset_deg = 0.0;
 };
-constexpr int kCalibratedWalkTypes = 2;  // 0 fast trot, 1 trot
+constexpr int kCalibratedWalkTypes = 2;  // the gaits, by gait_index (common/core/walk_type.h)
 
 // Reads the calibration keys (forward_gain, forward_offset_cm, left_gain,
 // left_offset_cm, turn_gain, turn_offset_deg; all optional) of one map

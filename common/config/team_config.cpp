@@ -60,12 +60,14 @@ Expected<TeamConfig> TeamConfig::load(const std::string& path) {
 
   ConfigMap walk = root.child("walk");
   double turn_deg = rad_to_deg(t.walk.max_turn_rad_per_step);
-  walk.optional("walk_type", &t.walk.walk_type, Range{0, 1})
+  int gait = t.walk.walk_type == WalkType::kFastTrot ? 0 : 1;
+  walk.optional("walk_type", &gait, Range{0, 1})
       .optional("pg", &t.walk.pg, Range{5, 500})
       .optional("max_forward_m_per_step", &t.walk.max_forward_m_per_step, Range{0.0, 0.3})
       .optional("max_left_m_per_step", &t.walk.max_left_m_per_step, Range{0.0, 0.2})
       .optional("max_turn_deg_per_step", &turn_deg, Range{0.0, 90.0});
   t.walk.max_turn_rad_per_step = deg_to_rad(turn_deg);
+  t.walk.walk_type = gait == 0 ? WalkType::kFastTrot : WalkType::kTrot;
   if (walk.has("profile")) {
     std::string profile;
     walk.required("profile", &profile);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/config/walk_profile.h"
+#include "common/core/walk_type.h"
 #include "common/core/status.h"
 #include "common/core/timing.h"
 
@@ -26,7 +27,7 @@ bool parse_walk_motion(const std::string& text, WalkMotion* out);
 // "a step" is one half locus cycle of PG x 8 ms).
 struct TeamWalkDef {
   WalkMotion motion = WalkMotion::kPWalk;  // key walk.motion
-  int walk_type = 1;                    // 0 fast trot, 1 trot
+  WalkType walk_type = WalkType::kTrot;  // a gait: key walk.walk_type, 0 fast trot or 1 trot
   int pg = 80;                          // points on the ground per step
   double max_forward_m_per_step = 0.09; // about 850 cm/min at PG 80
   double max_left_m_per_step = 0.04;

@@ -15,7 +15,8 @@ Expected<WalkProfile> WalkProfile::load(const std::string& path) {
   p.name = std::filesystem::path(path).stem().string();
   ConfigMap root = file->root();
   // The ranges of pwalk::validate() (robot/motion/pwalk/para_walk_params.h).
-  root.required("walk_type", &p.walk_type, Range{0, 1})
+  int gait = 0;
+  root.required("walk_type", &gait, Range{0, 1})
       .required("pg", &p.pg, Range{5, 500})
       .required("hf_mm", &p.hf_mm, Range{30, 130})
       .required("hb_mm", &p.hb_mm, Range{30, 140})
@@ -25,6 +26,7 @@ Expected<WalkProfile> WalkProfile::load(const std::string& path) {
       .required("fso_mm", &p.fso_mm, Range{-30, 80})
       .required("bfo_mm", &p.bfo_mm, Range{-80, 80})
       .required("bso_mm", &p.bso_mm, Range{-30, 80});
+  p.walk_type = gait == 0 ? WalkType::kFastTrot : WalkType::kTrot;
   if (p.pg % 5 != 0) root.fail("pg", "must be a positive multiple of 5");
   if (root.has("max_forward_m_per_step")) {
     double v = 0.0;
@@ -51,7 +53,7 @@ std::string walk_profile_yaml(const WalkProfile& p, const std::string& comment) 
     std::snprintf(buf, sizeof buf, "%s: %.3f\n", key, v);
     out << buf;
   };
-  out << "walk_type: " << p.walk_type << "\n";
+  out << "walk_type: " << static_cast<int>(walk_type_octet(p.walk_type)) << "\n";
   out << "pg: " << p.pg << "\n";
   num("hf_mm", p.hf_mm);
   num("hb_mm", p.hb_mm);

@@ -20,12 +20,13 @@
 
 #include "common/config/robot_model.h"
 #include "common/core/status.h"
+#include "common/core/walk_type.h"
 
 namespace legged {
 
 struct WalkProfile {
   std::string name;  // file stem
-  int walk_type = 0;
+  WalkType walk_type = WalkType::kFastTrot;  // a gait: key walk_type, 0 fast trot or 1 trot
   int pg = 65;
   double hf_mm = 0.0, hb_mm = 0.0, hdf_mm = 0.0, hdb_mm = 0.0;
   double ffo_mm = 0.0, fso_mm = 0.0, bfo_mm = 0.0, bso_mm = 0.0;

@@ -81,9 +81,8 @@ WalkCommand walk_for(const Rates& r, const TeamConfig& team, const RobotModel& m
   cmd.walk_type = team.walk.walk_type;
   cmd.step_period_s = team.walk.step_period_s();
   double forward_gain = 1.0, turn_gain = 1.0;
-  if (team.walk.motion == WalkMotion::kPWalk && team.walk.walk_type >= 0 &&
-      team.walk.walk_type < kCalibratedWalkTypes) {
-    const OdometryCalibration& c = model.odometry_calibration[static_cast<size_t>(team.walk.walk_type)];
+  if (team.walk.motion == WalkMotion::kPWalk && is_gait(team.walk.walk_type)) {
+    const OdometryCalibration& c = model.odometry_calibration[static_cast<size_t>(gait_index(team.walk.walk_type))];
     if (c.forward_gain > 0.2) forward_gain = c.forward_gain;
     if (c.turn_gain > 0.2) turn_gain = c.turn_gain;
   }

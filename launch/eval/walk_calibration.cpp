@@ -32,7 +32,7 @@ CalibrationFit fit_calibration(const WalkEvalSetup& setup, const pw::ParaWalkPar
   WalkEvalSetup s = setup;
   s.robot.odometry_calibration = {};  // measure against the uncalibrated walk
   const double step_s = stance.pg * pw::kFrameS;
-  const double turn_max = stance.walk_type == pw::kFastTrot ? 30.0 : 40.0;
+  const double turn_max = stance.walk_type == WalkType::kFastTrot ? 30.0 : 40.0;
   CalibrationFit fit;
   fit.walk_type = stance.walk_type;
 

@@ -37,7 +37,7 @@ struct CalibrationPoint {
 };
 
 struct CalibrationFit {
-  int walk_type = 0;
+  WalkType walk_type = WalkType::kFastTrot;
   OdometryCalibration calibration;
   std::vector<CalibrationPoint> points;
 };

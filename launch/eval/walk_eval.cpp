@@ -18,7 +18,7 @@ Pose2D relative(const Pose2D& a, const Pose2D& b) {
   return {d.x, d.y, normalize_angle_rad(b.heading_rad - a.heading_rad)};
 }
 
-WalkTrialSpec trial(const std::string& name, int walk_type, double fwd, double left, double turn) {
+WalkTrialSpec trial(const std::string& name, WalkType walk_type, double fwd, double left, double turn) {
   WalkTrialSpec t;
   t.name = name;
   t.params = pw::default_params(walk_type);
@@ -40,12 +40,12 @@ worldsim::PhysicsDef WalkEvalSetup::default_walk_physics() {
 
 std::vector<WalkTrialSpec> default_walk_trials() {
   return {
-      trial("fast_trot_forward", pw::kFastTrot, 10.0, 0.0, 0.0),
-      trial("fast_trot_sideways", pw::kFastTrot, 0.0, 4.0, 0.0),
-      trial("fast_trot_turn", pw::kFastTrot, 0.0, 0.0, 30.0),
-      trial("trot_forward", pw::kTrot, 10.0, 0.0, 0.0),
-      trial("trot_sideways", pw::kTrot, 0.0, 4.0, 0.0),
-      trial("trot_turn", pw::kTrot, 0.0, 0.0, 40.0),
+      trial("fast_trot_forward", WalkType::kFastTrot, 10.0, 0.0, 0.0),
+      trial("fast_trot_sideways", WalkType::kFastTrot, 0.0, 4.0, 0.0),
+      trial("fast_trot_turn", WalkType::kFastTrot, 0.0, 0.0, 30.0),
+      trial("trot_forward", WalkType::kTrot, 10.0, 0.0, 0.0),
+      trial("trot_sideways", WalkType::kTrot, 0.0, 4.0, 0.0),
+      trial("trot_turn", WalkType::kTrot, 0.0, 0.0, 40.0),
   };
 }
 

@@ -59,7 +59,7 @@ std::vector<WalkTrialSpec> default_walk_trials();
 
 struct WalkTrialResult {
   std::string name;
-  int walk_type = 1;
+  WalkType walk_type = WalkType::kTrot;
   int pg = 0;
   double commanded_forward_cm_per_min = 0.0;  // per step / step time: what a perfect walk gives
   double commanded_left_cm_per_min = 0.0;

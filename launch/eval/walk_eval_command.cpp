@@ -29,7 +29,7 @@ constexpr SpeedTarget kTargets[] = {
     {"trot_forward", "trot_forward_cm_per_min", 850.0},
 };
 
-const char* calibration_key(int walk_type) { return walk_type == 0 ? "fast_trot" : "trot"; }
+const char* calibration_key(WalkType walk_type) { return walk_type_name(walk_type); }
 
 }  // namespace
 
@@ -112,9 +112,9 @@ int run_walk_eval(WalkEvalOptions o) {
   if (o.fit_calibration) {
     std::printf("fitted odometry calibration (achieved = gain x commanded + offset, per step), for robot.yaml:\n");
     std::printf("odometry_calibration:\n");
-    for (int type : {robot::pwalk::kFastTrot, robot::pwalk::kTrot}) {
+    for (WalkType type : {WalkType::kFastTrot, WalkType::kTrot}) {
       const eval::CalibrationFit fit = eval::fit_calibration(setup, robot::pwalk::default_params(type));
-      std::fprintf(stderr, "walk-eval: calibration sweep of walk type %d done\n", type);
+      std::fprintf(stderr, "walk-eval: calibration sweep of the %s done\n", walk_type_name(type));
       const OdometryCalibration& c = fit.calibration;
       std::printf("  %s:\n    forward_gain: %.3f\n    forward_offset_cm: %.3f\n    left_gain: %.3f\n"
                   "    left_offset_cm: %.3f\n    turn_gain: %.3f\n    turn_offset_deg: %.3f\n",
@@ -134,8 +134,8 @@ int run_walk_eval(WalkEvalOptions o) {
     nlohmann::json j;
     if (o.fit_calibration) j["fitted_calibration"] = fitted;
     nlohmann::json used = nlohmann::json::object();
-    for (int type : {0, 1}) {
-      const OdometryCalibration& c = setup.robot.odometry_calibration[type];
+    for (WalkType type : {WalkType::kFastTrot, WalkType::kTrot}) {
+      const OdometryCalibration& c = setup.robot.odometry_calibration[gait_index(type)];
       used[calibration_key(type)] = {{"forward_gain", c.forward_gain}, {"forward_offset_cm", c.forward_offset_cm},
                                      {"left_gain", c.left_gain},       {"left_offset_cm", c.left_offset_cm},
                                      {"turn_gain", c.turn_gain},       {"turn_offset_deg", c.turn_offset_deg}};
@@ -152,7 +152,7 @@ int run_walk_eval(WalkEvalOptions o) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& r : results) {
       list.push_back({{"name", r.name},
-                      {"walk_type", r.walk_type},
+                      {"walk_type", walk_type_octet(r.walk_type)},
                       {"pg", r.pg},
                       {"commanded_forward_cm_per_min", r.commanded_forward_cm_per_min},
                       {"commanded_left_cm_per_min", r.commanded_left_cm_per_min},

@@ -42,7 +42,7 @@
 namespace legged::eval {
 
 struct WalkOptimiseSpec {
-  int walk_type = 0;                // 0 fast trot, 1 trot
+  WalkType walk_type = WalkType::kFastTrot;  // a gait
   double forward_cm = 10.0;         // stride per step (validate()'s maximum)
   double max_pitch_deg = 20.0;
   double min_height_mm = 50.0;

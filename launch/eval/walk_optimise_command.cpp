@@ -72,7 +72,7 @@ int run_walk_optimise(WalkOptimiseOptions o) {
   setup.seed = o.seed;
   setup.measure_s = o.measure_s;
   eval::WalkOptimiseSpec spec;
-  spec.walk_type = o.walk_type;
+  spec.walk_type = o.walk_type == 0 ? WalkType::kFastTrot : WalkType::kTrot;
   eval::EsSettings es;
   es.evaluations = o.evaluations;
   es.sigma0 = o.sigma;
@@ -98,7 +98,7 @@ int run_walk_optimise(WalkOptimiseOptions o) {
 
   if (!o.out.empty()) {
     WalkProfile profile;
-    profile.walk_type = o.walk_type;
+    profile.walk_type = spec.walk_type;
     profile.pg = r.best.params.pg;
     profile.hf_mm = r.best.params.hf_mm;
     profile.hb_mm = r.best.params.hb_mm;

@@ -95,7 +95,7 @@ void to_actuator_command(RobotId id, int64_t tick, const RobotOutputs& out, legg
     dst.mouth_rad(static_cast<float>(src.mouth_rad));
   }
   auto& w = cmd->walk();
-  w.walk_type(static_cast<uint8_t>(out.walk.walk_type));
+  w.walk_type(walk_type_octet(out.walk.walk_type));
   w.forward_m_per_step(static_cast<float>(out.walk.forward_m_per_step));
   w.left_m_per_step(static_cast<float>(out.walk.left_m_per_step));
   w.turn_ccw_rad_per_step(static_cast<float>(out.walk.turn_ccw_rad_per_step));

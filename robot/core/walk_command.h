@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include "common/core/walk_type.h"
+
 namespace legged::robot {
 
 // How the head target of a WalkCommand is meant (the wire's head_type, by
@@ -14,7 +16,7 @@ enum class HeadType : uint8_t { kNone = 0, kRelative = 1, kAbsolute = 2 };
 
 // The walk PWalk is asked for, SI per step (one half locus cycle).
 struct WalkCommand {
-  int walk_type = 1;            // 0 fast trot, 1 trot, 2 kick, 255 head only
+  WalkType walk_type = WalkType::kTrot;
   double forward_m_per_step = 0.0;
   double left_m_per_step = 0.0;
   double turn_ccw_rad_per_step = 0.0;

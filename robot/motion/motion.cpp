@@ -38,7 +38,7 @@ MotionOutput run_motion(const WalkCommand& cmd, const JointAngles& current, cons
     frame.mouth_rad = cmd.mouth_rad;
   }
 
-  if (cmd.walk_type != kHeadOnlyWalkType) {
+  if (cmd.walk_type != WalkType::kHeadOnly) {
     const double period_s = cmd.step_period_s > 0.0 ? cmd.step_period_s : team.walk.step_period_s();
     const double forward_mps = clamp_abs(cmd.forward_m_per_step / period_s, model.walk.max_forward_mps);
     const double left_mps = clamp_abs(cmd.left_m_per_step / period_s, model.walk.max_left_mps);

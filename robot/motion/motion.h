@@ -15,7 +15,7 @@
 //     head limits. Roll 0; mouth as commanded.
 //   - odometry: the commanded body velocity (per step / step period, each
 //     axis capped by RobotModel::walk) times the 40 ms tick, in the robot
-//     frame at the start of the tick. Zero for walk_type 255 (head only).
+//     frame at the start of the tick. Zero for WalkType::kHeadOnly.
 // Pure.
 #pragma once
 
@@ -31,7 +31,6 @@
 namespace legged::robot {
 
 constexpr int kFramesPerTick = 5;
-constexpr int kHeadOnlyWalkType = 255;
 
 // Per leg (FL, FR, RL, RR): rotator, shoulder, knee, in radians.
 constexpr std::array<double, 12> kStandingLegRad = {0.0, 0.20, 0.50, 0.0, 0.20, 0.50,

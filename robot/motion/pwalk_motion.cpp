@@ -19,7 +19,7 @@ pwalk::PWalkConfig pwalk_config(const RobotModel& model, const TeamWalkDef& walk
   pwalk::PWalkConfig c;
   c.head = model.head;
   c.calibration = model.odometry_calibration;
-  if (walk.profile && walk.profile->odometry) c.calibration[walk.profile->walk_type] = *walk.profile->odometry;
+  if (walk.profile && walk.profile->odometry) c.calibration[gait_index(walk.profile->walk_type)] = *walk.profile->odometry;
   return c;
 }
 
@@ -28,9 +28,9 @@ double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
 }  // namespace
 
 pwalk::ParaWalkParams to_para_walk(const WalkCommand& cmd, const TeamWalkDef& walk) {
-  const bool head_only = cmd.walk_type == kHeadOnlyWalkType;
-  const int walk_type = head_only ? pwalk::kHeadOnly : cmd.walk_type;
-  const int stance_type = head_only ? walk.walk_type : walk_type;
+  const bool head_only = cmd.walk_type == WalkType::kHeadOnly;
+  const WalkType walk_type = cmd.walk_type;
+  const WalkType stance_type = head_only ? walk.walk_type : walk_type;
   pwalk::ParaWalkParams p = pwalk::default_params(stance_type);
   if (walk.profile && walk.profile->walk_type == stance_type) {
     const WalkProfile& w = *walk.profile;

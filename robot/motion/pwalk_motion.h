@@ -11,7 +11,7 @@
 //           (12 leg joints + head + mouth) and PWalk's odometry for it.
 //
 // CONVERSION (to_para_walk):
-//   - walk type: 0, 1, 2 as given; 255 (head only) is PWalk's 1000.
+//   - walk type: as given (WalkType: one vocabulary for behaviour and PWalk).
 //   - stance (hF, hB, hdF, hdB, ffO, fsO, bfO, bsO) from the team's walk
 //     profile (TeamWalkDef::profile) for its walk type, otherwise from the
 //     walk type's table (default_params); PG from TeamWalkDef::pg, rounded

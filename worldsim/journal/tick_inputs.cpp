@@ -41,7 +41,7 @@ std::optional<RobotCommand> to_robot_command(const WireCommand& w, std::string* 
   }
   c.has_leg_frames = true;
   c.present = true;
-  set_walk_velocity(w.walk_type, w.forward_m_per_step, w.left_m_per_step, w.turn_ccw_rad_per_step,
+  set_walk_velocity(walk_type_from_octet(w.walk_type), w.forward_m_per_step, w.left_m_per_step, w.turn_ccw_rad_per_step,
                     w.step_period_s, &c);
   c.head_tilt_rad = w.head_tilt_rad;
   c.head_pan_rad = w.head_pan_rad;

@@ -30,6 +30,7 @@
 #include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "common/core/timing.h"
+#include "common/core/walk_type.h"
 #include "common/field/field_model.h"
 
 namespace legged::worldsim {
@@ -107,7 +108,7 @@ struct RobotCommand {
   // walk fields (forward/left/turn, walk_type) only with legs off.
   bool has_leg_frames = false;
   std::array<std::array<double, 12>, kSubstepsPerTick> leg_frames{};
-  int walk_type = 1;             // the WalkRequest's type: 0, 1 trot, 2 kick, 255 head only (logs)
+  std::optional<WalkType> walk_type = WalkType::kTrot;  // the WalkRequest's (logs); nullopt: an octet of none
 };
 
 struct RobotState {

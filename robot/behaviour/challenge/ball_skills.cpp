@@ -87,7 +87,7 @@ SkillStep chin_walk(const SkillInputs& in, SkillMemory* m) {
 SkillStep shoot(const SkillInputs& in, SkillMemory* m) {
   SkillStep s;
   s.walk = in.ctx->base_command();
-  s.walk.walk_type = skills::kKickWalkType;
+  s.walk.walk_type = WalkType::kKick;
   s.walk.head_tilt_rad = in.ctx->head.tilt_min_rad;
   if (m->ticks + 1 >= skills::kKickTicks) s.result = SkillResult::kDone;
   return s;

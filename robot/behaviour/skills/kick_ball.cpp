@@ -131,7 +131,7 @@ WalkCommand KickBall::step(const WorldState& world, const SkillSensors& sensors,
   }
 
   if (phase_ == KickPhase::kKick) {
-    cmd.walk_type = kKickWalkType;
+    cmd.walk_type = WalkType::kKick;
     cmd.head_tilt_rad = ctx.head.tilt_min_rad;
     cmd.head_pan_rad = 0.0;
     if (phase_ticks_ >= kKickTicks) enter(KickPhase::kDone);

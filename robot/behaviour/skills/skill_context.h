@@ -36,7 +36,6 @@ struct SkillContext {
 };
 
 // Walk type of the low stance (seed 7.2: the fast trot's table is the low one).
-constexpr int kLowStanceWalkType = 0;
-constexpr int kKickWalkType = 2;
+constexpr WalkType kLowStanceWalkType = WalkType::kFastTrot;
 
 }  // namespace legged::robot::skills

@@ -47,9 +47,9 @@ bool check_positive(Status* out, const char* field, double value, double hi) {
 
 }  // namespace
 
-ParaWalkParams default_params(int walk_type) {
+ParaWalkParams default_params(WalkType walk_type) {
   ParaWalkParams p;  // trot table
-  if (walk_type == kFastTrot) {
+  if (walk_type == WalkType::kFastTrot) {
     p.pg = 65;
     p.hf_mm = 73.0;
     p.hb_mm = 97.0;
@@ -65,7 +65,7 @@ ParaWalkParams default_params(int walk_type) {
 }
 
 ParaWalkParams make_para_walk(double forward_cm, double left_cm, double turn_ccw_deg) {
-  ParaWalkParams p = default_params(kTrot);
+  ParaWalkParams p = default_params(WalkType::kTrot);
   p.forward_cm = forward_cm;
   p.left_cm = left_cm;
   p.turn_ccw_deg = turn_ccw_deg;
@@ -73,14 +73,14 @@ ParaWalkParams make_para_walk(double forward_cm, double left_cm, double turn_ccw
 }
 
 ParaWalkParams make_para_head(int head_type, double tilt_deg, double pan_deg) {
-  ParaWalkParams p = default_params(kHeadOnly);
+  ParaWalkParams p = default_params(WalkType::kHeadOnly);
   p.head_type = head_type;
   p.tilt_deg = tilt_deg;
   p.pan_deg = pan_deg;
   return p;
 }
 
-ParaWalkParams make_para_walk(int walk_type, double forward_cm, double left_cm, double turn_ccw_deg, double hf_mm,
+ParaWalkParams make_para_walk(WalkType walk_type, double forward_cm, double left_cm, double turn_ccw_deg, double hf_mm,
                               double hb_mm, double hdf_mm, double hdb_mm, double ffo_mm, double fso_mm, double bfo_mm,
                               double bso_mm) {
   const ParaWalkParams table = default_params(walk_type);
@@ -88,7 +88,7 @@ ParaWalkParams make_para_walk(int walk_type, double forward_cm, double left_cm, 
                         fso_mm, bfo_mm, bso_mm, kHeadNone, 0.0, 0.0, 0.0);
 }
 
-ParaWalkParams make_para_walk(int walk_type, double forward_cm, double left_cm, double turn_ccw_deg, int pg,
+ParaWalkParams make_para_walk(WalkType walk_type, double forward_cm, double left_cm, double turn_ccw_deg, int pg,
                               double hf_mm, double hb_mm, double hdf_mm, double hdb_mm, double ffo_mm, double fso_mm,
                               double bfo_mm, double bso_mm, int head_type, double tilt_deg, double pan_deg,
                               double mouth_deg) {
@@ -114,11 +114,11 @@ ParaWalkParams make_para_walk(int walk_type, double forward_cm, double left_cm, 
 }
 
 Status validate(const ParaWalkParams& p) {
-  if (p.walk_type != kFastTrot && p.walk_type != kTrot && p.walk_type != kKick && p.walk_type != kHeadOnly) {
-    return field_error("walk_type", p.walk_type, "is not 0, 1, 2 or 1000");
+  if (!walk_type_from_octet(walk_type_octet(p.walk_type))) {
+    return field_error("walk_type", walk_type_octet(p.walk_type), "is not 0, 1, 2 or 255");
   }
   Status s;
-  const bool walking = p.walk_type == kFastTrot || p.walk_type == kTrot;
+  const bool walking = is_gait(p.walk_type);
   if (walking) {
     if (!check_range(&s, "forward_cm", p.forward_cm, -10.0, 10.0)) return s;
     if (!check_range(&s, "left_cm", p.left_cm, -8.0, 8.0)) return s;

@@ -5,7 +5,7 @@
 //   - Fields keep the seed's own units (cm per step, degrees, mm, 8 ms
 //     frames), suffixed; PWalk converts them to SI at its boundary
 //     (DESIGN section 5).
-//   - A default-constructed ParaWalkParams is the trot (walk_type 1) standing
+//   - A default-constructed ParaWalkParams is the trot (WalkType::kTrot) standing
 //     request with no head action, and passes validate().
 //   - The factories mirror the seed's makeParaWalk/makeParaHead overloads.
 //     The appendix's 12-argument list has no PG, so that form takes PG from
@@ -13,8 +13,8 @@
 //     example call makeParaWalk(0,4,0,0,65,73,97,16,19,33,20,-35,20,1,1,2,0).
 //   - validate() is the only gate: it returns an error naming the field
 //     ("pg: 63 is not a positive multiple of 5") and never throws. Leg fields
-//     are checked only for the walking types 0 and 1; the kick (2) and the
-//     head-only type (1000) ignore them ("can be set to 0"), so they are only
+//     are checked only for the two gaits; the kick and the
+//     head-only type (the seed's 1000) ignore them ("can be set to 0"), so they are only
 //     required to be finite there.
 //
 // PHYSICAL RANGES accepted by validate() (beyond them the ERS-110 legs of
@@ -32,16 +32,9 @@
 #pragma once
 
 #include "common/core/status.h"
+#include "common/core/walk_type.h"
 
 namespace legged::robot::pwalk {
-
-// The seed's walkType values.
-enum WalkType : int {
-  kFastTrot = 0,     // trot with canter, low stance
-  kTrot = 1,         // plain trot, taller stance
-  kKick = 2,         // two absolute leg poses in sequence
-  kHeadOnly = 1000,  // internal: head moves, legs keep their last home pose
-};
 
 // The seed's hType values.
 enum HeadType : int {
@@ -52,7 +45,7 @@ enum HeadType : int {
 };
 
 struct ParaWalkParams {
-  int walk_type = kTrot;
+  WalkType walk_type = WalkType::kTrot;
   double forward_cm = 0.0;    // per step (half locus cycle); back is negative
   double left_cm = 0.0;       // per step; right is negative
   double turn_ccw_deg = 0.0;  // per step; clockwise is negative
@@ -74,23 +67,23 @@ struct ParaWalkParams {
 // The appendix table defaults of a walk type, with zero motion and no head
 // action. Fast trot and trot have tables; the kick and head-only types take
 // the trot stance (their leg fields have no effect).
-ParaWalkParams default_params(int walk_type);
+ParaWalkParams default_params(WalkType walk_type);
 
 // makeParaWalk(Forward, Left, turnCCW): trot defaults, no head movement.
 ParaWalkParams make_para_walk(double forward_cm, double left_cm, double turn_ccw_deg);
 
-// makeParaHead(hType, tilt, pan): head only (walk type 1000); the legs go on
+// makeParaHead(hType, tilt, pan): head only (WalkType::kHeadOnly, the seed's 1000); the legs go on
 // with the current walk and rest at its last home position when it ends.
 ParaWalkParams make_para_head(int head_type, double tilt_deg, double pan_deg);
 
 // makeParaWalk(walkType, Forward, Left, turnCCW, hF, hB, hdF, hdB, ffO, fsO,
 // bfO, bsO): PG from the walk type's table, head not used.
-ParaWalkParams make_para_walk(int walk_type, double forward_cm, double left_cm, double turn_ccw_deg, double hf_mm,
+ParaWalkParams make_para_walk(WalkType walk_type, double forward_cm, double left_cm, double turn_ccw_deg, double hf_mm,
                               double hb_mm, double hdf_mm, double hdb_mm, double ffo_mm, double fso_mm, double bfo_mm,
                               double bso_mm);
 
 // The full form, in the seed's argument order.
-ParaWalkParams make_para_walk(int walk_type, double forward_cm, double left_cm, double turn_ccw_deg, int pg,
+ParaWalkParams make_para_walk(WalkType walk_type, double forward_cm, double left_cm, double turn_ccw_deg, int pg,
                               double hf_mm, double hb_mm, double hdf_mm, double hdb_mm, double ffo_mm, double fso_mm,
                               double bfo_mm, double bso_mm, int head_type, double tilt_deg, double pan_deg,
                               double mouth_deg);

@@ -11,7 +11,7 @@ bool leads(int leg) { return leg == body::kFrontLeft || leg == body::kRearRight;
 
 }  // namespace
 
-PWalk::PWalk(const PWalkConfig& config) : config_(config), active_(default_params(kTrot)) {
+PWalk::PWalk(const PWalkConfig& config) : config_(config), active_(default_params(WalkType::kTrot)) {
   // Start standing: every paw at its home on the ground, body level at the
   // trot stance.
   const double pitch = body::body_pitch_rad(active_.hf_mm, active_.hb_mm);
@@ -30,7 +30,7 @@ PWalk::PWalk(const PWalkConfig& config) : config_(config), active_(default_param
 void PWalk::request(const ParaWalkParams& params) {
   last_request_status_ = validate(params);
   if (!last_request_status_.ok()) return;
-  if (params.walk_type != kHeadOnly) {
+  if (params.walk_type != WalkType::kHeadOnly) {
     pending_legs_ = params;
     has_pending_legs_ = true;
   }
@@ -43,7 +43,7 @@ void PWalk::request(const ParaWalkParams& params) {
 void PWalk::start_half_cycle() {
   const ParaWalkParams& p = pending_legs_;
   has_pending_legs_ = false;
-  if (p.walk_type == kKick) {
+  if (p.walk_type == WalkType::kKick) {
     kick_frame_ = 0;
     return;
   }
@@ -64,7 +64,7 @@ void PWalk::walk_frame(FrameTrace* trace) {
   const ParaWalkParams& p = active_;
   ++frame_in_half_;
   const int t = half_ * p.pg + frame_in_half_;  // 1..2PG
-  const double canter = p.walk_type == kFastTrot ? canter_offset_mm(p.pg, t) : 0.0;
+  const double canter = p.walk_type == WalkType::kFastTrot ? canter_offset_mm(p.pg, t) : 0.0;
   const double hf = p.hf_mm + canter, hb = p.hb_mm + canter;
   const double pitch = body::body_pitch_rad(p.hf_mm, p.hb_mm);  // the canter lifts both ends alike
   trace->walking = true;
@@ -116,7 +116,7 @@ std::array<JointFrame, kFramesPerTick> PWalk::next_tick() {
       if (++kick_frame_ == kKickFrames) kick_frame_ = -1;
     } else if (stepping_) {
       walk_frame(&trace);
-      const OdometryCalibration& cal = config_.calibration[active_.walk_type == kFastTrot ? 0 : 1];
+      const OdometryCalibration& cal = config_.calibration[active_.walk_type == WalkType::kFastTrot ? 0 : 1];
       const double pg = active_.pg;
       const double forward_m = (cal.forward_gain * step_motion_.forward_mm * 0.1 + cal.forward_offset_cm) * 0.01;
       const double left_m = (cal.left_gain * step_motion_.left_mm * 0.1 + cal.left_offset_cm) * 0.01;

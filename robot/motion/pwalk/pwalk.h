@@ -15,7 +15,7 @@
 // that half cycle, during which later requests only replace the pending one.
 // With nothing pending at a home position the legs stand still there. Walk
 // type 2 (kick.h) plays its two poses (kKickFrames) and then holds the last;
-// walk type 1000 (make_para_head) never touches the legs: a walk in
+// WalkType::kHeadOnly (make_para_head) never touches the legs: a walk in
 // progress finishes its half cycle and the legs then hold their last home
 // pose. Paw targets go through the ground-to-leg transform
 // (common/body/body_geometry.h) and IK (common/body/leg_kinematics.h); an unreachable target is clamped and flagged

@@ -59,7 +59,7 @@ TEST(BadSamples, LegFramesAndWalkTypeReachTheWorldAndNanLegsAreRefused) {
   const auto rc = worldsim::to_robot_command(c, &why);
   ASSERT_TRUE(rc.has_value()) << why;
   EXPECT_TRUE(rc->has_leg_frames);
-  EXPECT_EQ(rc->walk_type, 2);
+  EXPECT_EQ(rc->walk_type, WalkType::kKick);
   EXPECT_NEAR(rc->leg_frames[0][4], 0.1, 1e-6);
   EXPECT_NEAR(rc->leg_frames[4][4], 0.5, 1e-6);
   c.frames()[3].leg_rad()[7] = std::numeric_limits<float>::quiet_NaN();

@@ -66,7 +66,7 @@ TEST(WalkConfig, ProfileByNameOrFileSetsWalkTypePgStanceAndCalibration) {
   ASSERT_TRUE(named.ok()) << named.status().message();
   ASSERT_TRUE(named->walk.profile.has_value());
   EXPECT_EQ(named->walk.profile->name, "quick");
-  EXPECT_EQ(named->walk.walk_type, 0);  // the profile's, not the team's
+  EXPECT_EQ(named->walk.walk_type, WalkType::kFastTrot);  // the profile's, not the team's
   EXPECT_EQ(named->walk.pg, 55);
   EXPECT_DOUBLE_EQ(named->walk.max_forward_m_per_step, 0.1);
   EXPECT_DOUBLE_EQ(named->walk.profile->hf_mm, 75.0);

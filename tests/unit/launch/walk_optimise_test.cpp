@@ -78,7 +78,7 @@ TEST(WalkCalibrationFit, LineFitIsExactOnALine) {
 }
 
 TEST(WalkSearch, VectorRoundTripAndPgRoundedToAMultipleOfFive) {
-  const pw::ParaWalkParams d = pw::default_params(pw::kFastTrot);
+  const pw::ParaWalkParams d = pw::default_params(WalkType::kFastTrot);
   const pw::ParaWalkParams back = from_search_vector(to_search_vector(d), d);
   EXPECT_EQ(to_search_vector(back), to_search_vector(d));
   std::vector<double> x = to_search_vector(d);
@@ -88,7 +88,7 @@ TEST(WalkSearch, VectorRoundTripAndPgRoundedToAMultipleOfFive) {
 
 TEST(WalkSearch, ConstraintsRefuseInterferingPitchedAndInvalidStances) {
   const WalkOptimiseSpec spec;
-  pw::ParaWalkParams p = pw::default_params(pw::kFastTrot);
+  pw::ParaWalkParams p = pw::default_params(WalkType::kFastTrot);
   p.forward_cm = 10.0;
   EXPECT_EQ(static_violation(p, spec), "");
   pw::ParaWalkParams close = p;

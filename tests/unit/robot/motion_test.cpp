@@ -34,7 +34,7 @@ TEST(RobotMotion, OdometryIsCappedByTheBodySpeedLimits) {
   EXPECT_NEAR(out.odometry.dx_m, model.walk.max_forward_mps * 0.04, 1e-12);
   EXPECT_NEAR(out.odometry.dy_m, -model.walk.max_left_mps * 0.04, 1e-12);
   EXPECT_NEAR(out.odometry.dheading_rad, -model.walk.max_turn_radps * 0.04, 1e-12);
-  c.walk_type = kHeadOnlyWalkType;
+  c.walk_type = WalkType::kHeadOnly;
   EXPECT_DOUBLE_EQ(run_motion(c, JointAngles(), model, team).odometry.dx_m, 0.0);
 }
 

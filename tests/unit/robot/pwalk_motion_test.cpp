@@ -13,10 +13,10 @@ namespace {
 
 TEST(PWalkMotion, CommandBecomesTheSeedsUnitsWithTheTeamsPg) {
   TeamWalkDef team;
-  team.walk_type = 0;
+  team.walk_type = WalkType::kFastTrot;
   team.pg = 65;
   WalkCommand c;
-  c.walk_type = 0;
+  c.walk_type = WalkType::kFastTrot;
   c.forward_m_per_step = 0.08;
   c.left_m_per_step = -0.02;
   c.turn_ccw_rad_per_step = deg_to_rad(15.0);
@@ -25,7 +25,7 @@ TEST(PWalkMotion, CommandBecomesTheSeedsUnitsWithTheTeamsPg) {
   c.head_tilt_rad = deg_to_rad(-20.0);
   c.head_pan_rad = deg_to_rad(30.0);
   const pwalk::ParaWalkParams p = to_para_walk(c, team);
-  EXPECT_EQ(p.walk_type, pwalk::kFastTrot);
+  EXPECT_EQ(p.walk_type, WalkType::kFastTrot);
   EXPECT_EQ(p.pg, 65);
   EXPECT_NEAR(p.forward_cm, 8.0, 1e-9);
   EXPECT_NEAR(p.left_cm, -2.0, 1e-9);
@@ -52,8 +52,8 @@ TEST(PWalkMotion, OtherStepPeriodKeepsTheVelocityAndRangesAreClamped) {
   EXPECT_DOUBLE_EQ(p.left_cm, -8.0);
   EXPECT_DOUBLE_EQ(p.turn_ccw_deg, 60.0);
   EXPECT_TRUE(pwalk::validate(p).ok());
-  c.walk_type = kHeadOnlyWalkType;
-  EXPECT_EQ(to_para_walk(c, team).walk_type, pwalk::kHeadOnly);
+  c.walk_type = WalkType::kHeadOnly;
+  EXPECT_EQ(to_para_walk(c, team).walk_type, WalkType::kHeadOnly);
   EXPECT_DOUBLE_EQ(to_para_walk(c, team).forward_cm, 0.0);
 }
 
@@ -77,10 +77,10 @@ TEST(PWalkMotion, WalkingMovesTheLegsAndReportsPWalksOdometry) {
 
 TEST(PWalkMotion, WalkProfileGivesTheStanceOfItsWalkTypeOnly) {
   TeamWalkDef walk;
-  walk.walk_type = 0;
+  walk.walk_type = WalkType::kFastTrot;
   walk.pg = 55;
   WalkProfile profile;
-  profile.walk_type = 0;
+  profile.walk_type = WalkType::kFastTrot;
   profile.pg = 55;
   profile.hf_mm = 77;
   profile.hb_mm = 91;
@@ -92,14 +92,14 @@ TEST(PWalkMotion, WalkProfileGivesTheStanceOfItsWalkTypeOnly) {
   profile.bso_mm = 25;
   walk.profile = profile;
   WalkCommand cmd;
-  cmd.walk_type = 0;
+  cmd.walk_type = WalkType::kFastTrot;
   const pwalk::ParaWalkParams p = to_para_walk(cmd, walk);
   EXPECT_EQ(p.pg, 55);
   EXPECT_EQ(p.hf_mm, 77);
   EXPECT_EQ(p.bso_mm, 25);
-  cmd.walk_type = 1;  // the trot keeps its table stance
+  cmd.walk_type = WalkType::kTrot;  // the trot keeps its table stance
   const pwalk::ParaWalkParams trot = to_para_walk(cmd, walk);
-  EXPECT_EQ(trot.hf_mm, pwalk::default_params(pwalk::kTrot).hf_mm);
+  EXPECT_EQ(trot.hf_mm, pwalk::default_params(WalkType::kTrot).hf_mm);
 }
 
 TEST(PWalkMotion, OdometryUsesTheRobotModelsCalibrationAndTheProfilesForItsType) {
@@ -107,7 +107,7 @@ TEST(PWalkMotion, OdometryUsesTheRobotModelsCalibrationAndTheProfilesForItsType)
   model.odometry_calibration[1].forward_gain = 0.5;
   TeamConfig team;  // trot, PG 80
   WalkCommand cmd;
-  cmd.walk_type = 1;
+  cmd.walk_type = WalkType::kTrot;
   cmd.forward_m_per_step = 0.04;
   cmd.step_period_s = 0.64;
   auto forward_after = [&](const TeamConfig& t) {
@@ -118,7 +118,7 @@ TEST(PWalkMotion, OdometryUsesTheRobotModelsCalibrationAndTheProfilesForItsType)
   };
   const double half = forward_after(team);
   WalkProfile profile = WalkProfile();
-  profile.walk_type = 1;
+  profile.walk_type = WalkType::kTrot;
   profile.pg = 80;
   profile.hf_mm = 100;
   profile.hb_mm = 120;

@@ -244,7 +244,7 @@ struct InProcessMatch {
     for (int id = 0; id < kMaxRobots; ++id) {
       if (in.tick % 60 == 0) {
         const bool kick = id == 0 ? in.tick % 120 == 0 : rng.bernoulli(0.15);
-        plans[id] = pw::default_params(kick ? pw::kKick : pw::kTrot);
+        plans[id] = pw::default_params(kick ? WalkType::kKick : WalkType::kTrot);
         plans[id].forward_cm = rng.uniform(-6, 10);
         plans[id].left_cm = rng.uniform(-4, 4);
         plans[id].turn_ccw_deg = rng.uniform(-30, 30);

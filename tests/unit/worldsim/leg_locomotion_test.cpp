@@ -17,7 +17,7 @@ namespace {
 
 namespace pw = legged::robot::pwalk;
 
-pw::ParaWalkParams walk(int type, double fwd, double left, double turn) {
+pw::ParaWalkParams walk(WalkType type, double fwd, double left, double turn) {
   pw::ParaWalkParams p = pw::default_params(type);
   p.forward_cm = fwd;
   p.left_cm = left;
@@ -48,7 +48,7 @@ TEST(LegLocomotion, StandingPosePutsEveryPawOnTheGroundAtItsHome) {
   pw::PWalk copy = pwalk;
   const auto frames = copy.next_tick();
   const GroundContact c = ground_contact(paws_in_body(frames[0].leg_rad), 1.0);
-  const pw::ParaWalkParams p = pw::default_params(pw::kTrot);
+  const pw::ParaWalkParams p = pw::default_params(WalkType::kTrot);
   EXPECT_NEAR(c.pitch_rad, body::body_pitch_rad(p.hf_mm, p.hb_mm), 1e-6);
   for (int leg = 0; leg < 4; ++leg) {
     EXPECT_TRUE(c.on_ground[leg]) << leg;
@@ -64,7 +64,7 @@ TEST(LegLocomotion, StandingPosePutsEveryPawOnTheGroundAtItsHome) {
 TEST(LegLocomotion, LiftedPawIsNotOnTheGround) {
   pw::PWalk pwalk;
   for (int t = 0; t < 30; ++t) {
-    pwalk.request(walk(pw::kTrot, 6.0, 0.0, 0.0));
+    pwalk.request(walk(WalkType::kTrot, 6.0, 0.0, 0.0));
     const auto frames = pwalk.next_tick();
     const GroundContact c = ground_contact(paws_in_body(frames[4].leg_rad), 1.0);
     for (int leg = 0; leg < 4; ++leg) {
@@ -95,10 +95,10 @@ TEST(LegLocomotion, RigidMotionRecoversAKnownPlanarMove) {
 
 TEST(LegLocomotion, TrotStrideMovesTheBodyByTheStepForwardAndSideways) {
   // 40 ticks = 1600 ms = 2.5 steps of 640 ms: 25 cm at 10 cm per step.
-  const PlanarMotion f = walk_legs(walk(pw::kTrot, 10.0, 0.0, 0.0), 5000.0, 32, 40);
+  const PlanarMotion f = walk_legs(walk(WalkType::kTrot, 10.0, 0.0, 0.0), 5000.0, 32, 40);
   EXPECT_NEAR(f.dx_m, 0.25, 0.01);
   EXPECT_NEAR(f.dy_m, 0.0, 0.002);
-  const PlanarMotion s = walk_legs(walk(pw::kTrot, 0.0, 4.0, 0.0), 5000.0, 32, 40);
+  const PlanarMotion s = walk_legs(walk(WalkType::kTrot, 0.0, 4.0, 0.0), 5000.0, 32, 40);
   EXPECT_NEAR(s.dy_m, 0.10, 0.005);
   EXPECT_NEAR(s.dx_m, 0.0, 0.002);
 }
@@ -106,15 +106,15 @@ TEST(LegLocomotion, TrotStrideMovesTheBodyByTheStepForwardAndSideways) {
 TEST(LegLocomotion, TurningStrideTurnsTheBodyLessThanAskedBecausePawsLieOutsideTheJointCircle) {
   // PWalk strokes each paw by T x 88.5 mm (the joint circle) but the trot's
   // paws stand about 120 mm from the centre.
-  const PlanarMotion t = walk_legs(walk(pw::kTrot, 0.0, 0.0, 20.0), 5000.0, 32, 40);
+  const PlanarMotion t = walk_legs(walk(WalkType::kTrot, 0.0, 0.0, 20.0), 5000.0, 32, 40);
   const double asked = deg_to_rad(20.0) * 2.5;
   EXPECT_GT(t.dheading_rad, 0.6 * asked);
   EXPECT_LT(t.dheading_rad, 0.85 * asked);
 }
 
 TEST(LegLocomotion, SlowMotorsLoseStrideInsteadOfGainingSpeed) {
-  const PlanarMotion fast = walk_legs(walk(pw::kTrot, 10.0, 0.0, 0.0), 5000.0, 32, 80);
-  const PlanarMotion slow = walk_legs(walk(pw::kTrot, 10.0, 0.0, 0.0), 200.0, 32, 80);
+  const PlanarMotion fast = walk_legs(walk(WalkType::kTrot, 10.0, 0.0, 0.0), 5000.0, 32, 80);
+  const PlanarMotion slow = walk_legs(walk(WalkType::kTrot, 10.0, 0.0, 0.0), 200.0, 32, 80);
   EXPECT_GT(slow.dx_m, 0.0);
   EXPECT_LT(slow.dx_m, 0.9 * fast.dx_m);
 }
@@ -133,7 +133,7 @@ std::unique_ptr<World> legs_world(const Pose2D& pose, double kick_p = 0.8) {
   return w;
 }
 
-RobotCommand legs_command(const std::array<pw::JointFrame, 5>& frames, int walk_type) {
+RobotCommand legs_command(const std::array<pw::JointFrame, 5>& frames, WalkType walk_type) {
   RobotCommand c;
   c.present = true;
   c.has_leg_frames = true;
@@ -147,8 +147,8 @@ TEST(LegLocomotionWorld, BodyWalksOnItsLegsAndStandsWithoutLegFrames) {
   pw::PWalk pwalk;
   std::array<RobotCommand, kMaxRobots> cmds{};
   for (int t = 0; t < 100; ++t) {  // 4 s at 10 cm per 0.64 s step
-    pwalk.request(walk(pw::kTrot, 10.0, 0.0, 0.0));
-    cmds[0] = legs_command(pwalk.next_tick(), pw::kTrot);
+    pwalk.request(walk(WalkType::kTrot, 10.0, 0.0, 0.0));
+    cmds[0] = legs_command(pwalk.next_tick(), WalkType::kTrot);
     w->step(cmds);
   }
   const Pose2D after = w->robot(0).pose;
@@ -170,11 +170,11 @@ Vec2 kick_ball(double success_p, double ball_ahead_m, int* kicks) {
   w->place_ball({0.12 + ball_ahead_m, 0.0});
   pw::PWalk pwalk;
   std::array<RobotCommand, kMaxRobots> cmds{};
-  pw::ParaWalkParams kick = pw::default_params(pw::kTrot);
-  kick.walk_type = pw::kKick;
+  pw::ParaWalkParams kick = pw::default_params(WalkType::kTrot);
+  kick.walk_type = WalkType::kKick;
   for (int t = 0; t < 15; ++t) {
     if (t == 0) pwalk.request(kick);
-    cmds[0] = legs_command(pwalk.next_tick(), t < 12 ? pw::kKick : pw::kTrot);
+    cmds[0] = legs_command(pwalk.next_tick(), t < 12 ? WalkType::kKick : WalkType::kTrot);
     w->step(cmds);
   }
   *kicks = w->robot(0).kicks;
@@ -205,12 +205,12 @@ TEST(LegLocomotionWorld, KickComesFromTheLegFramesNotTheWalkType) {
   auto w = legs_world({0.0, 0.0, 0.0}, 1.0);
   w->place_ball({0.165, 0.0});
   pw::PWalk pwalk;
-  pw::ParaWalkParams kick = pw::default_params(pw::kTrot);
-  kick.walk_type = pw::kKick;
+  pw::ParaWalkParams kick = pw::default_params(WalkType::kTrot);
+  kick.walk_type = WalkType::kKick;
   pwalk.request(kick);
   std::array<RobotCommand, kMaxRobots> cmds{};
   for (int t = 0; t < 12; ++t) {
-    cmds[0] = legs_command(pwalk.next_tick(), pw::kTrot);  // mislabelled: a trot
+    cmds[0] = legs_command(pwalk.next_tick(), WalkType::kTrot);  // mislabelled: a trot
     w->step(cmds);
   }
   EXPECT_EQ(w->robot(0).kicks, 1);
@@ -219,8 +219,8 @@ TEST(LegLocomotionWorld, KickComesFromTheLegFramesNotTheWalkType) {
   pw::PWalk walker;
   for (int t = 0; t < 50; ++t) {
     trot->place_ball(trot->robot(0).pose.to_parent({0.165, 0.0}));  // held at the chest
-    walker.request(walk(pw::kFastTrot, 10.0, 0.0, 0.0));
-    cmds[0] = legs_command(walker.next_tick(), pw::kKick);  // mislabelled: a kick
+    walker.request(walk(WalkType::kFastTrot, 10.0, 0.0, 0.0));
+    cmds[0] = legs_command(walker.next_tick(), WalkType::kKick);  // mislabelled: a kick
     trot->step(cmds);
   }
   EXPECT_EQ(trot->robot(0).kicks + trot->robot(0).failed_kicks, 0);
@@ -239,12 +239,12 @@ TEST(LegLocomotionWorld, KickSucceedsAboutAsOftenAsConfigured) {
     w.place_robot(0, {0.0, 0.0, 0.0});
     w.place_ball({0.165, 0.0});
     pw::PWalk pwalk;
-    pw::ParaWalkParams kick = pw::default_params(pw::kTrot);
-    kick.walk_type = pw::kKick;
+    pw::ParaWalkParams kick = pw::default_params(WalkType::kTrot);
+    kick.walk_type = WalkType::kKick;
     pwalk.request(kick);
     std::array<RobotCommand, kMaxRobots> cmds{};
     for (int t = 0; t < 12; ++t) {
-      cmds[0] = legs_command(pwalk.next_tick(), pw::kKick);
+      cmds[0] = legs_command(pwalk.next_tick(), WalkType::kKick);
       w.step(cmds);
     }
     hits += w.robot(0).kicks;

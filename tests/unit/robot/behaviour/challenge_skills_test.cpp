@@ -179,7 +179,7 @@ TEST_F(ChallengeSkillsTest, ShootKicksForTheKickTicks) {
   int ticks = 0;
   do {
     s = step_skill(ChallengeSkill::kShoot, in, &m);
-    EXPECT_EQ(s.walk.walk_type, skills::kKickWalkType);
+    EXPECT_EQ(s.walk.walk_type, WalkType::kKick);
     ++ticks;
   } while (s.result == SkillResult::kRunning && ticks < 100);
   EXPECT_EQ(ticks, skills::kKickTicks);

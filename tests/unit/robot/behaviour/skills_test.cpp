@@ -176,7 +176,7 @@ TEST(KickBall, LosingSightTrapsFeelsTheBallAndKicksWithWalkTypeTwo) {
   int kick_ticks = 0;
   for (int i = 0; i < 100 && kick.running(); ++i) {
     c = kick.step(w, felt, w.target_goal.relative_m, ctx);
-    if (c.walk_type == kKickWalkType) ++kick_ticks;
+    if (c.walk_type == WalkType::kKick) ++kick_ticks;
   }
   EXPECT_EQ(kick.phase(), KickPhase::kDone);
   EXPECT_GE(kick_ticks, kKickTicks - 1);

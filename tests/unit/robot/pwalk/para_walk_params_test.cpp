@@ -13,8 +13,8 @@ namespace legged::robot::pwalk {
 namespace {
 
 TEST(ParaWalkParams, FastTrotDefaultsAreTheAppendixTable) {
-  const ParaWalkParams p = default_params(kFastTrot);
-  EXPECT_EQ(p.walk_type, 0);
+  const ParaWalkParams p = default_params(WalkType::kFastTrot);
+  EXPECT_EQ(p.walk_type, WalkType::kFastTrot);
   EXPECT_EQ(p.pg, 65);
   EXPECT_EQ(p.hf_mm, 73);
   EXPECT_EQ(p.hb_mm, 97);
@@ -27,8 +27,8 @@ TEST(ParaWalkParams, FastTrotDefaultsAreTheAppendixTable) {
 }
 
 TEST(ParaWalkParams, TrotDefaultsAreTheAppendixTable) {
-  const ParaWalkParams p = default_params(kTrot);
-  EXPECT_EQ(p.walk_type, 1);
+  const ParaWalkParams p = default_params(WalkType::kTrot);
+  EXPECT_EQ(p.walk_type, WalkType::kTrot);
   EXPECT_EQ(p.pg, 80);
   EXPECT_EQ(p.hf_mm, 100);
   EXPECT_EQ(p.hb_mm, 120);
@@ -42,7 +42,7 @@ TEST(ParaWalkParams, TrotDefaultsAreTheAppendixTable) {
 
 TEST(ParaWalkParams, SimpleWalkFactoryUsesTrotDefaultsAndNoHead) {
   const ParaWalkParams p = make_para_walk(4.0, -1.5, 10.0);
-  EXPECT_EQ(p.walk_type, kTrot);
+  EXPECT_EQ(p.walk_type, WalkType::kTrot);
   EXPECT_EQ(p.forward_cm, 4.0);
   EXPECT_EQ(p.left_cm, -1.5);
   EXPECT_EQ(p.turn_ccw_deg, 10.0);
@@ -52,7 +52,7 @@ TEST(ParaWalkParams, SimpleWalkFactoryUsesTrotDefaultsAndNoHead) {
 
 TEST(ParaWalkParams, HeadFactoryIsHeadOnly) {
   const ParaWalkParams p = make_para_head(kHeadRelative, 5.0, -7.0);
-  EXPECT_EQ(p.walk_type, kHeadOnly);
+  EXPECT_EQ(p.walk_type, WalkType::kHeadOnly);
   EXPECT_EQ(p.head_type, kHeadRelative);
   EXPECT_EQ(p.tilt_deg, 5.0);
   EXPECT_EQ(p.pan_deg, -7.0);
@@ -60,7 +60,7 @@ TEST(ParaWalkParams, HeadFactoryIsHeadOnly) {
 }
 
 TEST(ParaWalkParams, TwelveArgumentFormTakesPgFromTheWalkTypeTable) {
-  const ParaWalkParams p = make_para_walk(kFastTrot, 4, 0, 0, 70, 95, 14, 17, 30, 18, -30, 22);
+  const ParaWalkParams p = make_para_walk(WalkType::kFastTrot, 4, 0, 0, 70, 95, 14, 17, 30, 18, -30, 22);
   EXPECT_EQ(p.pg, 65);
   EXPECT_EQ(p.hf_mm, 70);
   EXPECT_EQ(p.hb_mm, 95);
@@ -75,8 +75,8 @@ TEST(ParaWalkParams, TwelveArgumentFormTakesPgFromTheWalkTypeTable) {
 
 TEST(ParaWalkParams, FullFormMatchesTheSeedExampleCall) {
   // makeParaWalk(0,4,0,0,65,73,97,16,19,33,20,-35,20,1,1,2,0), seed chapter 6.
-  const ParaWalkParams p = make_para_walk(0, 4, 0, 0, 65, 73, 97, 16, 19, 33, 20, -35, 20, 1, 1, 2, 0);
-  ParaWalkParams expected = default_params(kFastTrot);
+  const ParaWalkParams p = make_para_walk(WalkType::kFastTrot, 4, 0, 0, 65, 73, 97, 16, 19, 33, 20, -35, 20, 1, 1, 2, 0);
+  ParaWalkParams expected = default_params(WalkType::kFastTrot);
   expected.forward_cm = 4;
   expected.head_type = kHeadRelative;
   expected.tilt_deg = 1;
@@ -92,13 +92,13 @@ TEST(ParaWalkParams, FullFormMatchesTheSeedExampleCall) {
 }
 
 TEST(ParaWalkValidate, AcceptsEveryWalkTypesDefaults) {
-  for (int type : {kFastTrot, kTrot, kKick, kHeadOnly}) {
-    EXPECT_TRUE(validate(default_params(type)).ok()) << type << ": " << validate(default_params(type)).message();
+  for (WalkType type : {WalkType::kFastTrot, WalkType::kTrot, WalkType::kKick, WalkType::kHeadOnly}) {
+    EXPECT_TRUE(validate(default_params(type)).ok()) << walk_type_name(type) << ": " << validate(default_params(type)).message();
   }
 }
 
 TEST(ParaWalkValidate, AcceptsAKickWithAllOtherParametersZero) {
-  ParaWalkParams p = make_para_walk(kKick, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
+  ParaWalkParams p = make_para_walk(WalkType::kKick, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
   EXPECT_TRUE(validate(p).ok()) << validate(p).message();
 }
 
@@ -120,8 +120,8 @@ void expect_refused_naming(const ParaWalkParams& base, const std::vector<BadCase
 TEST(ParaWalkValidate, RefusesEachBadParameterNamingIt) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  expect_refused_naming(default_params(kTrot), {
-                                                   {"walk_type", [](ParaWalkParams& p) { p.walk_type = 3; }},
+  expect_refused_naming(default_params(WalkType::kTrot), {
+                                                   {"walk_type", [](ParaWalkParams& p) { p.walk_type = static_cast<WalkType>(3); }},
                                                    {"forward_cm", [&](ParaWalkParams& p) { p.forward_cm = nan; }},
                                                    {"forward_cm", [](ParaWalkParams& p) { p.forward_cm = 25; }},
                                                    {"left_cm", [&](ParaWalkParams& p) { p.left_cm = inf; }},
@@ -151,7 +151,7 @@ TEST(ParaWalkValidate, RefusesEachBadParameterNamingIt) {
 
 TEST(ParaWalkValidate, RefusesNonFiniteLegFieldsEvenWhereTheyHaveNoEffect) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  expect_refused_naming(default_params(kKick), {{"hf_mm", [&](ParaWalkParams& p) { p.hf_mm = nan; }},
+  expect_refused_naming(default_params(WalkType::kKick), {{"hf_mm", [&](ParaWalkParams& p) { p.hf_mm = nan; }},
                                                 {"forward_cm", [&](ParaWalkParams& p) { p.forward_cm = nan; }}});
   expect_refused_naming(make_para_head(kHeadAbsolute, 0, 0),
                         {{"bso_mm", [&](ParaWalkParams& p) { p.bso_mm = nan; }},
@@ -159,7 +159,7 @@ TEST(ParaWalkValidate, RefusesNonFiniteLegFieldsEvenWhereTheyHaveNoEffect) {
 }
 
 TEST(ParaWalkValidate, PgMessageSaysWhatIsWrong) {
-  ParaWalkParams p = default_params(kFastTrot);
+  ParaWalkParams p = default_params(WalkType::kFastTrot);
   p.pg = 63;
   EXPECT_EQ(validate(p).message(), "pg: 63 is not a positive multiple of 5");
 }

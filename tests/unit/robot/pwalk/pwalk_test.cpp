@@ -62,7 +62,7 @@ TEST(PWalk, ForwardGroundStrokeMovesThePawBackAtConstantSpeed) {
 
 TEST(PWalk, GroundStrokeLastsAsLongAsTheAirReturn) {
   PWalk walk;
-  const ParaWalkParams p = make_para_walk(kFastTrot, 4, 0, 0, 73, 97, 16, 19, 33, 20, -35, 20);  // PG 65
+  const ParaWalkParams p = make_para_walk(WalkType::kFastTrot, 4, 0, 0, 73, 97, 16, 19, 33, 20, -35, 20);  // PG 65
   const std::vector<Sample> s = run(walk, p, 26);  // 130 frames = one cycle
   int ground = 0, air = 0;
   for (const Sample& x : s) (on_ground(x.trace.paw[body::kRearLeft]) ? ground : air)++;
@@ -141,11 +141,11 @@ double stance_body_height_range_mm(const ParaWalkParams& p) {
 }
 
 TEST(PWalk, CanterRaisesAndLowersTheBodyTenMillimetresForFastTrotOnly) {
-  ParaWalkParams fast = default_params(kFastTrot);
+  ParaWalkParams fast = default_params(WalkType::kFastTrot);
   fast.forward_cm = 4.0;
   EXPECT_NEAR(stance_body_height_range_mm(fast), 10.0, 0.01);
   ParaWalkParams trot = fast;
-  trot.walk_type = kTrot;
+  trot.walk_type = WalkType::kTrot;
   EXPECT_NEAR(stance_body_height_range_mm(trot), 0.0, 1e-6);
 }
 
@@ -193,7 +193,7 @@ TEST(PWalk, HeadOnlyRequestLeavesLegsAtTheirLastHomePosition) {
 TEST(PWalk, KickPlaysItsTwoPosesInSequence) {
   PWalk walk;
   ParaWalkParams kick;
-  kick.walk_type = kKick;
+  kick.walk_type = WalkType::kKick;
   const std::vector<Sample> s = run(walk, kick, 12);  // 60 frames from standing
   for (int i = 0; i < kKickFramesPerSet; ++i) EXPECT_EQ(s[i].joints.leg_rad, kick_sets_rad()[0]);
   for (int i = kKickFramesPerSet; i < kKickFrames; ++i) EXPECT_EQ(s[i].joints.leg_rad, kick_sets_rad()[1]);
@@ -214,7 +214,7 @@ TEST(PWalk, InvalidRequestIsRefusedAndThePreviousOneStays) {
 
 TEST(PWalk, OdometrySumsToTheCommandedStepPerStepPeriod) {
   PWalk walk;
-  const ParaWalkParams p = make_para_walk(0, 4, 0, 0, 65, 73, 97, 16, 19, 33, 20, -35, 20, 0, 0, 0, 0);
+  const ParaWalkParams p = make_para_walk(WalkType::kFastTrot, 4, 0, 0, 65, 73, 97, 16, 19, 33, 20, -35, 20, 0, 0, 0, 0);
   double x = 0, y = 0, heading = 0;
   for (int tick = 0; tick < 13; ++tick) {  // 65 frames = 0.52 s = one step
     walk.request(p);
@@ -231,9 +231,9 @@ TEST(PWalk, OdometrySumsToTheCommandedStepPerStepPeriod) {
 
 TEST(PWalk, OdometryGoesThroughTheCalibration) {
   PWalkConfig config;
-  config.calibration[kTrot].forward_gain = 0.5;
-  config.calibration[kTrot].turn_gain = 2.0;
-  config.calibration[kFastTrot].forward_gain = 3.0;  // another walk type's: not used
+  config.calibration[gait_index(WalkType::kTrot)].forward_gain = 0.5;
+  config.calibration[gait_index(WalkType::kTrot)].turn_gain = 2.0;
+  config.calibration[gait_index(WalkType::kFastTrot)].forward_gain = 3.0;  // another walk type's: not used
   PWalk walk(config);
   double x = 0, heading = 0;
   for (int tick = 0; tick < 16; ++tick) {  // one 80-frame trot step
@@ -252,7 +252,7 @@ TEST(PWalk, SameRequestsGiveTheSameFrames) {
     for (int tick = 0; tick < 200; ++tick) {
       const double f = 4.0 * std::sin(tick * 0.05);
       w.request(tick % 50 < 25 ? make_para_walk(f, 1.0, -10.0)
-                               : make_para_walk(kFastTrot, f, 0, 15, 73, 97, 16, 19, 33, 20, -35, 20));
+                               : make_para_walk(WalkType::kFastTrot, f, 0, 15, 73, 97, 16, 19, 33, 20, -35, 20));
       if (tick % 7 == 0) w.request(make_para_head(kHeadRelative, -3, 4));
       for (const JointFrame& j : w.next_tick()) out.push_back(j);
     }
@@ -277,7 +277,7 @@ TEST(PWalk, SameRequestsGiveTheSameFrames) {
 TEST(PWalk, AppendixStrokesStayInsideTheWorkspaceOnTheGround) {
   for (const ParaWalkParams& p : {make_para_walk(4, 0, 0), make_para_walk(0, 4, 0), make_para_walk(0, -4, 0),
                                   make_para_walk(0, 0, 30), make_para_walk(-4, 0, 0), make_para_walk(3, 2, -20)}) {
-    for (int type : {kFastTrot, kTrot}) {
+    for (WalkType type : {WalkType::kFastTrot, WalkType::kTrot}) {
       ParaWalkParams q = default_params(type);
       q.forward_cm = p.forward_cm;
       q.left_cm = p.left_cm;
@@ -285,9 +285,9 @@ TEST(PWalk, AppendixStrokesStayInsideTheWorkspaceOnTheGround) {
       PWalk walk;
       for (const Sample& x : run(walk, q, 40)) {
         for (int leg = 0; leg < body::kNumLegs; ++leg) {
-          const bool allowed = type == kFastTrot && !on_ground(x.trace.paw[leg]);
+          const bool allowed = type == WalkType::kFastTrot && !on_ground(x.trace.paw[leg]);
           if (!allowed) {
-            EXPECT_FALSE(x.trace.clamped[leg]) << type << " leg " << leg << " step " << x.trace.step;
+            EXPECT_FALSE(x.trace.clamped[leg]) << walk_type_name(type) << " leg " << leg << " step " << x.trace.step;
           }
         }
       }
