@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "common/config/config_paths.h"
 
 namespace legged::referee {
@@ -67,7 +69,11 @@ TEST(ShootoutKick, AGoalieThatPlaysItsRoleSavesMoreThanOneHeldOnItsLine) {
 }
 
 TEST(ShootoutKick, KickSeedsDifferBySideAndNumber) {
-  EXPECT_EQ(kick_seed(5, 0, 1), kick_seed(5, 0, 1));
+  std::set<uint64_t> seen;
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 1; k <= 60; ++k) seen.insert(kick_seed(5, side, k));
+  }
+  EXPECT_EQ(seen.size(), 120u);
   EXPECT_NE(kick_seed(5, 0, 1), kick_seed(5, 1, 1));
   EXPECT_NE(kick_seed(5, 0, 1), kick_seed(5, 0, 2));
   EXPECT_NE(kick_seed(5, 0, 1), kick_seed(6, 0, 1));
