@@ -1,5 +1,6 @@
 # legged_common: pure shared libraries (no DDS): geometry, field model,
-# configuration loading, RNG streams, and (legged_matchlog) the match log.
+# configuration loading, RNG streams. matchlog/ (legged_matchlog) is the
+# match log's library.
 add_library(legged_common STATIC
   config/config_reader.cpp
   config/config_paths.cpp
@@ -10,7 +11,7 @@ add_library(legged_common STATIC
   field/kickoff.cpp
   journal/journal.cpp)
 target_include_directories(legged_common PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_common PUBLIC yaml-cpp legged_matchlog)
+target_link_libraries(legged_common PUBLIC yaml-cpp)
 legged_project_target(legged_common)
 
 add_subdirectory(body)

@@ -3,7 +3,7 @@
 add_library(legged_launch STATIC child_processes.cpp progress_line.cpp match_monitor.cpp match_command.cpp
   fault_schedule.cpp restart_policy.cpp match_result.cpp supervisor.cpp in_process_match.cpp)
 target_include_directories(legged_launch PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_launch PUBLIC legged_dds legged_common legged_referee_core legged_engine
+target_link_libraries(legged_launch PUBLIC legged_dds legged_common legged_matchlog legged_referee_core legged_engine
                       nlohmann_json::nlohmann_json)
 target_link_libraries(legged_launch PUBLIC legged_view)  # legged match --view (view/live_view.h)
 legged_project_target(legged_launch)

@@ -18,7 +18,8 @@ add_executable(integration_tests
   match_log_test.cpp)
 target_link_libraries(integration_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   legged_dds  # teamcomm_test injects TeamMessages itself
-  legged_tournament_idl)  # tournament_test reads TournamentState
+  legged_tournament_idl  # tournament_test reads TournamentState
+  legged_matchlog)  # match_log_test reads the log
 target_include_directories(integration_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(integration_tests PRIVATE LEGGED_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 legged_project_target(integration_tests)
