@@ -6,7 +6,7 @@
 namespace legged::robot {
 namespace {
 
-// The foundation's behaviour behind the Behaviour seam.
+// SimpleBehaviour behind the Behaviour seam.
 class SimpleAdapter : public Behaviour {
  public:
   SimpleAdapter(RobotId id, const TeamConfig& team, const RobotModel& model, double ball_radius_m)

@@ -10,7 +10,7 @@
 //           teammates.
 // make_behaviour picks TeamConfig::behaviour.kind: "seed" (SeedBehaviour:
 // player 1 Goalie, players 2-3 Forwards, seed chapter 8) or "simple" (the
-// foundation's SimpleBehaviour, the baseline). Deterministic: no wall clock,
+// SimpleBehaviour, the baseline). Deterministic: no wall clock,
 // no randomness.
 #pragma once
 

@@ -1,6 +1,6 @@
-// The foundation's simple behaviour: find the ball, get behind it relative
-// to the target goal and push it there. The seed's forward and goalie
-// strategies (chapter 8) replace it later behind the same decide() shape.
+// The simple behaviour, the baseline team: find the ball, get behind it
+// relative to the target goal and push it there. The seed's forward and
+// goalie strategies (chapter 8) sit behind the same decide() shape.
 //
 // REQUIRES: the WorldState of this tick (robot/localisation/world_model.h),
 //           the GameState and the tick. Parameters: TeamConfig::simple

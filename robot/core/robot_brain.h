@@ -80,7 +80,7 @@ struct RobotOutputs {
 
 // The motion stage that turns the WalkCommand into effector frames follows
 // TeamConfig::walk.motion: PWalk (robot/motion/pwalk_motion.h, the default;
-// worlds move bodies by their legs) or the foundation's thin stage
+// worlds move bodies by their legs) or the thin stage
 // (standing legs, odometry = commanded speed, robot/motion/motion.h; for a
 // world run with legs off).
 class RobotBrain {

@@ -1,8 +1,8 @@
-// The robot's world model for the foundation: a pose belief kept by dead
-// reckoning from the kick-off placement, the ball as a field position, and
-// the two goals relative to the robot. The seed's beacon localisation
-// (section 5) replaces the implementation behind the WorldModel interface;
-// WorldState is the seam behaviour reads.
+// The robot's world model: the WorldModel interface that the localisers
+// implement (the seed's beacon localisation of section 5, MCL, and dead
+// reckoning from the kick-off placement below), and WorldState, the pose
+// belief, the ball as a field position and the two goals relative to the
+// robot: the seam behaviour reads.
 //
 // REQUIRES (each tick): the Percepts of the tick's image, the odometry the
 //           motion stage reported for the previous tick (robot frame at the
@@ -85,7 +85,7 @@ struct WorldState {
   BallBelief ball;
   GoalBelief target_goal;
   GoalBelief own_goal;
-  // Added by the localisation issue; every model fills them.
+  // Every model fills these too.
   Pose2D pose_team;             // the pose in the team frame (+x toward the target goal)
   Vec2 ball_team_m;             // ball.field_m in the team frame (valid when ball.known)
   std::array<BeaconBelief, 6> beacons;    // FieldModel::beacons() order
@@ -114,7 +114,7 @@ class WorldModel {
   Belief belief() const;
 };
 
-// The foundation's model: dead reckoning from the kick-off placement.
+// Dead reckoning from the kick-off placement: odometry only, no landmark.
 class DeadReckoningWorldModel : public WorldModel {
  public:
   DeadReckoningWorldModel(RobotId id, const FieldModel& field, double tick_s = kTickS);

@@ -1,5 +1,6 @@
-// The thin motion stage of the foundation, in the place PWalk (seed section
-// 6.2) takes later: same inputs, same output.
+// The thin motion stage, for a world run with legs off (worldsim --legs
+// off): the same inputs and output as the PWalk stage (pwalk_motion.h),
+// with standing legs and odometry equal to the commanded speed.
 //
 // REQUIRES: the WalkCommand of this tick, the current joint readings, the
 //           robot model (head limits and speed, the direct walk's body speed

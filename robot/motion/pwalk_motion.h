@@ -1,7 +1,6 @@
 // The PWalk motion stage: the behaviour's WalkCommand driven through the
 // parameterised walk (seed section 6.2, appendix "ParaWalk Documentation"),
-// in the place of the foundation's thin stage (motion.h): same inputs, same
-// output.
+// with the same inputs and output as the thin stage (motion.h).
 //
 // REQUIRES: one WalkCommand per 40 ms tick (SI per step), the team's walk
 //           section (walk type table and PG) and the robot model (head

@@ -11,7 +11,7 @@
 //           farther out came through a wrong pose (typically a Goalie
 //           turning on the spot) and is told as unknown (ball_known false).
 //           So the teammates' mailboxes, which refuse a report whose ball is
-//           more than 1 m outside, no longer throw away its pose too. Pure.
+//           more than 1 m outside, do not throw away its pose with it. Pure.
 #pragma once
 
 #include "common/core/geometry.h"
