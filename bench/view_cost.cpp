@@ -5,13 +5,16 @@
 // second and the viewed runs' loss against the plain ones (target: at most
 // 5 %).
 //
-//   build/bin/view_cost [--half 600] [--seed 1] [--pairs 1] [--page browser|socket] [--json]
+//   build/bin/view_cost [--half 600] [--seed 1] [--pairs 1] [--page browser|socket]
+//                       [--shows field|all] [--json]
 //
-// --page browser (default): Debian's chromium, headless, on the page with
-// the beliefs and robot 0's camera shown (?beliefs=1&camera=0), drawing on
-// the same cores as the match; --page socket: a WebSocket client that asks
-// for robot 0's camera and reads every byte without drawing (the view's
-// own cost: its DDS readers, frames and camera views).
+// --page browser (default): Debian's chromium, headless, on the page,
+// drawing on the same cores as the match; --page socket: a WebSocket
+// client that reads every byte without drawing (the view's own cost: its
+// DDS readers, frames and camera views). --shows field (default): the page
+// as it opens (the field, the score, the events); all: the beliefs too and
+// robot 0's camera (the view then also reads RobotStatus and one robot's
+// SensorFrames).
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
@@ -65,8 +68,8 @@ int read_view_port(int fd, std::string* url) {
   }
 }
 
-// A page without drawing: upgrade, ask for robot 0's camera, read everything.
-void socket_page(int port, std::atomic<bool>* stop, std::atomic<long long>* bytes) {
+// A page without drawing: upgrade, ask for the beliefs and robot 0's camera, read everything.
+void socket_page(int port, bool all, std::atomic<bool>* stop, std::atomic<long long>* bytes) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in a{};
   a.sin_family = AF_INET;
@@ -79,11 +82,14 @@ void socket_page(int port, std::atomic<bool>* stop, std::atomic<long long>* byte
   const std::string req =
       "GET /ws/match HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
       "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n";
-  const std::string payload = "{\"camera\":0}";
-  std::string frame = {static_cast<char>(0x81), static_cast<char>(0x80 | payload.size()), 1, 2, 3, 4};
-  for (size_t i = 0; i < payload.size(); ++i) frame.push_back(static_cast<char>(payload[i] ^ (1 + i % 4)));
   (void)!write(fd, req.data(), req.size());
-  (void)!write(fd, frame.data(), frame.size());
+  const std::vector<std::string> asks = all ? std::vector<std::string>{"{\"beliefs\":true}", "{\"camera\":0}"}
+                                            : std::vector<std::string>{"{\"beliefs\":false}"};
+  for (const std::string& payload : asks) {
+    std::string frame = {static_cast<char>(0x81), static_cast<char>(0x80 | payload.size()), 1, 2, 3, 4};
+    for (size_t i = 0; i < payload.size(); ++i) frame.push_back(static_cast<char>(payload[i] ^ (1 + i % 4)));
+    (void)!write(fd, frame.data(), frame.size());
+  }
   timeval tv{0, 200000};
   setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   char buf[65536];
@@ -101,7 +107,8 @@ struct Run {
   long long page_bytes = 0;
 };
 
-bool play(const std::string& half, const std::string& seed, bool viewed, const std::string& page, Run* out) {
+bool play(const std::string& half, const std::string& seed, bool viewed, const std::string& page, bool all,
+          Run* out) {
   const std::string result = "/tmp/legged-view-cost-" + std::to_string(getpid()) + ".json";
   std::vector<std::string> args = {std::string(LEGGED_BIN_DIR) + "/legged", "match", "--half", half, "--seed", seed,
                                    "--camera", "blobs", "--quiet", "--result", result};
@@ -134,10 +141,10 @@ bool play(const std::string& half, const std::string& seed, bool viewed, const s
                        "--disable-background-networking", "--disable-component-update", "--no-pings",
                        "--disable-features=MediaRouter,DialMediaRouteProvider,OptimizationHints,Translate",
                        "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1", "--window-size=1280,820",
-                       "--user-data-dir=" + profile, url + "?beliefs=1&camera=0"},
+                       "--user-data-dir=" + profile, url + (all ? "?beliefs=1&camera=0" : "")},
                       -1);
     } else {
-      reader = std::thread(socket_page, port, &stop, &bytes);
+      reader = std::thread(socket_page, port, all, &stop, &bytes);
     }
   }
   int status = 0;
@@ -167,7 +174,7 @@ bool play(const std::string& half, const std::string& seed, bool viewed, const s
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string half = "600", seed = "1", page = "browser";
+  std::string half = "600", seed = "1", page = "browser", shows = "field";
   int pairs = 1;
   bool json_out = false;
   for (int i = 1; i < argc; ++i) {
@@ -188,12 +195,19 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "error: view_cost: --page: '%s' is not browser or socket\n", page.c_str());
         return 2;
       }
+    } else if (a == "--shows" && i + 1 < argc) {
+      shows = argv[++i];
+      if (shows != "field" && shows != "all") {
+        std::fprintf(stderr, "error: view_cost: --shows: '%s' is not field or all\n", shows.c_str());
+        return 2;
+      }
     } else if (a == "--json") {
       json_out = true;
     } else if (a == "--help" || a == "-h") {
       std::puts(
-          "view_cost [--half S] [--seed N] [--pairs P] [--page browser|socket] [--json]: full blob-camera\n"
-          "matches over DDS without and with --view and a page connected, alternating; reports the loss");
+          "view_cost [--half S] [--seed N] [--pairs P] [--page browser|socket] [--shows field|all] [--json]:\n"
+          "full blob-camera matches over DDS without and with --view and a page connected, alternating;\n"
+          "reports the loss of ticks per second");
       return 0;
     } else {
       std::fprintf(stderr, "error: view_cost: unknown argument '%s' (see --help)\n", a.c_str());
@@ -205,9 +219,10 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 2; ++k) {
       const bool viewed = (p % 2 == 0) ? k == 1 : k == 0;
       Run r;
-      if (!play(half, seed, viewed, page, &r)) return 1;
-      std::printf("%s: %.0f ticks in %.1f s = %.0f ticks/s\n", viewed ? "viewed" : "plain ", r.ticks, r.wall_s,
-                  r.ticks / r.wall_s);
+      if (!play(half, seed, viewed, page, shows == "all", &r)) return 1;
+      std::printf("%s: %.0f ticks in %.1f s = %.0f ticks/s%s\n", viewed ? "viewed" : "plain ", r.ticks, r.wall_s,
+                  r.ticks / r.wall_s,
+                  viewed && page == "socket" ? (" (page read " + std::to_string(r.page_bytes) + " bytes)").c_str() : "");
       std::fflush(stdout);
       runs.push_back(r);
     }
@@ -221,10 +236,10 @@ int main(int argc, char** argv) {
   }
   const double plain_rate = plain_ticks / plain_wall, viewed_rate = viewed_ticks / viewed_wall;
   const double loss_pct = 100.0 * (1.0 - viewed_rate / plain_rate);
-  std::printf("view cost (%s page): plain %.0f ticks/s, viewed %.0f ticks/s: %.1f %% lost (target at most 5 %%)\n",
-              page.c_str(), plain_rate, viewed_rate, loss_pct);
+  std::printf("view cost (%s page showing %s): plain %.0f ticks/s, viewed %.0f ticks/s: %.1f %% lost (target at most 5 %%)\n",
+              page.c_str(), shows.c_str(), plain_rate, viewed_rate, loss_pct);
   if (json_out) {
-    std::printf("%s\n", nlohmann::json{{"page", page}, {"half_s", half}, {"seed", seed}, {"runs", list},
+    std::printf("%s\n", nlohmann::json{{"page", page}, {"shows", shows}, {"half_s", half}, {"seed", seed}, {"runs", list},
                                        {"plain_ticks_per_s", plain_rate}, {"viewed_ticks_per_s", viewed_rate},
                                        {"loss_pct", loss_pct}}
                             .dump()
