@@ -58,7 +58,8 @@ MatchOutcome swapped_sides(MatchOutcome o) {
   return o;
 }
 
-MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progress, const MatchEvents& events) {
+Expected<MatchOutcome> play_match(const MatchEvalSetup& setup, const MatchProgress& progress,
+                                  const MatchEvents& events) {
   engine::MatchDef def;
   def.field = setup.field;
   def.robot = setup.robot;
@@ -98,15 +99,11 @@ MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progre
     ++out.ticks;
     if (progress && out.ticks % kProgressTicks == 0) progress(out.ticks);
   });
-  // The engine fails only when its own parts disagree (a frame naming a
-  // GameState the referee never made); said loudly, the outcome is partial.
-  if (!summary) std::fprintf(stderr, "error: match-eval: %s\n", summary.status().message().c_str());
-  if (summary) {
-    out.home.goals = summary->score[0];
-    out.away.goals = summary->score[1];
-    for (int w = 0; w < kMaxRobots; ++w) {
-      (w < kPlayersPerTeam ? out.home : out.away).refused_reports += static_cast<int>(summary->refused_reports[w]);
-    }
+  if (!summary) return Status::Error("match-eval: seed " + std::to_string(setup.seed) + ": " + summary.status().message());
+  out.home.goals = summary->score[0];
+  out.away.goals = summary->score[1];
+  for (int w = 0; w < kMaxRobots; ++w) {
+    (w < kPlayersPerTeam ? out.home : out.away).refused_reports += static_cast<int>(summary->refused_reports[w]);
   }
   if (clock_ticks > 0) {
     out.home.possession = static_cast<double>(possession[0]) / clock_ticks;

@@ -30,6 +30,7 @@
 
 #include "common/config/robot_model.h"
 #include "common/config/team_config.h"
+#include "common/core/status.h"
 #include "common/field/field_model.h"
 #include "referee/rules/referee_core.h"
 
@@ -83,8 +84,11 @@ using MatchProgress = std::function<void(int64_t ticks)>;
 // Called with every referee event (goals, penalties, drop balls, ...) as it is decided.
 using MatchEvents = std::function<void(const referee::GameEvent& event)>;
 
-MatchOutcome play_match(const MatchEvalSetup& setup, const MatchProgress& progress = {},
-                        const MatchEvents& events = {});
+// An error (and no outcome) when the engine's own parts disagree (a frame
+// naming a GameState the referee never made): a match that did not run as
+// a match has no figures to report.
+Expected<MatchOutcome> play_match(const MatchEvalSetup& setup, const MatchProgress& progress = {},
+                                  const MatchEvents& events = {});
 
 // The seed of match `index` (0-based) of a series started from `base`.
 uint64_t match_seed(uint64_t base, int index);

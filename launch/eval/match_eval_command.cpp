@@ -123,7 +123,7 @@ int run_match_eval(MatchEvalOptions o) {
   for (int i = 0; i < o.matches; ++i) {
     setup.seed = eval::match_seed(o.seed, i);
     const bool home_in_blue = o.alternate_sides && i % 2 == 1;
-    const eval::MatchOutcome played = eval::play_match(home_in_blue ? eval::swapped_sides(setup) : setup,
+    const Expected<eval::MatchOutcome> played = eval::play_match(home_in_blue ? eval::swapped_sides(setup) : setup,
                                                        [&](int64_t ticks) {
       std::fprintf(stderr, "match-eval: match %d/%d: %lld ticks\n", i + 1, o.matches, static_cast<long long>(ticks));
     }, [&](const referee::GameEvent& e) {
@@ -131,7 +131,8 @@ int run_match_eval(MatchEvalOptions o) {
       std::fprintf(stderr, "match-eval: match %d/%d: tick %lld: %s: %s\n", i + 1, o.matches,
                    static_cast<long long>(e.tick), e.type.c_str(), e.detail.c_str());
     });
-    const eval::MatchOutcome r = home_in_blue ? eval::swapped_sides(played) : played;
+    if (!played) return cli::fail(played.status(), cli::kExitFailed);
+    const eval::MatchOutcome r = home_in_blue ? eval::swapped_sides(*played) : *played;
     add_to(&home_total, r.home, o.matches);
     add_to(&away_total, r.away, o.matches);
     wins += r.home.goals > r.away.goals;

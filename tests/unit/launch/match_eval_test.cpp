@@ -26,8 +26,10 @@ MatchEvalSetup short_match(const std::string& home, const std::string& away, uin
 
 TEST(MatchEval, SameSeedSameMatch) {
   const MatchEvalSetup s = short_match("unsw", "simple", 3);
-  const MatchOutcome a = play_match(s);
-  const MatchOutcome b = play_match(s);
+  const auto played_a = play_match(s), played_b = play_match(s);
+  ASSERT_TRUE(played_a.ok() && played_b.ok()) << played_a.status().message();
+  const MatchOutcome& a = *played_a;
+  const MatchOutcome& b = *played_b;
   EXPECT_EQ(a.home.goals, b.home.goals);
   EXPECT_EQ(a.away.goals, b.away.goals);
   EXPECT_EQ(a.ticks, b.ticks);
@@ -38,7 +40,9 @@ TEST(MatchEval, SameSeedSameMatch) {
 TEST(MatchEval, PlaysBothHalvesAndSomebodyReachesTheBall) {
   const MatchEvalSetup s = short_match("unsw", "simple", 3);
   int64_t progress_calls = 0;
-  const MatchOutcome m = play_match(s, [&](int64_t) { ++progress_calls; });
+  const auto played = play_match(s, [&](int64_t) { ++progress_calls; });
+  ASSERT_TRUE(played.ok()) << played.status().message();
+  const MatchOutcome& m = *played;
   // Two halves of 500 clock ticks plus the READY/SET phases.
   EXPECT_GE(m.ticks, 1000);
   EXPECT_EQ(progress_calls, m.ticks / kProgressTicks);
@@ -52,10 +56,12 @@ TEST(MatchEval, GoalsByHalfAddUpToTheScoreAndUnseenBallsAreInView) {
   // The goal events, split at the referee's "second_half" event.
   std::array<std::array<int, 2>, 2> goals_seen{};  // [red, blue][half]
   int half = 0;
-  const MatchOutcome m = play_match(s, {}, [&](const referee::GameEvent& e) {
+  const auto played = play_match(s, {}, [&](const referee::GameEvent& e) {
     if (e.type == "second_half") half = 1;
     if (e.type == "goal" && e.team) ++goals_seen[*e.team == TeamColour::kRed ? 0 : 1][half];
   });
+  ASSERT_TRUE(played.ok()) << played.status().message();
+  const MatchOutcome& m = *played;
   ASSERT_GT(m.home.goals + m.away.goals, 0);  // else the sums below say nothing
   EXPECT_EQ(m.home.goals_by_half, goals_seen[0]);
   EXPECT_EQ(m.away.goals_by_half, goals_seen[1]);
