@@ -95,6 +95,7 @@ void score_pixels(const worldsim::LabelImage& truth, robot::vision::LabelImageVi
     const bool ok = truth.labels[i] == labels.data[i];
     ++r->class_pixels[c];
     r->class_correct[c] += ok ? 1 : 0;
+    ++r->confusion[static_cast<size_t>(c)][static_cast<size_t>(labels.data[i])];
     ++r->pixels;
     r->pixels_correct += ok ? 1 : 0;
   }

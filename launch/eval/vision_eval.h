@@ -71,6 +71,8 @@ struct LevelResult {
   std::array<int64_t, kColourClassCount> class_pixels{};
   std::array<int64_t, kColourClassCount> class_correct{};
   int64_t pixels = 0, pixels_correct = 0;
+  // [true class][classified as]: every scored pixel.
+  std::array<std::array<int64_t, kColourClassCount>, kColourClassCount> confusion{};
 
   int ball_positive_frames = 0, ball_recalled = 0;  // recall
   int ball_detections = 0, ball_correct = 0;        // precision

@@ -89,6 +89,7 @@ void add_vision_eval_options(CLI::App& sub, VisionEvalOptions& o) {
   sub.add_option("--colour-table", o.colour_table, "colour table to evaluate (default: the build's default table)");
   sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
+  sub.add_flag("--confusion", o.confusion, "print each level's misclassified pixels: true class, classified as, count");
   add_no_targets_flag(sub, &o.no_targets);
 }
 
@@ -145,10 +146,27 @@ int run_vision_eval(VisionEvalOptions o) {
                 "distance error %s (n=%zu)\n",
                 pct(r.robot_recall()).c_str(), r.robot_positive, eval::kRobotRangeM, pct(r.robot_precision()).c_str(),
                 r.robot_reports, pct(robot_err).c_str(), r.robot_rel_errors.size());
+    nlohmann::json confusion = nlohmann::json::object();
+    for (int t = 0; t < kColourClassCount; ++t) {
+      nlohmann::json row = nlohmann::json::object();
+      for (int c = 0; c < kColourClassCount; ++c) {
+        if (c != t && r.confusion[t][c] > 0) row[colour_class_name(static_cast<ColourClass>(c))] = r.confusion[t][c];
+      }
+      if (!row.empty()) confusion[colour_class_name(static_cast<ColourClass>(t))] = row;
+    }
+    if (o.confusion) {
+      std::printf("  misclassified pixels (true class: classified as, count):\n");
+      for (const auto& [truth, row] : confusion.items()) {
+        std::printf("    %-13s", truth.c_str());
+        for (const auto& [as, n] : row.items()) std::printf(" %s %lld", as.c_str(), n.get<long long>());
+        std::printf("\n");
+      }
+    }
     levels.push_back({{"lighting", r.lighting},
                       {"frames", r.frames},
                       {"pixel_accuracy", r.pixel_accuracy()},
                       {"class_accuracy", classes},
+                      {"confusion", confusion},
                       {"ball_recall", r.ball_recall()},
                       {"ball_positive_frames", r.ball_positive_frames},
                       {"ball_precision", r.ball_precision()},

@@ -6,7 +6,8 @@
 //    "levels":[{"lighting","pixel_accuracy","class_accuracy":{class:acc},
 //      "ball_recall","ball_precision","ball_positive_frames",
 //      "false_balls_per_frame","no_ball_frames","median_rel_error":{"ball",
-//      "beacon","goal"},"beacons_misidentified","goals_wrong_colour"}],
+//      "beacon","goal"},"beacons_misidentified","goals_wrong_colour",
+//      "confusion":{true class:{classified as: pixels}}}],
 //    "targets":{name:{"value","bound","limit","met"}}}
 // Targets, each judged when its lighting level was evaluated: pixel
 // accuracy >= 97 % at full light, >= 90 % at 70 % and at 55 %; ball recall
@@ -37,6 +38,7 @@ struct VisionEvalOptions {
   std::string colour_table;  // empty: the default table
   std::string config_dir;
   bool json = false;
+  bool confusion = false;   // print the misclassified pixels per level
   bool no_targets = false;  // report without judging: exit 0 whatever the targets
 };
 

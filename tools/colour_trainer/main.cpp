@@ -34,6 +34,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000000))
       ->capture_default_str();
   app.add_flag("--no-negative", no_negative, "keep cells where unclassified training pixels dominate");
+  int grown_negative_margin = 0;
+  app.add_option("--grow-negative-margin", grown_negative_margin,
+                 "with --grow-light: the grown table's negative evidence reaches this many UV cells around each "
+                 "background pixel")
+      ->check(CLI::Range(0, 16));
   legged::tools::LightGrowth growth;
   app.add_option("--grow-light", growth.factors,
                  "also train each pixel as under these dimmer lights (factors in (0,1), e.g. 0.8,0.6,0.45,0.3), "
@@ -67,7 +72,9 @@ int main(int argc, char** argv) {
         legged::tools::add_with_light_growth(&grown_pixels, f.yuv.data(), f.labels.data(), f.labels.size(), growth);
       }
     }
-    auto grown = legged::tools::train_colour_table(grown_pixels, params, &report);
+    legged::tools::TrainerParams grown_params = params;
+    grown_params.negative_margin = grown_negative_margin;
+    auto grown = legged::tools::train_colour_table(grown_pixels, grown_params, &report);
     if (!grown.ok()) return legged::cli::fail(grown.status());
     table = legged::tools::fill_unclassified_cells(table.value(), grown.value());
     if (!table.ok()) return legged::cli::fail(table.status());

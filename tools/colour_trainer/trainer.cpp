@@ -48,6 +48,28 @@ double segment_distance(double pu, double pv, const Point& a, const Point& b) {
   return std::hypot(pu - (a.u + t * du), pv - (a.v + t * dv));
 }
 
+// Each cell's count replaced by the largest within `radius` cells (a square
+// of side 2 radius + 1 in <U,V>): background seen next to a cell counts
+// as seen in it.
+std::vector<uint32_t> dilate(const std::vector<uint32_t>& h, int radius) {
+  std::vector<uint32_t> rows(kCells, 0), out(kCells, 0);
+  for (int u = 0; u < 256; ++u) {
+    for (int v = 0; v < 256; ++v) {
+      uint32_t m = 0;
+      for (int dv = std::max(0, v - radius); dv <= std::min(255, v + radius); ++dv) m = std::max(m, h[(u << 8) + dv]);
+      rows[(u << 8) + v] = m;
+    }
+  }
+  for (int u = 0; u < 256; ++u) {
+    for (int v = 0; v < 256; ++v) {
+      uint32_t m = 0;
+      for (int du = std::max(0, u - radius); du <= std::min(255, u + radius); ++du) m = std::max(m, rows[(du << 8) + v]);
+      out[(u << 8) + v] = m;
+    }
+  }
+  return out;
+}
+
 // Marks every cell of the hull grown by `margin` in `claims` with `bit`.
 void rasterise(const std::vector<Point>& hull, double margin, uint16_t bit, std::vector<uint16_t>* claims) {
   int u0 = 255, u1 = 0, v0 = 255, v1 = 0;
@@ -229,6 +251,11 @@ Expected<ColourTable> train_colour_table(const TrainingPixels& pixels, const Tra
       ++rep.polygons;
     }
     const std::vector<uint32_t>* background = pixels.histogram(plane, ColourClass::kUnclassified);
+    std::vector<uint32_t> near_background;
+    if (background != nullptr && params.negative_margin > 0) {
+      near_background = dilate(*background, params.negative_margin);
+      background = &near_background;
+    }
     for (size_t k = 0; k < kCells; ++k) {
       const uint16_t m = claims[k];
       if (m == 0) continue;

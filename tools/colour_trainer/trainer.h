@@ -42,6 +42,9 @@ struct TrainerParams {
   int min_pixels = 16;
   double margin = 1.5;
   bool negative_evidence = true;
+  // Negative evidence reaches this many UV cells around each background
+  // pixel (0: its own cell only).
+  int negative_margin = 0;
 };
 
 // Accumulated training pixels: per plane and class a UV histogram.

@@ -140,6 +140,36 @@ TEST(ColourTrainer, LightGrowthAddsDimmedPixelsOverTheChromaBand) {
   EXPECT_NE(light_growth_problem(growth), "");
 }
 
+// Negative evidence with a margin clears a class's cells that background
+// pixels merely came near; without it only the cells they fell in.
+TEST(ColourTrainer, NegativeMarginClearsCellsNextToTheBackground) {
+  TrainingPixels pixels(ColourTable::default_plane_boundaries());
+  std::vector<uint8_t> yuv;
+  std::vector<ColourClass> labels;
+  for (int du = -3; du <= 3; ++du) {
+    for (int dv = -3; dv <= 3; ++dv) {
+      yuv.insert(yuv.end(), {150, static_cast<uint8_t>(60 + du), static_cast<uint8_t>(200 + dv)});
+      labels.push_back(ColourClass::kOrange);
+    }
+  }
+  for (int i = 0; i < 40; ++i) {  // background right beside the orange patch
+    yuv.insert(yuv.end(), {150, 66, 200});
+    labels.push_back(ColourClass::kUnclassified);
+  }
+  pixels.add(yuv.data(), labels.data(), labels.size());
+  TrainerParams params;
+  params.outlier_fraction = 0.0;
+  params.margin = 0.0;
+  const auto plain = train_colour_table(pixels, params);
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(plain->classify(150, 63, 200), ColourClass::kOrange);
+  params.negative_margin = 3;
+  const auto wide = train_colour_table(pixels, params);
+  ASSERT_TRUE(wide.ok());
+  EXPECT_EQ(wide->classify(150, 63, 200), ColourClass::kUnclassified);
+  EXPECT_EQ(wide->classify(150, 62, 200), ColourClass::kOrange);
+}
+
 // The grown table only fills what the measured one left unclassified.
 TEST(ColourTrainer, TheMeasuredTableWinsOverTheGrownOne) {
   ColourTable measured, grown;
