@@ -3,8 +3,9 @@
 // every file, and --resume on the finished output replays nothing. The
 // tournament referee's TournamentState: a reader that joins late gets the
 // state in force (transient local), and while matches play it names them
-// with their live score and clock. Also its bad input. Wall time about two
-// minutes on two cores.
+// with their live score and clock; --view serves the page of that state;
+// an interrupted tournament stops everything and resumes where it stopped.
+// Also its bad input. Wall time about three minutes on two cores.
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
@@ -14,6 +15,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <thread>
@@ -96,6 +98,23 @@ std::string http_get(int port, const std::string& path) {
 std::string http_body(const std::string& reply) {
   const size_t at = reply.find("\r\n\r\n");
   return at == std::string::npos ? "" : reply.substr(at + 4);
+}
+
+// Processes whose command line names `text` (e.g. a tournament's --out).
+int processes_naming(const std::string& text) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    std::ifstream in(e.path() / "cmdline");
+    std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (cmdline.find(text) != std::string::npos) ++n;
+  }
+  return n;
+}
+
+size_t count_of(const std::string& haystack, const std::string& needle) {
+  size_t n = 0;
+  for (size_t at = haystack.find(needle); at != std::string::npos; at = haystack.find(needle, at + 1)) ++n;
+  return n;
 }
 
 const msg::TournamentMatch* match_of(const msg::TournamentState& m, const std::string& id) {
@@ -302,6 +321,40 @@ TEST(Tournament, ViewServesThePageWithTheStateOfTheMatchesBeingPlayed) {
   }
   EXPECT_NE(replay.find("404"), std::string::npos) << replay;
   EXPECT_NE(replay.find("is not finished"), std::string::npos) << replay;
+}
+
+// Ctrl-C mid-tournament: the launcher stops the referee and every match's
+// processes and exits 1 with the state saved; --resume plays exactly the
+// matches without a result and finishes.
+TEST(Tournament, AnInterruptedTournamentStopsEverythingAndResumesWhereItStopped) {
+  const std::string out = fresh_dir("tournament_interrupted") + "/out";
+  const std::string log = fresh_dir("tournament_interrupted_log") + "/tournament.log";
+  const std::vector<std::string> argv = {"legged", "tournament", "--half", "2", "--jobs", "2", "--out", out,
+                                         "--domain-base", std::to_string(test_domain(3))};
+  const pid_t launcher = start_binary(argv, log);
+  std::this_thread::sleep_for(seconds(15));
+  kill(launcher, SIGINT);
+  const auto interrupted_at = Clock::now();
+  EXPECT_EQ(wait_pid(launcher, seconds(60)), 1);
+  EXPECT_LT(Clock::now() - interrupted_at, seconds(15)) << "the interrupt took long";
+  EXPECT_EQ(processes_naming(out), 0) << "a process of the interrupted tournament still runs";
+  std::ifstream in(log + ".err");  // start_binary's stderr
+  const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(err.find("error: tournament: interrupted"), std::string::npos) << err;
+  const nlohmann::json state = read_json(out + "/state.json");
+  ASSERT_FALSE(state.is_discarded());
+  const size_t played = state["results"].size() - 1;  // Essex v UNSW is a forfeit
+  ASSERT_GT(played, 0u) << "nothing was played in 15 s";
+  ASSERT_LT(played, 19u) << "the tournament finished before the interrupt";
+
+  std::vector<std::string> resume = argv;
+  resume.push_back("--resume");
+  const RunResult again = run_binary(resume, seconds(300));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find(std::to_string(played) + "/19 matches already played"), std::string::npos) << again.err;
+  EXPECT_EQ(count_of(again.err, "tournament: ["), 19 - played) << again.err;
+  EXPECT_NE(again.out.find("champion: "), std::string::npos) << again.out;
+  EXPECT_EQ(read_json(out + "/state.json")["results"].size(), 20u);
 }
 
 TEST(Tournament, BadInputIsRefusedBeforeAnythingIsPlayed) {
