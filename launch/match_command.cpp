@@ -112,7 +112,7 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
                "score, events and truth_hash as the eight processes, faster; no --kill/--freeze/--chaos/--manual");
   sub.add_flag("--view", o.view,
                "watch the match in the browser while it plays: serves the live view (docs/viewer.md) and\n"
-               "prints its URL on stderr; the page never slows the match");
+               "prints its URL on stderr; the match never waits for the page");
   view::add_view_serve_options(sub, o.view_serve);
   sub.add_flag("--manual", o.manual,
                "the referee starts in INITIAL and waits for commands (`legged ref --domain N state ready`)");

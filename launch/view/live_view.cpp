@@ -1,5 +1,12 @@
 #include "launch/view/live_view.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <optional>
+#include <thread>
+
 #include "launch/view/live_channel.h"
 #include "launch/view/live_source.h"
 #include "launch/view/view_server.h"
@@ -7,7 +14,27 @@
 
 namespace legged::launch::view {
 
+namespace {
+
+// The lowest CPU priority: the view's threads run on what the match leaves.
+constexpr int kViewNice = 19;
+
+}  // namespace
+
 Expected<std::unique_ptr<LiveView>> LiveView::start(const LiveViewDef& def) {
+  // Every thread of the view is made from this one and inherits its
+  // priority: Fast DDS's threads of the view's participant and readers,
+  // the publisher, civetweb's workers and the clients' senders.
+  std::optional<Expected<std::unique_ptr<LiveView>>> out;
+  std::thread maker([&] {
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kViewNice);
+    out.emplace(start_here(def));
+  });
+  maker.join();
+  return std::move(*out);
+}
+
+Expected<std::unique_ptr<LiveView>> LiveView::start_here(const LiveViewDef& def) {
   auto field = FieldModel::load(def.config_dir + "/field.yaml");
   if (!field) return field.status();
   auto model = RobotModel::load(def.config_dir + "/robot.yaml");

@@ -7,6 +7,11 @@
 // server that cannot listen come back as Status (the caller reports them
 // as bad input). Destruction stops the server, then the publisher, then
 // the DDS readers.
+//
+// Threading: every thread of the view (its DDS participant's, the
+// publisher, the server's) runs at the lowest CPU priority (nice 19), so
+// on a busy machine the match's processes are served first; the view then
+// shows the newest state a little later, never an older one.
 #pragma once
 
 #include <memory>
@@ -38,6 +43,7 @@ class LiveView {
 
  private:
   LiveView() = default;
+  static Expected<std::unique_ptr<LiveView>> start_here(const LiveViewDef& def);
   std::unique_ptr<LiveSource> source_;
   std::unique_ptr<LiveChannel> channel_;
   std::unique_ptr<ViewServer> server_;
