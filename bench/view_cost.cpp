@@ -6,7 +6,7 @@
 // 5 %).
 //
 //   build/bin/view_cost [--half 600] [--seed 1] [--pairs 1] [--page browser|socket]
-//                       [--shows field|all] [--json]
+//                       [--shows field|all] [--browser-nice] [--json]
 //
 // --page browser (default): Debian's chromium, headless, on the page,
 // drawing on the same cores as the match; --page socket: a WebSocket
@@ -14,7 +14,8 @@
 // DDS readers, frames and camera views). --shows field (default): the page
 // as it opens (the field, the score, the events); all: the beliefs too and
 // robot 0's camera (the view then also reads RobotStatus and one robot's
-// SensorFrames).
+// SensorFrames). --browser-nice runs chromium at nice 19, as a person
+// watching on the machine that plays the match can.
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
@@ -108,7 +109,7 @@ struct Run {
 };
 
 bool play(const std::string& half, const std::string& seed, bool viewed, const std::string& page, bool all,
-          Run* out) {
+          bool browser_nice, Run* out) {
   const std::string result = "/tmp/legged-view-cost-" + std::to_string(getpid()) + ".json";
   std::vector<std::string> args = {std::string(LEGGED_BIN_DIR) + "/legged", "match", "--half", half, "--seed", seed,
                                    "--camera", "blobs", "--quiet", "--result", result};
@@ -137,12 +138,16 @@ bool play(const std::string& half, const std::string& seed, bool viewed, const s
       std::fprintf(stderr, "error: view_cost: the viewed match printed no URL\n");
     } else if (page == "browser") {
       const std::string profile = "/tmp/legged-view-cost-chromium-" + std::to_string(getpid());
-      browser = spawn({"chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+      std::vector<std::string> cmd;
+      if (browser_nice) cmd = {"nice", "-n", "19"};
+      for (const std::string& a : std::vector<std::string>{"chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
                        "--disable-background-networking", "--disable-component-update", "--no-pings",
                        "--disable-features=MediaRouter,DialMediaRouteProvider,OptimizationHints,Translate",
                        "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1", "--window-size=1280,820",
-                       "--user-data-dir=" + profile, url + (all ? "?beliefs=1&camera=0" : "")},
-                      -1);
+                       "--user-data-dir=" + profile, url + (all ? "?beliefs=1&camera=0" : "")}) {
+        cmd.push_back(a);
+      }
+      browser = spawn(cmd, -1);
     } else {
       reader = std::thread(socket_page, port, all, &stop, &bytes);
     }
@@ -176,7 +181,7 @@ bool play(const std::string& half, const std::string& seed, bool viewed, const s
 int main(int argc, char** argv) {
   std::string half = "600", seed = "1", page = "browser", shows = "field";
   int pairs = 1;
-  bool json_out = false;
+  bool json_out = false, browser_nice = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--half" && i + 1 < argc) {
@@ -201,11 +206,14 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "error: view_cost: --shows: '%s' is not field or all\n", shows.c_str());
         return 2;
       }
+    } else if (a == "--browser-nice") {
+      browser_nice = true;
     } else if (a == "--json") {
       json_out = true;
     } else if (a == "--help" || a == "-h") {
       std::puts(
-          "view_cost [--half S] [--seed N] [--pairs P] [--page browser|socket] [--shows field|all] [--json]:\n"
+          "view_cost [--half S] [--seed N] [--pairs P] [--page browser|socket] [--shows field|all] [--browser-nice]\n"
+          "[--json]: "
           "full blob-camera matches over DDS without and with --view and a page connected, alternating;\n"
           "reports the loss of ticks per second");
       return 0;
@@ -219,7 +227,7 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 2; ++k) {
       const bool viewed = (p % 2 == 0) ? k == 1 : k == 0;
       Run r;
-      if (!play(half, seed, viewed, page, shows == "all", &r)) return 1;
+      if (!play(half, seed, viewed, page, shows == "all", browser_nice, &r)) return 1;
       std::printf("%s: %.0f ticks in %.1f s = %.0f ticks/s%s\n", viewed ? "viewed" : "plain ", r.ticks, r.wall_s,
                   r.ticks / r.wall_s,
                   viewed && page == "socket" ? (" (page read " + std::to_string(r.page_bytes) + " bytes)").c_str() : "");
@@ -239,7 +247,7 @@ int main(int argc, char** argv) {
   std::printf("view cost (%s page showing %s): plain %.0f ticks/s, viewed %.0f ticks/s: %.1f %% lost (target at most 5 %%)\n",
               page.c_str(), shows.c_str(), plain_rate, viewed_rate, loss_pct);
   if (json_out) {
-    std::printf("%s\n", nlohmann::json{{"page", page}, {"shows", shows}, {"half_s", half}, {"seed", seed}, {"runs", list},
+    std::printf("%s\n", nlohmann::json{{"page", page}, {"shows", shows}, {"browser_nice", browser_nice}, {"half_s", half}, {"seed", seed}, {"runs", list},
                                        {"plain_ticks_per_s", plain_rate}, {"viewed_ticks_per_s", viewed_rate},
                                        {"loss_pct", loss_pct}}
                             .dump()
