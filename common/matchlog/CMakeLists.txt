@@ -17,3 +17,10 @@ add_library(legged_matchlog STATIC
 target_include_directories(legged_matchlog PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(legged_matchlog PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::ZSTD)
 legged_project_target(legged_matchlog)
+
+# legged_matchlog_wire: the record bodies of wire samples (wire_bodies.h),
+# for the referee's log and the live view alike.
+add_library(legged_matchlog_wire STATIC wire_bodies.cpp)
+target_include_directories(legged_matchlog_wire PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_matchlog_wire PUBLIC legged_idl legged_common nlohmann_json::nlohmann_json)
+legged_project_target(legged_matchlog_wire)

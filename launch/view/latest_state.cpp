@@ -1,5 +1,6 @@
 #include "launch/view/latest_state.h"
 
+#include "common/matchlog/wire_bodies.h"
 #include "launch/view/live_bodies.h"
 #include "referee/app/tick_gate.h"
 
@@ -65,12 +66,12 @@ std::optional<std::string> LatestState::frame_if_newer(uint64_t* seen) {
   }
   FrameParts p;
   p.tick = truth ? truth->tick() : (game ? game->tick() : -1);
-  if (truth) p.truth = truth_body(*truth).dump();
+  if (truth) p.truth = matchlog::truth_body(*truth).dump();
   nlohmann::json g = game ? game_body(*game) : nlohmann::json();
   if (!g.is_null()) p.game = g.dump();
   p.clock_s = clock_at(g, p.tick, clock);
   for (int i = 0; i < kRobots; ++i) {
-    if (statuses[static_cast<size_t>(i)]) p.statuses[static_cast<size_t>(i)] = status_body(*statuses[static_cast<size_t>(i)]).dump();
+    if (statuses[static_cast<size_t>(i)]) p.statuses[static_cast<size_t>(i)] = matchlog::robot_status_body(*statuses[static_cast<size_t>(i)]).dump();
   }
   for (const auto& e : events) p.events.push_back(event_body(e).dump());
   return frame_text(FrameMode::kLive, p);

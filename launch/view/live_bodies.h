@@ -1,21 +1,19 @@
-// The match log's record bodies (common/matchlog/log_record.h) made from
-// the DDS samples the live view reads, so that live frames and replayed
-// ones have the same shape. Pure functions.
+// The match log's record bodies (common/matchlog/log_record.h) of the DDS
+// samples the live view reads that the referee's log makes from its own
+// state: the GameState sample and the RefereeEvent. Truth and RobotStatus
+// bodies come from common/matchlog/wire_bodies.h, as in the log, so live
+// frames and replayed ones are the same JSON. Pure functions.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include "game.h"
 #include "referee.h"
-#include "status.h"
-#include "world.h"
 
 namespace legged::launch::view {
 
-nlohmann::json truth_body(const legged::msg::WorldTruth& truth);
 // The kGameState body's "game" object; null when the sample is malformed.
 nlohmann::json game_body(const legged::msg::GameState& game);
 nlohmann::json event_body(const legged::msg::RefereeEvent& event);
-nlohmann::json status_body(const legged::msg::RobotStatus& status);
 
 }  // namespace legged::launch::view

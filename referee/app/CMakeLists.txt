@@ -10,6 +10,7 @@ legged_project_target(legged_referee_journal)
 # DDS: the referee process and the in-process match (engine/) share it.
 add_library(legged_referee_adapter STATIC referee_tick.cpp referee_msg.cpp match_record.cpp game_state_publisher.cpp)
 target_link_libraries(legged_referee_adapter PUBLIC legged_referee_core legged_idl legged_common legged_matchlog
+                      legged_matchlog_wire
                       nlohmann_json::nlohmann_json)
 target_include_directories(legged_referee_adapter PUBLIC ${CMAKE_SOURCE_DIR})
 legged_project_target(legged_referee_adapter)

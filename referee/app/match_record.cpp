@@ -1,15 +1,13 @@
 #include "referee/app/match_record.h"
 
-#include <charconv>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
+#include "common/matchlog/wire_bodies.h"
 #include "status.h"
 
 namespace legged::referee {
@@ -20,20 +18,6 @@ namespace {
 
 // The bodies of the log's records (common/matchlog/log_record.h gives
 // their shapes).
-
-// A wire number as the log writes it. The physics is single precision, so
-// most poses are floats widened to double (-1.2999999523162842): those are
-// written as the shortest decimal that reads back as the same float (-1.3),
-// a third of the characters and far better compressed; (double)(float) of
-// the value read gives the wire's double back. Any other value is exact.
-double log_number(double v) {
-  const auto f = static_cast<float>(v);
-  if (!std::isfinite(v) || static_cast<double>(f) != v) return v;
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf - 1, f);
-  *r.ptr = '\0';
-  return std::strtod(buf, nullptr);
-}
 
 std::string hex64(uint64_t v) {
   char buf[17];
@@ -46,36 +30,7 @@ json meta_body(const MatchRecordDef& def, const RulesDef& rules) {
           {"camera", def.camera_mode}};
 }
 
-json truth_body(const legged::msg::WorldTruth& t) {
-  json robots = json::array();
-  for (const auto& r : t.robots()) {
-    robots.push_back({{"id", r.robot_id()},
-                      {"x_m", log_number(r.pose().x_m())},
-                      {"y_m", log_number(r.pose().y_m())},
-                      {"heading_rad", log_number(r.pose().heading_rad())},
-                      {"active", r.active()},
-                      {"answered", r.answered()}});
-  }
-  return {{"tick", t.tick()},
-          {"sim_time_s", t.sim_time_s()},
-          {"ball", {log_number(t.ball_x_m()), log_number(t.ball_y_m())}},
-          {"ball_velocity", {log_number(t.ball_vx_mps()), log_number(t.ball_vy_mps())}},
-          {"robots", robots},
-          {"paused", t.paused()},
-          {"state_hash", hex64(t.state_hash())}};
-}
-
-json game_state_body(const GameState& g) {
-  json teams = json::array();
-  for (const auto& t : g.teams) {
-    teams.push_back({{"name", t.name}, {"score", t.score}, {"attacks_yellow", t.attacks_yellow},
-                     {"penalized", t.penalized}, {"active", t.active}});
-  }
-  json game = {{"tick", g.tick}, {"revision", g.revision}, {"state", play_state_name(g.state)}, {"half", g.half},
-               {"half_remaining_s", g.half_remaining_s}, {"kickoff_team", team_colour_name(g.kickoff_team)},
-               {"paused", g.paused}, {"teams", teams}};
-  return {{"game", std::move(game)}};
-}
+json game_state_body(const GameState& g) { return {{"game", matchlog::game_object(g)}}; }
 
 json game_state_signature(const json& body) {
   json signature = body.at("game");
@@ -87,20 +42,6 @@ json game_state_signature(const json& body) {
 
 json event_body(const GameEvent& e) {
   return {{"tick", e.tick}, {"type", e.type}, {"detail", e.detail}, {"robots", e.robots}};
-}
-
-json robot_status_body(const legged::msg::RobotStatus& s) {
-  const json belief = {{"x_m", log_number(s.belief_pose().x_m())},
-                       {"y_m", log_number(s.belief_pose().y_m())},
-                       {"heading_rad", log_number(s.belief_pose().heading_rad())},
-                       {"confidence", log_number(s.pose_confidence())}};
-  return {{"tick", s.tick()},
-          {"id", s.robot_id()},
-          {"belief", belief},
-          {"ball_known", s.ball_known()},
-          {"ball", {log_number(s.ball_x_m()), log_number(s.ball_y_m())}},
-          {"ball_confidence", log_number(s.ball_confidence())},
-          {"skill", std::string(s.skill().c_str())}};
 }
 
 }  // namespace
@@ -136,7 +77,7 @@ void MatchRecord::on_tick(const legged::msg::WorldTruth& t, const RefereeStep& s
     if (r.robot_id() < kMaxRobots && !r.answered()) ++missed_answers_[r.robot_id()];
   }
   if (!log_) return;
-  log(matchlog::RecordKind::kTruth, t.tick(), truth_body(t));
+  log(matchlog::RecordKind::kTruth, t.tick(), matchlog::truth_body(t));
   // GameState changes, ignoring the clock counting down while playing.
   json game = game_state_body(step.state);
   json signature = game_state_signature(game);
@@ -159,7 +100,7 @@ void MatchRecord::log_robot_statuses(int64_t tick) {
     const auto& s = newest_status_[w];
     if (!s || s->tick() <= logged_status_tick_[w]) continue;
     logged_status_tick_[w] = s->tick();
-    log(matchlog::RecordKind::kRobotStatus, tick, robot_status_body(*s));
+    log(matchlog::RecordKind::kRobotStatus, tick, matchlog::robot_status_body(*s));
   }
 }
 

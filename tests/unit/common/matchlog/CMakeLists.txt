@@ -38,3 +38,5 @@ if(LEGGED_NODE)
                    --legged $<TARGET_FILE:legged> --out ${CMAKE_CURRENT_BINARY_DIR}/mcap_match)
   set_tests_properties(McapReferenceReader.ReadsAnInProcessMatchsLog PROPERTIES LABELS unit TIMEOUT 300)
 endif()
+
+legged_add_unit_test(common_matchlog_wire_test SOURCES wire_bodies_test.cpp LIBS legged_matchlog_wire)
