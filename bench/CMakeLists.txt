@@ -6,7 +6,7 @@ target_include_directories(core_benchmarks PRIVATE ${CMAKE_SOURCE_DIR})
 legged_project_target(core_benchmarks)
 
 add_executable(match_throughput match_throughput.cpp)
-target_link_libraries(match_throughput PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(match_throughput PRIVATE legged_eval_targets nlohmann_json::nlohmann_json)
 target_compile_definitions(match_throughput PRIVATE LEGGED_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 legged_project_target(match_throughput)
 add_dependencies(match_throughput legged)
@@ -63,7 +63,7 @@ add_dependencies(journal_replay worldsim referee robot)
 
 # The match view's cost (launch/view): matches with and without --view and a page, side by side.
 add_executable(view_cost view_cost.cpp)
-target_link_libraries(view_cost PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(view_cost PRIVATE legged_eval_targets nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(view_cost PRIVATE LEGGED_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 legged_project_target(view_cost)
 add_dependencies(view_cost legged)

@@ -12,7 +12,8 @@
 // moves bodies by their leg frames; off, by the walk request directly.
 // --teamcomm is passed to `legged match` (robot --teamcomm, docs/teamcomm.md).
 //
-// Target: at least 1000 ticks/s (40x real time) on a 2-core machine.
+// Target: at least 1000 ticks/s (40x real time) on a 2-core machine; the
+// tool exits 1 when it is missed (--no-targets: report only).
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,46 +24,32 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "common/cli/cli_support.h"
+#include "launch/eval/target_sheet.h"
+
+namespace {
+constexpr double kTargetTicksPerS = 1000.0;
+}  // namespace
+
 int main(int argc, char** argv) {
   std::string half = "600", seed = "1", legs = "on", camera = "blobs", teamcomm = "on";
-  bool json_out = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--half" && i + 1 < argc) {
-      half = argv[++i];
-    } else if (a == "--seed" && i + 1 < argc) {
-      seed = argv[++i];
-    } else if (a == "--legs" && i + 1 < argc) {
-      legs = argv[++i];
-      if (legs != "on" && legs != "off") {
-        std::fprintf(stderr, "error: match_throughput: --legs: '%s' is not on or off\n", legs.c_str());
-        return 2;
-      }
-    } else if (a == "--camera" && i + 1 < argc) {
-      camera = argv[++i];
-      if (camera != "blobs" && camera != "image") {
-        std::fprintf(stderr, "error: match_throughput: --camera: '%s' is not blobs or image\n", camera.c_str());
-        return 2;
-      }
-    } else if (a == "--teamcomm" && i + 1 < argc) {
-      teamcomm = argv[++i];
-      if (teamcomm != "on" && teamcomm != "off") {
-        std::fprintf(stderr, "error: match_throughput: --teamcomm: '%s' is not on or off\n", teamcomm.c_str());
-        return 2;
-      }
-    } else if (a == "--json") {
-      json_out = true;
-    } else if (a == "--help" || a == "-h") {
-      std::puts(
-          "match_throughput [--half S] [--seed N] [--legs on|off] [--camera blobs|image] [--teamcomm on|off]\n"
-          "[--json]: plays a full match over DDS and reports ticks/s (camera default blobs, the\n"
-          "target's mode)");
-      return 0;
-    } else {
-      std::fprintf(stderr, "error: match_throughput: unknown argument '%s' (see --help)\n", a.c_str());
-      return 2;
-    }
-  }
+  bool json_out = false, no_targets = false;
+  CLI::App app{
+      "plays a full match over DDS and reports ticks/s (camera default blobs, the target's mode); exits 1 when\n"
+      "the target of at least 1000 ticks/s is missed",
+      "match_throughput"};
+  app.add_option("--half", half, "seconds per half")->capture_default_str();
+  app.add_option("--seed", seed, "match seed")->capture_default_str();
+  app.add_option("--legs", legs, "worldsim --legs: on or off")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  app.add_option("--camera", camera, "blobs or image")->check(CLI::IsMember({"blobs", "image"}))->capture_default_str();
+  app.add_option("--teamcomm", teamcomm, "robot --teamcomm: on or off")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  app.add_flag("--json", json_out, "print one JSON object as the last line of stdout");
+  legged::launch::add_no_targets_flag(app, &no_targets);
+  if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   const std::string result = "/tmp/legged-match-throughput-" + std::to_string(getpid()) + ".json";
   const std::string legged = std::string(LEGGED_BIN_DIR) + "/legged";
   std::vector<std::string> args = {legged, "match", "--half", half, "--seed", seed, "--camera", camera,
@@ -105,7 +92,12 @@ int main(int argc, char** argv) {
               report["world_us_per_tick"].get<double>(), report["referee_wait_us_per_tick"].get<double>(),
               report["robot_wait_us_per_tick"].get<double>());
   std::printf("robot brain cycle (us): %s\n", t["robot_brain_us_per_cycle"].dump().c_str());
+  legged::launch::TargetSheet targets;
+  targets.add({"ticks_per_s", ticks / wall, legged::launch::TargetBound::kAtLeast, kTargetTicksPerS, 0.0,
+               legged::launch::TargetUnit::kCount, ""});
+  targets.print(stdout);
+  report["targets"] = targets.json();
   if (json_out) std::printf("%s\n", report.dump().c_str());
   std::remove(result.c_str());
-  return 0;
+  return targets.exit_code(!no_targets);
 }

@@ -3,7 +3,7 @@
 // page connected, alternating (plain, viewed, viewed, plain, ...) so that
 // a drift in the machine's load falls on both; reports each run's ticks per
 // second and the viewed runs' loss against the plain ones (target: at most
-// 5 %).
+// 5 %; the tool exits 1 when it is missed, --no-targets: report only).
 //
 //   build/bin/view_cost [--half 600] [--seed 1] [--pairs 1] [--page browser|socket]
 //                       [--shows field|all] [--browser-nice] [--json]
@@ -34,7 +34,14 @@
 #include <thread>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "common/cli/cli_support.h"
+#include "launch/eval/target_sheet.h"
+
 namespace {
+
+constexpr double kTargetLostFraction = 0.05;  // of the plain runs' ticks per second
 
 pid_t spawn(const std::vector<std::string>& args, int stderr_fd) {
   std::vector<char*> cargs;
@@ -181,47 +188,24 @@ bool play(const std::string& half, const std::string& seed, bool viewed, const s
 int main(int argc, char** argv) {
   std::string half = "600", seed = "1", page = "browser", shows = "field";
   int pairs = 1;
-  bool json_out = false, browser_nice = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--half" && i + 1 < argc) {
-      half = argv[++i];
-    } else if (a == "--seed" && i + 1 < argc) {
-      seed = argv[++i];
-    } else if (a == "--pairs" && i + 1 < argc) {
-      pairs = std::atoi(argv[++i]);
-      if (pairs < 1 || pairs > 20) {
-        std::fprintf(stderr, "error: view_cost: --pairs: '%s' is not 1..20\n", argv[i]);
-        return 2;
-      }
-    } else if (a == "--page" && i + 1 < argc) {
-      page = argv[++i];
-      if (page != "browser" && page != "socket") {
-        std::fprintf(stderr, "error: view_cost: --page: '%s' is not browser or socket\n", page.c_str());
-        return 2;
-      }
-    } else if (a == "--shows" && i + 1 < argc) {
-      shows = argv[++i];
-      if (shows != "field" && shows != "all") {
-        std::fprintf(stderr, "error: view_cost: --shows: '%s' is not field or all\n", shows.c_str());
-        return 2;
-      }
-    } else if (a == "--browser-nice") {
-      browser_nice = true;
-    } else if (a == "--json") {
-      json_out = true;
-    } else if (a == "--help" || a == "-h") {
-      std::puts(
-          "view_cost [--half S] [--seed N] [--pairs P] [--page browser|socket] [--shows field|all] [--browser-nice]\n"
-          "[--json]: "
-          "full blob-camera matches over DDS without and with --view and a page connected, alternating;\n"
-          "reports the loss of ticks per second");
-      return 0;
-    } else {
-      std::fprintf(stderr, "error: view_cost: unknown argument '%s' (see --help)\n", a.c_str());
-      return 2;
-    }
-  }
+  bool json_out = false, browser_nice = false, no_targets = false;
+  CLI::App app{
+      "full blob-camera matches over DDS without and with --view and a page connected, alternating; reports\n"
+      "the loss of ticks per second and exits 1 when it is above the target of 5 %",
+      "view_cost"};
+  app.add_option("--half", half, "seconds per half")->capture_default_str();
+  app.add_option("--seed", seed, "match seed")->capture_default_str();
+  app.add_option("--pairs", pairs, "pairs of matches (plain and viewed)")->check(CLI::Range(1, 20))->capture_default_str();
+  app.add_option("--page", page, "browser (headless chromium drawing it) or socket (a client reading every byte)")
+      ->check(CLI::IsMember({"browser", "socket"}))
+      ->capture_default_str();
+  app.add_option("--shows", shows, "field (the page as it opens) or all (beliefs and robot 0's camera too)")
+      ->check(CLI::IsMember({"field", "all"}))
+      ->capture_default_str();
+  app.add_flag("--browser-nice", browser_nice, "run chromium at nice 19");
+  app.add_flag("--json", json_out, "print one JSON object as the last line of stdout");
+  legged::launch::add_no_targets_flag(app, &no_targets);
+  if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   std::vector<Run> runs;
   for (int p = 0; p < pairs; ++p) {
     for (int k = 0; k < 2; ++k) {
@@ -244,14 +228,18 @@ int main(int argc, char** argv) {
   }
   const double plain_rate = plain_ticks / plain_wall, viewed_rate = viewed_ticks / viewed_wall;
   const double loss_pct = 100.0 * (1.0 - viewed_rate / plain_rate);
-  std::printf("view cost (%s page showing %s): plain %.0f ticks/s, viewed %.0f ticks/s: %.1f %% lost (target at most 5 %%)\n",
-              page.c_str(), shows.c_str(), plain_rate, viewed_rate, loss_pct);
+  std::printf("view cost (%s page showing %s): plain %.0f ticks/s, viewed %.0f ticks/s: %.1f %% lost\n", page.c_str(),
+              shows.c_str(), plain_rate, viewed_rate, loss_pct);
+  legged::launch::TargetSheet targets;
+  targets.add({"ticks_per_s_lost", loss_pct / 100.0, legged::launch::TargetBound::kAtMost, kTargetLostFraction, 0.0,
+               legged::launch::TargetUnit::kFraction, ""});
+  targets.print(stdout);
   if (json_out) {
     std::printf("%s\n", nlohmann::json{{"page", page}, {"shows", shows}, {"browser_nice", browser_nice}, {"half_s", half}, {"seed", seed}, {"runs", list},
                                        {"plain_ticks_per_s", plain_rate}, {"viewed_ticks_per_s", viewed_rate},
-                                       {"loss_pct", loss_pct}}
+                                       {"loss_pct", loss_pct}, {"targets", targets.json()}}
                             .dump()
                             .c_str());
   }
-  return 0;
+  return targets.exit_code(!no_targets);
 }
