@@ -156,7 +156,8 @@ Expected<MatchSummary> InProcessMatch::run(const TickObserver& observer, const O
   MatchSummary summary;
   while (!s.loop.ended && !s.referee.core().finished()) {
     const int64_t t = s.world.tick();
-    worldsim::fill_world_truth(s.world, s.loop.presence.answered, s.loop.controls_applied, &truth);
+    worldsim::fill_world_truth(s.world, s.loop.presence.answered, s.loop.controls_applied, s.loop.game_revision,
+                               &truth);
     bool valid = true;
     const referee::TruthView view = referee::to_truth_view(truth, &valid);
     if (!valid) return Status::Error("in-process match: tick " + std::to_string(t) + ": WorldTruth is malformed");

@@ -112,7 +112,8 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
                "score, events and truth_hash as the eight processes, faster; no --kill/--freeze/--chaos/--manual");
   sub.add_flag("--view", o.view,
                "watch the match in the browser while it plays: serves the live view (docs/viewer.md) and\n"
-               "prints its URL on stderr; the match never waits for the page");
+               "prints its URL on stderr; the match never waits for the page (after the final whistle the\n"
+               "launcher waits up to 5 s for every page to be sent the finished match)");
   view::add_view_serve_options(sub, o.view_serve);
   sub.add_flag("--manual", o.manual,
                "the referee starts in INITIAL and waits for commands (`legged ref --domain N state ready`)");
@@ -217,6 +218,10 @@ std::vector<SupervisedProcess> match_processes(const MatchOptions& o, const std:
 }
 
 namespace {
+
+// How long the launcher waits after the final whistle for the view to send
+// the finished match to every page.
+constexpr milliseconds kViewFinalFrameWait{5000};
 
 // Journals of the world and the referee (and anything they keep beside them).
 void remove_journals(const std::string& logs_dir) {
@@ -338,6 +343,10 @@ int run_match(MatchOptions o) {
   monitor.poll();
   monitor.finish_line();
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  if (live_view && referee_done && !interrupted && !live_view->wait_final_frame_sent(kViewFinalFrameWait)) {
+    std::fprintf(stderr, "match: the view could not send the final whistle to every page within %lld s\n",
+                 static_cast<long long>(std::chrono::duration_cast<std::chrono::seconds>(kViewFinalFrameWait).count()));
+  }
 
   std::ifstream in(referee_result);
   const nlohmann::json referee = nlohmann::json::parse(in, nullptr, false);

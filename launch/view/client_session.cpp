@@ -22,6 +22,12 @@ void ClientSessionImpl::offer(FrameSlot slot, std::string text) {
   wake_.notify_one();
 }
 
+bool ClientSessionImpl::slot_sent(FrameSlot slot) const {
+  const size_t i = static_cast<size_t>(slot);
+  std::lock_guard<std::mutex> lock(mu_);
+  return closed_ || broken_ || (!slots_[i] && writing_ != i);
+}
+
 bool ClientSessionImpl::closed() const {
   std::lock_guard<std::mutex> lock(mu_);
   return closed_;
@@ -67,6 +73,7 @@ void ClientSessionImpl::send_loop() {
         if (slots_[i]) {
           text = std::move(*slots_[i]);
           slots_[i].reset();
+          writing_ = i;
           next = i + 1;
           break;
         }
@@ -74,9 +81,11 @@ void ClientSessionImpl::send_loop() {
     }
     std::lock_guard<std::mutex> lock(write_mu_);
     if (conn_gone_) return;
-    if (mg_websocket_write(conn_, MG_WEBSOCKET_OPCODE_TEXT, text.data(), text.size()) <= 0) {
+    const bool written = mg_websocket_write(conn_, MG_WEBSOCKET_OPCODE_TEXT, text.data(), text.size()) > 0;
+    std::lock_guard<std::mutex> state(mu_);
+    writing_.reset();
+    if (!written) {
       conn_gone_ = true;  // the client is gone or stalled past the send timeout
-      std::lock_guard<std::mutex> state(mu_);
       broken_ = true;
       return;
     }

@@ -31,6 +31,7 @@ class ClientSessionImpl : public ClientSession {
 
   void offer(FrameSlot slot, std::string text) override;
   int id() const override { return id_; }
+  bool slot_sent(FrameSlot slot) const override;
 
   void start();   // starts the sender thread
   void close();   // the connection is ending: no write after this returns
@@ -49,6 +50,7 @@ class ClientSessionImpl : public ClientSession {
   std::array<std::optional<std::string>, kFrameSlots> slots_;
   bool closed_ = false;   // the connection ended (close())
   bool broken_ = false;   // a write failed: nothing more is sent
+  std::optional<size_t> writing_;  // the slot whose text the sender is writing
   std::mutex write_mu_;  // held while writing to conn_
   bool conn_gone_ = false;  // under write_mu_
   std::thread sender_;

@@ -48,6 +48,14 @@ void LiveChannel::on_close(const std::shared_ptr<ClientSession>& session) {
   clients_.erase(session->id());
 }
 
+bool LiveChannel::final_frame_sent() {
+  std::lock_guard<std::mutex> lock(mu_);
+  for (const auto& [id, c] : clients_) {
+    if (!c.has_final || !c.session->slot_sent(FrameSlot::kState)) return false;
+  }
+  return true;
+}
+
 void LiveChannel::publish_loop() {
   using Clock = std::chrono::steady_clock;
   CameraView camera(field_, model_, table_);
@@ -56,8 +64,18 @@ void LiveChannel::publish_loop() {
   std::array<int64_t, kRobots> camera_seen;
   camera_seen.fill(-1);
   auto next_camera = Clock::now();
+  int64_t truth_tick = -1;
+  auto truth_since = Clock::now();
   while (!stop_) {
     const auto t0 = Clock::now();
+    if (const int64_t tick = source_.state().tick(); tick != truth_tick || !source_.state().has_waiting()) {
+      truth_tick = tick;
+      truth_since = t0;
+    } else if (t0 - truth_since >= kTruthLostRelease) {
+      source_.state().release_waiting(LatestState::Release::kEverything);
+    } else if (t0 - truth_since >= kTruthStallRelease) {
+      source_.state().release_waiting(LatestState::Release::kNewestTruth);
+    }
     std::vector<Client> clients;
     {
       std::lock_guard<std::mutex> lock(mu_);
@@ -70,6 +88,9 @@ void LiveChannel::publish_loop() {
           break;
         }
       }
+      // The state only moves forward, so a frame built after this reads
+      // true is of the finished match.
+      const bool finished = source_.state().finished();
       const bool newer = [&] {
         auto frame = source_.state().frame_if_newer(&seen);
         if (frame) last_frame = std::move(*frame);
@@ -83,7 +104,10 @@ void LiveChannel::publish_loop() {
         }
         std::lock_guard<std::mutex> lock(mu_);
         for (const Client& c : clients) {
-          if (auto it = clients_.find(c.session->id()); it != clients_.end()) it->second.has_frame = true;
+          if (auto it = clients_.find(c.session->id()); it != clients_.end()) {
+            it->second.has_frame = true;
+            if (finished) it->second.has_final = true;
+          }
         }
       }
       if (t0 >= next_camera) {

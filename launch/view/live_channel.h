@@ -34,6 +34,11 @@ namespace legged::launch::view {
 
 inline constexpr std::chrono::milliseconds kFramePeriod{40};
 inline constexpr std::chrono::milliseconds kCameraPeriod{120};
+// When no newer truth has come for this long, the newest is shown with what
+// came of its tick (LatestState::Release::kNewestTruth)...
+inline constexpr std::chrono::milliseconds kTruthStallRelease{1000};
+// ...and for this long, the referee's samples of later ticks too (kEverything).
+inline constexpr std::chrono::milliseconds kTruthLostRelease{3000};
 
 class LiveChannel : public WebSocketChannel {
  public:
@@ -47,6 +52,9 @@ class LiveChannel : public WebSocketChannel {
 
   // Frames offered to clients so far (all clients together).
   uint64_t frames_offered() const { return frames_offered_.load(); }
+  // Every client connected now has been handed (to its connection) a frame
+  // of the finished match; true at once without clients.
+  bool final_frame_sent();
 
  private:
   struct Client {
@@ -54,6 +62,7 @@ class LiveChannel : public WebSocketChannel {
     int camera = -1;  // wire id, -1: none
     bool has_frame = false;  // has been offered the newest frame
     bool beliefs = false;    // asked for the robots' beliefs
+    bool has_final = false;  // has been offered a frame of the finished match
   };
   void publish_loop();
 

@@ -67,4 +67,13 @@ LiveView::~LiveView() {
 
 std::string LiveView::url() const { return server_->url(); }
 
+bool LiveView::wait_final_frame_sent(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!channel_->final_frame_sent()) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
 }  // namespace legged::launch::view

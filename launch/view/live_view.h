@@ -14,6 +14,7 @@
 // shows the newest state a little later, never an older one.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -39,6 +40,11 @@ class LiveView {
   static Expected<std::unique_ptr<LiveView>> start(const LiveViewDef& def);
   ~LiveView();
   std::string url() const;
+  // After the final whistle: waits until every connected page has been
+  // sent a frame of the finished match, at most `timeout` (a stalled page
+  // takes all of it). Returns whether they were all sent. The match never
+  // waits for the view while it plays; this only delays the launcher's exit.
+  bool wait_final_frame_sent(std::chrono::milliseconds timeout);
   ViewServer& server() { return *server_; }
 
  private:

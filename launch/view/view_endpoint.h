@@ -31,6 +31,9 @@ class ClientSession {
   virtual void offer(FrameSlot slot, std::string text) = 0;
   // Unique per server run, from 1.
   virtual int id() const = 0;
+  // Nothing of `slot` is pending or being written: what was offered there
+  // has been handed to the connection, or the client is gone.
+  virtual bool slot_sent(FrameSlot slot) const = 0;
 };
 
 // A WebSocket channel at one path. on_open is called once per client before

@@ -131,40 +131,45 @@ function fieldToScreen(svgBox, field, x, y) {
 }
 
 // Centres on screen of the SVG box, every robot body, the ball, and every
-// belief body and belief ball, as drawn now.
-async function drawnPositions(page) {
-  return page.evaluate(() => {
-    const centre = (e) => { const b = e.getBoundingClientRect(); return { x: b.x + b.width / 2, y: b.y + b.height / 2 }; };
-    const svg = document.getElementById('field').getBoundingClientRect();
-    const robots = {};
-    for (const g of document.querySelectorAll('#truth-layer g.robot')) robots[g.dataset.id] = centre(g.querySelector('.robot-body'));
-    const beliefs = {};
-    for (const g of document.querySelectorAll('#belief-layer g.belief')) {
-      beliefs[g.dataset.id] = Object.assign(centre(g.querySelector('.belief-body')), { tick: Number(g.dataset.tick) });
-    }
-    const beliefBalls = {};
-    for (const c of document.querySelectorAll('#belief-layer circle.belief-ball')) beliefBalls[c.dataset.id] = centre(c);
-    const ball = document.getElementById('ball');
-    return {
-      svg: { x: svg.x, y: svg.y, width: svg.width, height: svg.height },
-      robots, beliefs, beliefBalls,
-      ball: ball ? centre(ball) : null,
-      tick: Number(document.body.dataset.tick),
-    };
-  });
+// belief body and belief ball, as drawn now. Runs in the page.
+function readDrawn() {
+  const centre = (e) => { const b = e.getBoundingClientRect(); return { x: b.x + b.width / 2, y: b.y + b.height / 2 }; };
+  const svg = document.getElementById('field').getBoundingClientRect();
+  const robots = {};
+  for (const g of document.querySelectorAll('#truth-layer g.robot')) robots[g.dataset.id] = centre(g.querySelector('.robot-body'));
+  const beliefs = {};
+  for (const g of document.querySelectorAll('#belief-layer g.belief')) {
+    beliefs[g.dataset.id] = Object.assign(centre(g.querySelector('.belief-body')), { tick: Number(g.dataset.tick) });
+  }
+  const beliefBalls = {};
+  for (const c of document.querySelectorAll('#belief-layer circle.belief-ball')) beliefBalls[c.dataset.id] = centre(c);
+  const ball = document.getElementById('ball');
+  return {
+    svg: { x: svg.x, y: svg.y, width: svg.width, height: svg.height },
+    robots, beliefs, beliefBalls,
+    ball: ball ? centre(ball) : null,
+    tick: Number(document.body.dataset.tick),
+  };
 }
 
-// What the scoreboard shows.
-async function scoreboard(page) {
-  return page.evaluate(() => ({
+// What the scoreboard shows. Runs in the page.
+function readBoard() {
+  return {
     tick: Number(document.getElementById('tick').dataset.tick),
     score: document.getElementById('score').textContent,
     clock: document.getElementById('clock').textContent,
     clockS: Number(document.getElementById('clock').dataset.clockS),
     state: document.getElementById('state').textContent,
     half: document.getElementById('half').textContent,
-  }));
+  };
 }
+
+async function drawnPositions(page) { return page.evaluate(`(${readDrawn})()`); }
+async function scoreboard(page) { return page.evaluate(`(${readBoard})()`); }
+
+// The drawing and the scoreboard read in one task of the page, so both are
+// of the same drawn frame (the page draws a frame in one task).
+async function frameSample(page) { return page.evaluate(`({ drawn: (${readDrawn})(), board: (${readBoard})() })`); }
 
 function clockText(s) {
   const whole = Math.max(0, Math.floor(s + 1e-6));
@@ -195,5 +200,5 @@ async function waitFor(page, fn, arg, timeoutMs, what) {
 
 module.exports = {
   OUT, BIN, SOURCE, startLegged, runLegged, launchBrowser, openPage, readLog, gameAt, statusAt, fieldSize,
-  fieldToScreen, drawnPositions, scoreboard, clockText, checkTruthDrawn, waitFor, fail, distance,
+  fieldToScreen, drawnPositions, scoreboard, frameSample, clockText, checkTruthDrawn, waitFor, fail, distance,
 };

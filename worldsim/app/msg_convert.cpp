@@ -95,8 +95,9 @@ void set_camera_image(int width_px, int height_px, const std::vector<uint8_t>& y
 }
 
 void fill_world_truth(const World& world, const std::array<bool, kMaxRobots>& answered, uint32_t controls_applied,
-                      legged::msg::WorldTruth* out) {
+                      uint32_t game_revision, legged::msg::WorldTruth* out) {
   out->tick(static_cast<int32_t>(world.tick()));
+  out->game_revision(game_revision);
   out->sim_time_s(world.sim_time_s());
   const BallState& ball = world.ball();
   out->ball_x_m(ball.position_m.x);

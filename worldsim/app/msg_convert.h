@@ -39,7 +39,9 @@ void fill_sensor_frame(const World& world, int wire_id, uint32_t game_revision, 
 // pixel, row-major) and no blobs.
 void set_camera_image(int width_px, int height_px, const std::vector<uint8_t>& yuv, legged::msg::SensorFrame* out);
 
+// `game_revision`: the GameState revision in force for the world's tick
+// (the last TICK_DONE applied), which its SensorFrames carry too.
 void fill_world_truth(const World& world, const std::array<bool, kMaxRobots>& answered,
-                      uint32_t controls_applied, legged::msg::WorldTruth* out);
+                      uint32_t controls_applied, uint32_t game_revision, legged::msg::WorldTruth* out);
 
 }  // namespace legged::worldsim

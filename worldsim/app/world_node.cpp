@@ -103,7 +103,7 @@ class WorldLoop {
     const auto start = Clock::now() - milliseconds(40 * world_.tick());
     while (!dds::shutdown_requested() && !state_.ended) {
       const int64_t t = world_.tick();
-      fill_world_truth(world_, state_.presence.answered, state_.controls_applied, &truth_);
+      fill_world_truth(world_, state_.presence.answered, state_.controls_applied, state_.game_revision, &truth_);
       publish_truth();
 
       // The referee (rules on truth(t)) and the robots (cycle on frame(t))
