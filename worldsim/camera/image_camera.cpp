@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "common/core/hash.h"
 #include "common/core/rng.h"
@@ -46,21 +51,80 @@ HallColour pick(RngStream& rng, const std::array<Weighted, N>& table) {
   return table.back().colour;
 }
 
+// Four floats (Y, U, V, unused) moved as one: a painted pixel.
+using F4 = float __attribute__((vector_size(16)));
+
+inline F4 load4(const float* p) {
+  F4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store4(float* p, F4 v) { std::memcpy(p, &v, sizeof v); }
+
 // Rounds and clamps to 0..255; written as selects so the compiler emits
-// minss/maxss instead of branches (the noise loop runs it per channel).
+// minss/maxss instead of branches.
 inline uint8_t to_byte(float x) {
   x = x > 0.0f ? x : 0.0f;
   x = x < 255.0f ? x : 255.0f;
   return static_cast<uint8_t>(static_cast<int>(x + 0.5f));
 }
 
-// Horizontal motion blur of one row of one channel: each output pixel is
-// the mean of the (pixel-constant, edge-replicated) input over a window of
-// `len` pixels centred on it. With prefix sums P over the padded row the
-// window integral is P[k] + f * row[k] at both ends, and since the window
-// slides by whole pixels k advances by one and f stays fixed: O(width), no
-// branch, for any length. The three channels of a row are blurred together
-// so their prefix sums (each a chain of dependent adds) overlap in time.
+// out[m] = to_byte(col[m] + noise[m]) for m < count (noise null: no noise).
+// The SSE2 path does the same float operations four lanes at a time
+// (maxps/minps are the selects of to_byte), so the bytes are the same.
+void quantize(const float* col, const float* noise, int count, uint8_t* out) {
+  int m = 0;
+#if defined(__SSE2__)
+  const __m128 zero = _mm_setzero_ps(), top = _mm_set1_ps(255.0f), half = _mm_set1_ps(0.5f);
+  auto four = [&](int at) {
+    __m128 x = _mm_loadu_ps(col + at);
+    if (noise != nullptr) x = _mm_add_ps(x, _mm_loadu_ps(noise + at));
+    x = _mm_min_ps(_mm_max_ps(x, zero), top);
+    return _mm_cvttps_epi32(_mm_add_ps(x, half));
+  };
+  for (; m + 16 <= count; m += 16) {
+    const __m128i lo = _mm_packs_epi32(four(m), four(m + 4)), hi = _mm_packs_epi32(four(m + 8), four(m + 12));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + m), _mm_packus_epi16(lo, hi));
+  }
+#endif
+  for (; m < count; ++m) out[m] = to_byte(noise != nullptr ? col[m] + noise[m] : col[m]);
+}
+
+// The end of the run of equal keys starting at row[i], eight keys at a time.
+inline int run_end(const uint8_t* row, int i, int w) {
+  const uint8_t key = row[i];
+  int end = i + 1;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  const uint64_t pattern = 0x0101010101010101ULL * key;
+  for (; end + 8 <= w; end += 8) {
+    uint64_t word;
+    std::memcpy(&word, row + end, sizeof word);
+    word ^= pattern;
+    if (word != 0) return end + __builtin_ctzll(word) / 8;
+  }
+#endif
+  while (end < w && row[end] == key) ++end;
+  return end;
+}
+
+// The smallest double x in [lo, hi] with bin(x) >= b, for a non-decreasing
+// bin() with bin(lo) < b <= bin(hi): bisection over the doubles in order.
+template <typename Bin>
+double first_at_least(Bin bin, int b, double lo, double hi) {
+  while (true) {
+    const double mid = lo + (hi - lo) / 2;
+    if (mid <= lo || mid >= hi) break;
+    (bin(mid) >= b ? hi : lo) = mid;
+  }
+  return hi;  // lo and hi are adjacent doubles
+}
+
+// Horizontal motion blur of one row: each output pixel is the mean of the
+// (pixel-constant, edge-replicated) input over a window of `len` pixels
+// centred on it. With prefix sums P over the padded row the window integral
+// is P[k] + f * row[k] at both ends, and since the window slides by whole
+// pixels k advances by one and f stays fixed: O(width), no branch, for any
+// length. The three channels are the lanes of one F4 add per pixel.
 struct RowBlur {
   RowBlur(int width, double len) : w(width), inv_len(static_cast<float>(1.0 / len)) {
     pad = static_cast<int>(std::ceil(len / 2)) + 2;
@@ -69,46 +133,32 @@ struct RowBlur {
     kb = static_cast<int>(std::floor(b0));
     fa = static_cast<float>(a0 - ka);
     fb = static_cast<float>(b0 - kb);
-    n = static_cast<size_t>(w) + 2 * pad;
-    for (int c = 0; c < 3; ++c) {
-      padded[c].resize(n);
-      prefix[c].resize(n + 1);
+    n = w + 2 * pad;
+  }
+  // px: n F4 pixels, the row painted at [pad, pad + w); the pads are filled
+  // here. prefix: n + 1 F4 of scratch. out: the blurred row as packed
+  // Y, U, V floats, 3 * w + 1 of them (the last pixel's store spills one).
+  void apply(float* px, float* prefix, float* out) const {
+    const F4 first = load4(px + 4 * pad), last = load4(px + 4 * (pad + w - 1));
+    for (int k = 0; k < pad; ++k) {
+      store4(px + 4 * k, first);
+      store4(px + 4 * (pad + w + k), last);
+    }
+    F4 sum = {0.0f, 0.0f, 0.0f, 0.0f};
+    store4(prefix, sum);
+    for (int k = 0; k < n; ++k) {
+      sum = sum + load4(px + 4 * k);
+      store4(prefix + 4 * (k + 1), sum);
+    }
+    const F4 vfa = {fa, fa, fa, fa}, vfb = {fb, fb, fb, fb}, vinv = {inv_len, inv_len, inv_len, inv_len};
+    for (int x = 0; x < w; ++x) {
+      const F4 hi = load4(prefix + 4 * (x + kb)) + vfb * load4(px + 4 * (x + kb));
+      const F4 lo = load4(prefix + 4 * (x + ka)) + vfa * load4(px + 4 * (x + ka));
+      store4(out + 3 * x, (hi - lo) * vinv);
     }
   }
-  void apply(std::array<float*, 3> rows) {
-    for (int c = 0; c < 3; ++c) {
-      const float* row = rows[c];
-      std::fill(padded[c].begin(), padded[c].begin() + pad, row[0]);
-      std::copy(row, row + w, padded[c].begin() + pad);
-      std::fill(padded[c].begin() + pad + w, padded[c].end(), row[w - 1]);
-    }
-    float* p0 = prefix[0].data();
-    float* p1 = prefix[1].data();
-    float* p2 = prefix[2].data();
-    const float* q0 = padded[0].data();
-    const float* q1 = padded[1].data();
-    const float* q2 = padded[2].data();
-    p0[0] = p1[0] = p2[0] = 0.0f;
-    for (size_t k = 0; k < n; ++k) {
-      p0[k + 1] = p0[k] + q0[k];
-      p1[k + 1] = p1[k] + q1[k];
-      p2[k + 1] = p2[k] + q2[k];
-    }
-    for (int c = 0; c < 3; ++c) {
-      const float* pc = prefix[c].data();
-      const float* qc = padded[c].data();
-      float* row = rows[c];
-      for (int x = 0; x < w; ++x) {
-        const float hi = pc[x + kb] + fb * qc[x + kb];
-        const float lo = pc[x + ka] + fa * qc[x + ka];
-        row[x] = (hi - lo) * inv_len;
-      }
-    }
-  }
-  int w, pad, ka, kb;
-  size_t n = 0;
+  int w, pad, ka, kb, n;
   float inv_len, fa, fb;
-  std::array<std::vector<float>, 3> padded, prefix;
 };
 
 }  // namespace
@@ -176,9 +226,17 @@ ImageCamera::ImageCamera(const FieldModel& field, const RobotModel& model, const
       } else {
         c = pick(rng, wall_mix);
       }
-      hall_[static_cast<size_t>(a) * kHallElevationBins + e] = lit(hall_yuv(c));
+      const Yuv lc = lit(hall_yuv(c));
+      hall_[static_cast<size_t>(a) * kHallElevationBins + e] = {lc.y, lc.u, lc.v, 0.0f};
     }
   }
+
+  // elevation_bin() is non-decreasing (each floating operation in it is),
+  // so a bin starts at one double: hall_index() compares with those.
+  for (int b = 1; b < kHallElevationBins; ++b) {
+    elevation_threshold_[b] = first_at_least(elevation_bin, b, -kPiD, kPiD);
+  }
+  elevation_threshold_[0] = -HUGE_VAL;
 
   RngStream noise_rng(0x5EEDCA3E, RngEntity::kWorldCamera, 0x0A15E);
   double sum = 0, sum2 = 0;
@@ -190,7 +248,8 @@ ImageCamera::ImageCamera(const FieldModel& field, const RobotModel& model, const
   }
   const double mean = sum / kNoiseTableSize;
   const double sd = std::sqrt(sum2 / kNoiseTableSize - mean * mean);
-  for (int k = 0; k < kNoiseTableSize; ++k) unit_normal_[k] = static_cast<float>((raw[k] - mean) / sd);
+  const float sigma = static_cast<float>(def_.noise_sigma);
+  for (int k = 0; k < kNoiseTableSize; ++k) noise_[k] = sigma * static_cast<float>((raw[k] - mean) / sd);
 }
 
 Yuv ImageCamera::lit(Yuv c) const {
@@ -199,12 +258,22 @@ Yuv ImageCamera::lit(Yuv c) const {
   return {c.y * l, 128.0f + (c.u - 128.0f) * chroma, 128.0f + (c.v - 128.0f) * chroma};
 }
 
-Yuv ImageCamera::hall_colour(double azimuth_rad, double elevation_rad) const {
+int ImageCamera::elevation_bin(double elevation_rad) {
+  const int e = static_cast<int>(std::floor((elevation_rad * 180.0 / kPiD + 30.0) / 6.0));
+  return std::clamp(e, 0, kHallElevationBins - 1);
+}
+
+size_t ImageCamera::hall_index(double azimuth_rad, double elevation_rad) const {
   int a = static_cast<int>(std::floor((azimuth_rad + kPiD) * (kHallAzimuthBins / (2 * kPiD))));
-  a = ((a % kHallAzimuthBins) + kHallAzimuthBins) % kHallAzimuthBins;
-  int e = static_cast<int>(std::floor((elevation_rad * 180.0 / kPiD + 30.0) / 6.0));
+  a %= kHallAzimuthBins;
+  if (a < 0) a += kHallAzimuthBins;
+  // elevation_bin() without its two divisions: a guess by multiplication,
+  // then moved to the bin whose thresholds bracket the elevation.
+  int e = static_cast<int>((elevation_rad * (180.0 / kPiD) + 30.0) * (1.0 / 6.0));
   e = std::clamp(e, 0, kHallElevationBins - 1);
-  return hall_[static_cast<size_t>(a) * kHallElevationBins + e];
+  while (e > 0 && elevation_rad < elevation_threshold_[e]) --e;
+  while (e < kHallElevationBins - 1 && elevation_rad >= elevation_threshold_[e + 1]) ++e;
+  return static_cast<size_t>(a) * kHallElevationBins + e;
 }
 
 YuvFrame ImageCamera::render(const Scene& scene, int viewer_wire_id, uint64_t seed, int64_t tick,
@@ -229,17 +298,45 @@ YuvFrame ImageCamera::render(const Scene& scene, int viewer_wire_id, uint64_t se
     inv_rv = ball_cam.z / (pinhole_.fy * ball_r);
   }
 
-  // Planar float channels (Y, U, V) so blur and noise run per channel.
-  std::vector<float> chan(3 * n);
-  float* cy = chan.data();
-  float* cu = cy + n;
-  float* cv = cu + n;
+  const double blur_px = std::min(def_.max_blur_px, std::fabs(angular_speed_radps) * blur_px_per_radps());
+  const bool blurred = blur_px > 0.05;
+  const RowBlur blur(w, blurred ? blur_px : 1.0);
+  const int pad = blurred ? blur.pad : 0;
+
   // The hall's azimuth and elevation are sampled every kHallStep columns of
   // a row and interpolated between: exact enough for blocks of 3 x 6
   // degrees, and a quarter of the trigonometry.
   constexpr int kHallStep = 4;
   const int samples = (w - 1) / kHallStep + 2;
+  // Scratch, in floats: the painted row as F4 pixels with the blur's pads,
+  // the blur's prefix sums, the row as packed Y, U, V floats, its noise.
+  const size_t px_floats = 4 * static_cast<size_t>(w + 2 * pad) + 4;
+  const size_t prefix_floats = blurred ? 4 * static_cast<size_t>(blur.n + 1) : 0;
+  const size_t row_floats = 3 * static_cast<size_t>(w) + 4;
+  std::vector<float> scratch(px_floats + prefix_floats + 2 * row_floats);
+  float* px = scratch.data();
+  float* prefix = px + px_floats;
+  float* col = prefix + prefix_floats;
+  float* noise = col + row_floats;
   std::vector<double> az(static_cast<size_t>(samples)), el(static_cast<size_t>(samples));
+  // Painted pixels go to `paint` every `stride` floats: F4 pixels for the
+  // blur, else packed straight into `col` (each store's fourth float is
+  // overwritten by the next pixel's; the last one lands in the slack).
+  float* const paint = blurred ? px + 4 * pad : col;
+  const int stride = blurred ? 4 : 3;
+
+  YuvFrame frame;
+  frame.width = w;
+  frame.height = h;
+  frame.yuv.resize(3 * n);
+  const bool noisy = def_.noise_sigma > 0.0;
+  Fnv1a64 id;
+  id.add(static_cast<uint64_t>(RngEntity::kWorldCamera));
+  id.add(static_cast<uint64_t>(viewer_wire_id));
+  id.add(tick);
+  RngStream rng(seed, id.value());
+  constexpr uint64_t kMask = kNoiseTableSize - 1;
+
   for (int j = 0; j < h; ++j) {
     const uint8_t* row_keys = keys.data() + static_cast<size_t>(j) * w;
     const double ray_y = (j + 0.5 - h / 2.0) / pinhole_.fy;
@@ -259,64 +356,60 @@ YuvFrame ImageCamera::render(const Scene& scene, int viewer_wire_id, uint64_t se
       }
       sampled = true;
     };
-    for (int i = 0; i < w; ++i) {
-      const size_t k = static_cast<size_t>(j) * w + i;
+    // The row in runs of one key: a constant colour, the hall or the shaded ball.
+    for (int i = 0; i < w;) {
       const uint8_t key = row_keys[i];
-      Yuv c;
-      if (key_object(key) == object_id::kNone) {
+      const int end = run_end(row_keys, i, w);
+      const uint8_t object = key_object(key);
+      if (object == object_id::kNone) {
         if (!sampled) sample_row();
-        const int q = i / kHallStep;
-        const double t = static_cast<double>(i % kHallStep) / kHallStep;
-        c = hall_colour(az[q] + t * (az[q + 1] - az[q]), el[q] + t * (el[q + 1] - el[q]));
-      } else {
-        c = key_colour_[key];
-        if (shade_ball && key_object(key) == object_id::kBall) {
+        auto hall_at = [&](int x) {
+          const int q = x / kHallStep;
+          const double t = static_cast<double>(x % kHallStep) / kHallStep;
+          return hall_index(az[q] + t * (az[q + 1] - az[q]), el[q] + t * (el[q + 1] - el[q]));
+        };
+        // Within one sample interval the interpolated azimuth and elevation
+        // are monotonic in the column, and so is hall_index()'s block of
+        // each: if the interval's first and last pixels of the run share a
+        // block, so do the pixels between.
+        while (i < end) {
+          const int stop = std::min(end, (i / kHallStep + 1) * kHallStep);
+          const size_t first = hall_at(i);
+          store4(paint + stride * i, load4(hall_[first].data()));
+          if (stop - i > 1) {
+            const size_t last = hall_at(stop - 1);
+            for (int x = i + 1; x < stop - 1; ++x) {
+              store4(paint + stride * x, load4(hall_[last == first ? first : hall_at(x)].data()));
+            }
+            store4(paint + stride * (stop - 1), load4(hall_[last].data()));
+          }
+          i = stop;
+        }
+      } else if (shade_ball && object == object_id::kBall) {
+        const Yuv c = key_colour_[key];
+        for (; i < end; ++i) {
           const double dx = (i + 0.5 - ball_u) * inv_ru, dy = (j + 0.5 - ball_v) * inv_rv;
           const double r2 = std::min(1.0, dx * dx + dy * dy);
-          const float s = static_cast<float>(1.0 - 0.30 * r2 - 0.20 * std::max(0.0, dy));
-          c = {c.y * s, 128.0f + (c.u - 128.0f) * s, 128.0f + (c.v - 128.0f) * s};
+          const float sh = static_cast<float>(1.0 - 0.30 * r2 - 0.20 * std::max(0.0, dy));
+          const F4 v = {c.y * sh, 128.0f + (c.u - 128.0f) * sh, 128.0f + (c.v - 128.0f) * sh, 0.0f};
+          store4(paint + stride * i, v);
         }
+      } else {
+        const Yuv c = key_colour_[key];
+        const F4 v = {c.y, c.u, c.v, 0.0f};
+        for (; i < end; ++i) store4(paint + stride * i, v);
       }
-      cy[k] = c.y;
-      cu[k] = c.u;
-      cv[k] = c.v;
     }
-  }
-
-  const double blur_px = std::min(def_.max_blur_px, std::fabs(angular_speed_radps) * blur_px_per_radps());
-  if (blur_px > 0.05) {
-    RowBlur blur(w, blur_px);
-    for (int j = 0; j < h; ++j) {
-      const size_t at = static_cast<size_t>(j) * w;
-      blur.apply({cy + at, cu + at, cv + at});
+    if (blurred) blur.apply(px, prefix, col);
+    if (noisy) {
+      for (int i = 0; i < w; ++i) {
+        const uint64_t bits = rng.next_u64();  // three 12-bit table indices
+        noise[3 * i] = noise_[bits & kMask];
+        noise[3 * i + 1] = noise_[(bits >> 12) & kMask];
+        noise[3 * i + 2] = noise_[(bits >> 24) & kMask];
+      }
     }
-  }
-
-  YuvFrame frame;
-  frame.width = w;
-  frame.height = h;
-  frame.yuv.resize(3 * n);
-  uint8_t* out = frame.yuv.data();
-  if (def_.noise_sigma > 0.0) {
-    Fnv1a64 id;
-    id.add(static_cast<uint64_t>(RngEntity::kWorldCamera));
-    id.add(static_cast<uint64_t>(viewer_wire_id));
-    id.add(tick);
-    RngStream rng(seed, id.value());
-    const float sigma = static_cast<float>(def_.noise_sigma);
-    constexpr uint64_t kMask = kNoiseTableSize - 1;
-    for (size_t k = 0; k < n; ++k) {
-      const uint64_t bits = rng.next_u64();  // three 12-bit table indices
-      out[3 * k] = to_byte(cy[k] + sigma * unit_normal_[bits & kMask]);
-      out[3 * k + 1] = to_byte(cu[k] + sigma * unit_normal_[(bits >> 12) & kMask]);
-      out[3 * k + 2] = to_byte(cv[k] + sigma * unit_normal_[(bits >> 24) & kMask]);
-    }
-  } else {
-    for (size_t k = 0; k < n; ++k) {
-      out[3 * k] = to_byte(cy[k]);
-      out[3 * k + 1] = to_byte(cu[k]);
-      out[3 * k + 2] = to_byte(cv[k]);
-    }
+    quantize(col, noisy ? noise : nullptr, 3 * w, frame.yuv.data() + 3 * static_cast<size_t>(j) * w);
   }
 
   if (truth != nullptr) {

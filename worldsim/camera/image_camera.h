@@ -97,7 +97,10 @@ class ImageCamera {
   static constexpr int kNoiseTableSize = 4096;
 
   Yuv lit(Yuv c) const;
-  Yuv hall_colour(double azimuth_rad, double elevation_rad) const;
+  // The hall_ block of a ray's azimuth and elevation (radians).
+  size_t hall_index(double azimuth_rad, double elevation_rad) const;
+  // The elevation block 0..kHallElevationBins-1 of an elevation (radians).
+  static int elevation_bin(double elevation_rad);
 
   const FieldModel& field_;
   RobotModel model_;
@@ -105,8 +108,11 @@ class ImageCamera {
   PinholeModel pinhole_;
   BlobCamera blobs_;
   std::array<Yuv, object_id::kCount * kColourClassCount> key_colour_{};  // lit, per canvas key
-  std::array<Yuv, kHallAzimuthBins * kHallElevationBins> hall_{};         // lit
-  std::array<float, kNoiseTableSize> unit_normal_{};
+  // Lit hall colours as Y, U, V and an unused fourth float.
+  std::array<std::array<float, 4>, kHallAzimuthBins * kHallElevationBins> hall_{};
+  // The smallest elevation (radians) of each elevation block ([0]: -inf).
+  std::array<double, kHallElevationBins> elevation_threshold_{};
+  std::array<float, kNoiseTableSize> noise_{};  // noise_sigma * a unit normal deviate, Y/U/V units
 };
 
 }  // namespace legged::worldsim

@@ -38,18 +38,28 @@ void Canvas::fill_convex(const ImagePoint* pts, int n, ColourClass colour, uint8
   if (u_max < 0.0 || u_min > width_ || v_max < 0.0 || v_min > height_) return;
   const int j0 = std::max(0, static_cast<int>(std::ceil(std::max(v_min, -1.0) - 0.5)));
   const int j1 = std::min(height_ - 1, static_cast<int>(std::floor(std::min(v_max, height_ + 1.0) - 0.5)));
+  // Per edge a -> b: its v range and the differences of the crossing formula.
+  struct Edge {
+    double v_lo, v_hi, au, av, bu, du, dv;
+    bool flat;  // a.v == b.v
+  };
+  Edge edges[kMaxPolygonVertices];
+  for (int k = 0; k < n; ++k) {
+    const ImagePoint& a = pts[k];
+    const ImagePoint& b = pts[k + 1 < n ? k + 1 : 0];
+    edges[k] = {std::min(a.v, b.v), std::max(a.v, b.v), a.u, a.v, b.u, b.u - a.u, b.v - a.v, a.v == b.v};
+  }
   for (int j = j0; j <= j1; ++j) {
     const double vc = j + 0.5;
     double xl = 1e300, xr = -1e300;
     for (int k = 0; k < n; ++k) {
-      const ImagePoint& a = pts[k];
-      const ImagePoint& b = pts[(k + 1) % n];
-      if ((a.v < vc && b.v < vc) || (a.v > vc && b.v > vc)) continue;
-      if (a.v == b.v) {
-        xl = std::min(xl, std::min(a.u, b.u));
-        xr = std::max(xr, std::max(a.u, b.u));
+      const Edge& e = edges[k];
+      if (e.v_hi < vc || e.v_lo > vc) continue;
+      if (e.flat) {
+        xl = std::min(xl, std::min(e.au, e.bu));
+        xr = std::max(xr, std::max(e.au, e.bu));
       } else {
-        const double x = a.u + (vc - a.v) / (b.v - a.v) * (b.u - a.u);
+        const double x = e.au + (vc - e.av) / e.dv * e.du;
         xl = std::min(xl, x);
         xr = std::max(xr, x);
       }
@@ -77,8 +87,23 @@ Projector::Projector(const CameraPose& pose, const PinholeModel& pinhole)
 
 Vec3 Projector::to_camera(const Vec3& field_m) const { return field_to_camera_ * (field_m - position_m_); }
 
+namespace {
+
+// N values of T left uninitialised (T's member initialisers would zero
+// them on every call): the polygon's vertex buffers.
+template <typename T, int N>
+struct Scratch {
+  Scratch() {}
+  T& operator[](int i) { return a[i]; }
+  union {
+    T a[N];
+  };
+};
+
+}  // namespace
+
 void Projector::draw_polygon(const Vec3* field_pts, int n, ColourClass colour, uint8_t object, Canvas* canvas) const {
-  Vec3 cam[kMaxPolygonVertices];
+  Scratch<Vec3, kMaxPolygonVertices> cam;
   bool any_in_front = false;
   for (int k = 0; k < n; ++k) {
     cam[k] = to_camera(field_pts[k]);
@@ -86,11 +111,11 @@ void Projector::draw_polygon(const Vec3* field_pts, int n, ColourClass colour, u
   }
   if (!any_in_front) return;
   // Sutherland-Hodgman against the single plane z = kNearPlaneM.
-  Vec3 clipped[kMaxPolygonVertices];
+  Scratch<Vec3, kMaxPolygonVertices> clipped;
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const Vec3& a = cam[k];
-    const Vec3& b = cam[(k + 1) % n];
+    const Vec3& b = cam[k + 1 < n ? k + 1 : 0];
     const bool a_in = a.z > kNearPlaneM, b_in = b.z > kNearPlaneM;
     if (a_in) clipped[m++] = a;
     if (a_in != b_in && m < kMaxPolygonVertices) {
@@ -100,14 +125,14 @@ void Projector::draw_polygon(const Vec3* field_pts, int n, ColourClass colour, u
     if (m >= kMaxPolygonVertices) break;
   }
   if (m < 3) return;
-  ImagePoint img[kMaxPolygonVertices];
+  Scratch<ImagePoint, kMaxPolygonVertices> img;
   for (int k = 0; k < m; ++k) {
     // Points on the plane itself are nudged so the division stays finite.
     Vec3 c = clipped[k];
     if (c.z < kNearPlaneM) c.z = kNearPlaneM;
     img[k] = {pinhole_.u(c), pinhole_.v(c)};
   }
-  canvas->fill_convex(img, m, colour, object);
+  canvas->fill_convex(img.a, m, colour, object);
 }
 
 void Projector::draw_sphere(const Vec3& centre_field_m, double radius_m, ColourClass colour, uint8_t object,
