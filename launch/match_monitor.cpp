@@ -4,12 +4,12 @@
 
 #include <cstdio>
 
+#include "common/core/referee_event_type.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/game_msg.h"
 #include "common/dds/topics.h"
 #include "gamePubSubTypes.h"
 #include "launch/progress_line.h"
-#include "referee/app/tick_gate.h"
 #include "refereePubSubTypes.h"
 
 namespace legged::launch {
@@ -79,15 +79,22 @@ void MatchMonitor::note(const std::string& line) {
 void MatchMonitor::poll() {
   if (impl_->events_ok) {
     impl_->events.take_all([&](const legged::msg::RefereeEvent& m) {
-      if (m.type() == referee::kHeldEvent) return;  // a gated referee's marker, no decision
+      const std::optional<RefereeEventType> type = referee_event_type_from_name(m.type().to_string());
+      if (!type) {
+        if (unknown_types_.insert(m.type().to_string()).second) {
+          note("monitor: ignoring referee events of unknown type \"" + m.type().to_string() + "\"");
+        }
+        return;
+      }
+      if (*type == RefereeEventType::kHeld) return;  // a gated referee's marker, no decision
       SeenEvent e;
       e.tick = m.tick();
       e.command_id = m.command_id();
-      e.type = m.type();
+      e.type = *type;
       e.accepted = m.accepted();
       e.detail = m.detail();
       for (auto id : m.robot_ids()) e.robots.push_back(id);
-      std::string key = std::to_string(e.tick) + "|" + e.command_id + "|" + e.type + "|" +
+      std::string key = std::to_string(e.tick) + "|" + e.command_id + "|" + referee_event_type_name(e.type) + "|" +
                         (e.accepted ? "1" : "0") + "|" + e.detail + "|";
       for (int r : e.robots) key += std::to_string(r) + ",";
       if (event_keys_.insert(key).second) events_.push_back(std::move(e));

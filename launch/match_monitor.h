@@ -8,7 +8,8 @@
 // It keeps the newest GameState (by tick) and every RefereeEvent seen
 // (reliable, transient local: the referee's decisions and its answers to
 // commands), once each: a resumed referee that publishes an event again is
-// not counted twice.
+// not counted twice. An event whose type is not a RefereeEventType name is
+// dropped, with one note per such name.
 #pragma once
 
 #include <chrono>
@@ -48,6 +49,7 @@ class MatchMonitor {
   GameState latest_;
   std::vector<SeenEvent> events_;
   std::set<std::string> event_keys_;
+  std::set<std::string> unknown_types_;  // RefereeEvent types outside the vocabulary, noted once each
 };
 
 }  // namespace legged::launch

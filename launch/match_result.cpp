@@ -22,11 +22,11 @@ json from_monitor(const MatchFacts& f) {
   json commands = json::array();
   for (const SeenEvent& e : f.events) {
     if (e.command_id.empty()) {
-      events.push_back({{"tick", e.tick}, {"type", e.type}, {"detail", e.detail}, {"robots", e.robots}});
+      events.push_back({{"tick", e.tick}, {"type", referee_event_type_name(e.type)}, {"detail", e.detail}, {"robots", e.robots}});
     } else {
       commands.push_back({{"tick", e.tick},
                           {"command_id", e.command_id},
-                          {"type", e.accepted ? "applied" : "rejected"},
+                          {"type", referee_event_type_name(answer_event_type(e.accepted))},
                           {"detail", e.detail},
                           {"robots", e.robots}});
     }

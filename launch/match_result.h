@@ -43,6 +43,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/core/game_state.h"
+#include "common/core/referee_event_type.h"
 #include "common/core/status.h"
 #include "launch/fault_schedule.h"
 #include "launch/restart_policy.h"
@@ -53,7 +54,7 @@ namespace legged::launch {
 struct SeenEvent {
   int64_t tick = 0;
   std::string command_id;  // empty for the referee's own decisions
-  std::string type;        // goal, kickoff, ..., or applied/rejected for a command
+  RefereeEventType type = RefereeEventType::kKickoff;  // a decision, or kApplied/kRejected for a command
   bool accepted = false;
   std::string detail;
   std::vector<int> robots;

@@ -203,7 +203,7 @@ void Supervisor::scan_events(Clock::time_point now) {
       }
       continue;
     }
-    if (e.type != "robot_returned") continue;
+    if (e.type != RefereeEventType::kRobotReturned) continue;
     for (Slot& s : slots_) {
       if (!s.open_loss) continue;
       const LostReport& l = lost_[*s.open_loss];

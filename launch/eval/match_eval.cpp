@@ -79,8 +79,8 @@ Expected<MatchOutcome> play_match(const MatchEvalSetup& setup, const MatchProgre
       if (events) events(e);
       if (!e.team) continue;
       SideOutcome& side = *e.team == TeamColour::kRed ? out.home : out.away;
-      if (e.type == "penalized") ++side.penalties;
-      if (e.type == "goal") ++side.goals_by_half[v.step->state.half == 1 ? 0 : 1];
+      if (e.type == RefereeEventType::kPenalized) ++side.penalties;
+      if (e.type == RefereeEventType::kGoal) ++side.goals_by_half[v.step->state.half == 1 ? 0 : 1];
     }
     for (int w = 0; w < kMaxRobots; ++w) {
       const robot::RobotOutputs& o = *v.outputs[w];

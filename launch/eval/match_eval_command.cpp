@@ -129,7 +129,7 @@ int run_match_eval(MatchEvalOptions o) {
     }, [&](const referee::GameEvent& e) {
       if (!o.events) return;
       std::fprintf(stderr, "match-eval: match %d/%d: tick %lld: %s: %s\n", i + 1, o.matches,
-                   static_cast<long long>(e.tick), e.type.c_str(), e.detail.c_str());
+                   static_cast<long long>(e.tick), referee_event_type_name(e.type), e.detail.c_str());
     });
     if (!played) return cli::fail(played.status(), cli::kExitFailed);
     const eval::MatchOutcome r = home_in_blue ? eval::swapped_sides(*played) : *played;

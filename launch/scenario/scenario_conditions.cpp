@@ -48,7 +48,7 @@ bool event_matches(const EventMatcher& m, const SeenEvent& e) {
 }
 
 std::string describe(const EventMatcher& m) {
-  std::string s = "event " + m.type;
+  std::string s = std::string("event ") + referee_event_type_name(m.type);
   if (m.team) s += std::string(" team ") + team_colour_name(*m.team);
   if (m.robot) s += " robot " + m.robot->name();
   if (!m.detail_contains.empty()) s += " detail containing \"" + m.detail_contains + "\"";
@@ -160,7 +160,7 @@ Verdict evaluate(const Condition& c, const Snapshot& s, int64_t after_tick) {
           break;
         }
       }
-      v.seen = hit ? "event " + hit->type + " at tick " + std::to_string(hit->tick) + ": " + hit->detail : "no such event";
+      v.seen = hit ? std::string("event ") + referee_event_type_name(hit->type) + " at tick " + std::to_string(hit->tick) + ": " + hit->detail : "no such event";
       v.ok = want == (hit != nullptr);
       break;
     }
@@ -177,7 +177,8 @@ Verdict evaluate(const Condition& c, const Snapshot& s, int64_t after_tick) {
       if (!c.event.detail_contains.empty()) v.expected += " with \"" + c.event.detail_contains + "\"";
       const SeenEvent* hit = nullptr;
       for (const SeenEvent& e : *s.events) {
-        if (e.command_id == c.event.command_id && e.tick <= s.tick && (e.type == "applied" || e.type == "rejected")) {
+        const bool answer = e.type == RefereeEventType::kApplied || e.type == RefereeEventType::kRejected;
+        if (e.command_id == c.event.command_id && e.tick <= s.tick && answer) {
           hit = &e;
         }
       }
@@ -185,7 +186,7 @@ Verdict evaluate(const Condition& c, const Snapshot& s, int64_t after_tick) {
         v.seen = "no answer to " + c.event.command_id + " yet";
         break;
       }
-      v.seen = hit->type + " at tick " + std::to_string(hit->tick) + ": " + hit->detail;
+      v.seen = std::string(referee_event_type_name(hit->type)) + " at tick " + std::to_string(hit->tick) + ": " + hit->detail;
       v.ok = hit->accepted == c.flag &&
              (c.event.detail_contains.empty() || hit->detail.find(c.event.detail_contains) != std::string::npos);
       break;

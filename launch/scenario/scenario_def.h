@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/core/game_state.h"
+#include "common/core/referee_event_type.h"
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
 
@@ -21,7 +22,7 @@ namespace legged::launch::scenario {
 
 // An event pattern: every field set must match (type is required).
 struct EventMatcher {
-  std::string type;                  // RefereeEvent type: goal, penalized, kickoff, applied, ...
+  RefereeEventType type = RefereeEventType::kKickoff;  // written by its name: goal, penalized, applied, ...
   std::optional<TeamColour> team;    // the team named by the event's detail or its robots
   std::optional<RobotId> robot;      // among the event's robots
   std::string detail_contains;       // substring of the detail

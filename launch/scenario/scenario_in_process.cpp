@@ -34,10 +34,10 @@ void InProcessScenario::take_events(const referee::RefereeCore& core) {
     const int64_t next_answer = a < answers.size() ? answers[a].tick : INT64_MAX;
     if (next_event <= next_answer) {
       const referee::GameEvent& g = events[e++];
-      events_.push_back({g.tick, "", g.type.substr(0, 32), true, g.detail.substr(0, 256), g.robots});
+      events_.push_back({g.tick, "", g.type, true, g.detail.substr(0, 256), g.robots});
     } else {
       const referee::OrderAnswer& o = answers[a++];
-      events_.push_back({o.tick, o.command_id.substr(0, 64), o.applied ? "applied" : "rejected", o.applied,
+      events_.push_back({o.tick, o.command_id.substr(0, 64), answer_event_type(o.applied), o.applied,
                          o.detail.substr(0, 256), o.robots});
     }
   }

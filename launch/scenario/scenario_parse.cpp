@@ -69,6 +69,13 @@ class Reader {
     fail(n, what + ": expected a string");
     return "";
   }
+  RefereeEventType event_type(const YAML::Node& n, const std::string& what) {
+    const std::string v = text(n, what);
+    if (failed()) return RefereeEventType::kKickoff;
+    if (const auto t = referee_event_type_from_name(v)) return *t;
+    fail(n, what + ": " + v + " is not a referee event type");
+    return RefereeEventType::kKickoff;
+  }
   bool boolean(const YAML::Node& n, const std::string& what) {
     try {
       return n.as<bool>();
@@ -115,12 +122,12 @@ class Reader {
   EventMatcher matcher(const YAML::Node& n, const std::string& where) {
     EventMatcher m;
     if (n.IsScalar()) {
-      m.type = n.as<std::string>();
+      m.type = event_type(n, where);
       return m;
     }
     if (!keys(n, where, {"type", "team", "robot", "detail_contains", "id"})) return m;
     if (!n["type"]) fail(n, where + ": type is required");
-    if (n["type"]) m.type = text(n["type"], where + ".type");
+    if (n["type"]) m.type = event_type(n["type"], where + ".type");
     if (n["team"]) m.team = team(n["team"], where + ".team");
     if (n["robot"]) m.robot = robot(n["robot"], where + ".robot");
     if (n["detail_contains"]) m.detail_contains = text(n["detail_contains"], where + ".detail_contains");

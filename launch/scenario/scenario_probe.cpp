@@ -60,18 +60,20 @@ void ScenarioProbe::wait(std::chrono::milliseconds timeout) {
 void ScenarioProbe::poll() {
   Impl& m = *impl_;
   m.events.take_all([&](const msg::RefereeEvent& e) {
-    if (e.type() == referee::kHeldEvent) {
+    const std::optional<RefereeEventType> type = referee_event_type_from_name(e.type().to_string());
+    if (!type) return;  // not a RefereeEventType: no event of this referee
+    if (*type == RefereeEventType::kHeld) {
       if (e.tick() > held_) held_ = e.tick();
       return;
     }
     SeenEvent s;
     s.tick = e.tick();
     s.command_id = e.command_id();
-    s.type = e.type();
+    s.type = *type;
     s.accepted = e.accepted();
     s.detail = e.detail();
     for (auto id : e.robot_ids()) s.robots.push_back(id);
-    std::string key = std::to_string(s.tick) + "|" + s.command_id + "|" + s.type + "|" + s.detail + "|";
+    std::string key = std::to_string(s.tick) + "|" + s.command_id + "|" + referee_event_type_name(s.type) + "|" + s.detail + "|";
     for (int r : s.robots) key += std::to_string(r) + ",";
     if (event_keys_.insert(key).second) events_.push_back(std::move(s));
   });

@@ -58,7 +58,7 @@ std::vector<Action> Timeline::at(const Snapshot& snap) {
         for (const EventMatcher& m : s.never) {
           if (event_matches(m, e)) {
             fail(s.line, e.tick,
-                 "expected no " + describe(m) + " until tick " + std::to_string(span_to_) + ", seen " + e.type +
+                 "expected no " + describe(m) + " until tick " + std::to_string(span_to_) + ", seen " + referee_event_type_name(e.type) +
                      " at tick " + std::to_string(e.tick) + ": " + e.detail);
             return out;
           }

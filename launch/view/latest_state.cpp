@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <iterator>
 
+#include "common/core/referee_event_type.h"
 #include "common/matchlog/wire_bodies.h"
 #include "launch/view/live_bodies.h"
-#include "referee/app/tick_gate.h"
 
 namespace legged::launch::view {
 
@@ -62,7 +62,7 @@ void LatestState::on_game(const legged::msg::GameState& game) {
 }
 
 void LatestState::on_event(const legged::msg::RefereeEvent& e) {
-  if (e.type() == referee::kHeldEvent) return;
+  if (referee_event_type_from_name(e.type().to_string()) == RefereeEventType::kHeld) return;
   std::lock_guard<std::mutex> lock(mu_);
   const bool shown_tick_or_before = truth_ ? e.tick() <= truth_->tick() : waiting_truths_.empty();
   if (shown_tick_or_before) {
@@ -138,7 +138,7 @@ void LatestState::apply_event_locked(const legged::msg::RefereeEvent& e) {
   if (!event_keys_.insert(std::move(key)).second) return;
   events_.push_back(e);
   while (events_.size() > kFrameEvents) events_.pop_front();
-  if (std::string(e.type()) == "goal" && e.tick() > clock_.last_goal_tick) clock_.last_goal_tick = e.tick();
+  if (referee_event_type_from_name(e.type().to_string()) == RefereeEventType::kGoal && e.tick() > clock_.last_goal_tick) clock_.last_goal_tick = e.tick();
 }
 
 bool LatestState::finished() const {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "common/core/referee_event_type.h"
+
 namespace legged::launch::view {
 
 using nlohmann::json;
@@ -48,7 +50,7 @@ Expected<ReplayIndex> ReplayIndex::build(const std::vector<matchlog::LogRecord>&
         const int64_t t = b.value("tick", r.tick);
         x.events_.emplace_back(t, b.dump());
         const std::string type = b.value("type", std::string());
-        if (type == "goal") x.goal_ticks_.push_back(t);
+        if (referee_event_type_from_name(type) == RefereeEventType::kGoal) x.goal_ticks_.push_back(t);
         events.push_back({{"tick", t}, {"type", type}, {"detail", b.value("detail", std::string())}});
         break;
       }

@@ -41,7 +41,7 @@ json game_state_signature(const json& body) {
 }
 
 json event_body(const GameEvent& e) {
-  return {{"tick", e.tick}, {"type", e.type}, {"detail", e.detail}, {"robots", e.robots}};
+  return {{"tick", e.tick}, {"type", referee_event_type_name(e.type)}, {"detail", e.detail}, {"robots", e.robots}};
 }
 
 }  // namespace
@@ -119,14 +119,14 @@ Status MatchRecord::write_result(const RefereeCore& core, bool finished) const {
   const GameState& g = core.state();
   json events = json::array();
   for (const auto& e : core.events()) {
-    json je{{"tick", e.tick}, {"type", e.type}, {"detail", e.detail}, {"robots", e.robots}};
+    json je{{"tick", e.tick}, {"type", referee_event_type_name(e.type)}, {"detail", e.detail}, {"robots", e.robots}};
     if (e.team) je["team"] = team_colour_name(*e.team);
     events.push_back(je);
   }
   json commands = json::array();
   for (const auto& a : core.answers()) {
     commands.push_back({{"tick", a.tick}, {"command_id", a.command_id}, {"verb", a.verb},
-                        {"type", a.applied ? "applied" : "rejected"}, {"detail", a.detail}, {"robots", a.robots}});
+                        {"type", referee_event_type_name(answer_event_type(a.applied))}, {"detail", a.detail}, {"robots", a.robots}});
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   json result{{"home", o_.home},

@@ -30,7 +30,7 @@ TruthView to_truth_view(const msg::WorldTruth& m, bool* valid) {
 void to_event_msg(const GameEvent& e, msg::RefereeEvent* m) {
   m->command_id("");
   m->tick(static_cast<int32_t>(e.tick));
-  m->type(e.type.substr(0, 32));
+  m->type(referee_event_type_name(e.type));
   m->accepted(true);
   m->detail(e.detail.substr(0, 256));
   m->robot_ids().clear();
@@ -42,7 +42,7 @@ void to_event_msg(const GameEvent& e, msg::RefereeEvent* m) {
 void to_answer_msg(const OrderAnswer& a, msg::RefereeEvent* m) {
   m->command_id(a.command_id.substr(0, 64));
   m->tick(static_cast<int32_t>(a.tick));
-  m->type(a.applied ? "applied" : "rejected");
+  m->type(referee_event_type_name(answer_event_type(a.applied)));
   m->accepted(a.applied);
   m->detail(a.detail.substr(0, 256));
   m->robot_ids().clear();

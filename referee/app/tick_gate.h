@@ -6,7 +6,7 @@
 //     decide every tick up to and including T. Grants only grow; a smaller
 //     T is a repeat. Gate commands never reach the rules core.
 //   - When the referee has decided tick T (the newest granted), it writes a
-//     RefereeEvent of type kHeldEvent ("held"), tick T, under the gate
+//     RefereeEvent of type RefereeEventType::kHeld ("held"), tick T, under the gate
 //     command's id, after every event and answer of tick T: a reader that
 //     has the marker holds every event of ticks <= T (one writer, reliable,
 //     in order). A gate for a tick already decided is answered at once, so
@@ -23,12 +23,12 @@
 #include <string>
 #include <vector>
 
+#include "common/core/referee_event_type.h"
 #include "referee.h"
 
 namespace legged::referee {
 
 inline constexpr const char* kGateVerb = "gate";
-inline constexpr const char* kHeldEvent = "held";
 
 class TickGate {
  public:
@@ -74,7 +74,7 @@ class TickGate {
     legged::msg::RefereeEvent e;
     e.command_id(id.substr(0, 64));
     e.tick(static_cast<int32_t>(t));
-    e.type(kHeldEvent);
+    e.type(referee_event_type_name(RefereeEventType::kHeld));
     e.accepted(true);
     e.detail("held after tick " + std::to_string(t));
     return e;

@@ -77,7 +77,7 @@ RefereeStep RefereeCore::step(const TruthView& truth, const std::vector<RefereeO
         break;
       case Phase::kHalfTimeBreak:
         if (phase_ticks_ >= half_time_ticks_) {
-          emit(&out, "second_half", "second half", {}, std::nullopt);
+          emit(&out, RefereeEventType::kSecondHalf, "second half", {}, std::nullopt);
           enter_ready(&out);
         }
         break;
@@ -144,7 +144,7 @@ void RefereeCore::enter(Phase phase, RefereeStep* out) {
     case Phase::kHalfTimeBreak:
       state_.state = PlayState::kInitial;
       if (phase == Phase::kHalfTimeBreak && half_time_ticks_ == 0) {
-        emit(out, "second_half", "second half", {}, std::nullopt);
+        emit(out, RefereeEventType::kSecondHalf, "second half", {}, std::nullopt);
         enter_ready(out);
       }
       break;
@@ -185,7 +185,7 @@ void RefereeCore::enter_ready(RefereeStep* out) {
   ball.kind = ControlKind::kPlaceBall;
   ball.pose = Pose2D{0.0, 0.0, 0.0};
   control(out, ball);
-  emit(out, "kickoff",
+  emit(out, RefereeEventType::kKickoff,
        std::string(team_colour_name(kicking)) + " (" + state_.team(kicking).name + ") kicks off, half " +
            std::to_string(state_.half),
        {}, kicking);
@@ -196,7 +196,7 @@ void RefereeCore::end_half(RefereeStep* out) {
   half_remaining_ticks_ = 0;
   const std::string score = std::to_string(state_.teams[0].score) + "-" + std::to_string(state_.teams[1].score);
   if (state_.half == 1) {
-    emit(out, "half_time", "half time: " + score, {}, std::nullopt);
+    emit(out, RefereeEventType::kHalfTime, "half time: " + score, {}, std::nullopt);
     state_.half = 2;
     if (rules_.switch_ends_at_half) {
       for (TeamGameState& t : state_.teams) t.attacks_yellow = !t.attacks_yellow;
@@ -211,7 +211,7 @@ void RefereeCore::end_half(RefereeStep* out) {
 
 void RefereeCore::finish(RefereeStep* out) {
   const std::string score = std::to_string(state_.teams[0].score) + "-" + std::to_string(state_.teams[1].score);
-  emit(out, "finished", "full time: " + score, {}, std::nullopt);
+  emit(out, RefereeEventType::kFinished, "full time: " + score, {}, std::nullopt);
   enter(Phase::kFinished, out);
   if (!end_sent_) {
     ControlRequest end;
@@ -227,7 +227,7 @@ void RefereeCore::score(TeamColour scorer, const std::string& how, RefereeStep* 
   state_.kickoff_team = other_team(scorer);
   const std::string detail = std::string(team_colour_name(scorer)) + " (" + team.name + ") scores " + how + ": " +
                              std::to_string(state_.teams[0].score) + "-" + std::to_string(state_.teams[1].score);
-  emit(out, "goal", detail, {}, scorer);
+  emit(out, RefereeEventType::kGoal, detail, {}, scorer);
 }
 
 void RefereeCore::track_answers(const TruthView& truth, RefereeStep* out) {
@@ -240,30 +240,30 @@ void RefereeCore::track_answers(const TruthView& truth, RefereeStep* out) {
         lost_[wire] = false;
         active = true;
         if (penalized(wire)) {
-          emit(out, "robot_returned", id.name() + " answers again after its restart; it stays off until its penalty ends",
+          emit(out, RefereeEventType::kRobotReturned, id.name() + " answers again after its restart; it stays off until its penalty ends",
                {wire}, id.team);
         } else {
           put_back(wire, out);
-          emit(out, "robot_returned", id.name() + " answers again after its restart; it returns at the halfway line",
+          emit(out, RefereeEventType::kRobotReturned, id.name() + " answers again after its restart; it returns at the halfway line",
                {wire}, id.team);
         }
       } else if (!active && !lost_[wire]) {
         active = true;
-        emit(out, "robot_active", id.name() + " answers again", {wire}, id.team);
+        emit(out, RefereeEventType::kRobotActive, id.name() + " answers again", {wire}, id.team);
       }
     } else if (++missed_[wire] >= rules_.inactive_after_ticks && active && !lost_[wire]) {
       active = false;
-      emit(out, "robot_inactive", id.name() + " missed " + std::to_string(missed_[wire]) + " ticks in a row", {wire},
+      emit(out, RefereeEventType::kRobotInactive, id.name() + " missed " + std::to_string(missed_[wire]) + " ticks in a row", {wire},
            id.team);
     }
   }
 }
 
-void RefereeCore::emit(RefereeStep* out, std::string type, std::string detail, std::vector<int> robots,
+void RefereeCore::emit(RefereeStep* out, RefereeEventType type, std::string detail, std::vector<int> robots,
                        std::optional<TeamColour> team) {
   GameEvent e;
   e.tick = tick_;
-  e.type = std::move(type);
+  e.type = type;
   e.detail = std::move(detail);
   e.robots = std::move(robots);
   e.team = team;

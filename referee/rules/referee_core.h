@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "common/core/game_state.h"
+#include "common/core/referee_event_type.h"
 #include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "common/core/status.h"
@@ -91,10 +92,9 @@ struct ControlRequest {
 
 struct GameEvent {
   int64_t tick = 0;
-  // kickoff, goal, half_time, second_half, finished, robot_inactive,
-  // robot_active, dropball, penalized, unpenalized, robots_separated, paused,
-  // resumed, state, robot_lost, robot_returned, placed
-  std::string type;
+  // One of the referee's own decisions (common/core/referee_event_type.h:
+  // kKickoff ... kPlaced; never kApplied, kRejected or kHeld).
+  RefereeEventType type = RefereeEventType::kKickoff;
   std::string detail;       // human-readable
   std::vector<int> robots;  // wire ids involved
   std::optional<TeamColour> team;
@@ -186,7 +186,7 @@ class RefereeCore {
   void enter_ready(RefereeStep* out);
   void end_half(RefereeStep* out);
   void track_answers(const TruthView& truth, RefereeStep* out);
-  void emit(RefereeStep* out, std::string type, std::string detail, std::vector<int> robots,
+  void emit(RefereeStep* out, RefereeEventType type, std::string detail, std::vector<int> robots,
             std::optional<TeamColour> team);
   void control(RefereeStep* out, ControlRequest request);
 

@@ -84,7 +84,7 @@ void RefereeCore::drop_ball(const Vec2& from, const std::string& why, RefereeSte
   control(out, c);
   std::ostringstream detail;
   detail << "ball dropped at (" << spot.x << ", " << spot.y << "): " << why;
-  emit(out, "dropball", detail.str(), {}, std::nullopt);
+  emit(out, RefereeEventType::kDropball, detail.str(), {}, std::nullopt);
   ball_anchor_m_ = spot;
   ball_still_ticks_ = 0;
 }
@@ -163,7 +163,7 @@ void RefereeCore::check_locked(const TruthView& truth, RefereeStep* out) {
         control(out, c);
         moved[wire] = true;
       }
-      emit(out, "robots_separated",
+      emit(out, RefereeEventType::kRobotsSeparated,
            RobotId::from_wire(a)->name() + " and " + RobotId::from_wire(b)->name() + " locked together for " +
                seconds_text(rules_.locked_s) + ", moved apart",
            {a, b}, std::nullopt);
@@ -185,7 +185,7 @@ void RefereeCore::penalize(int wire, const std::string& reason, RefereeStep* out
   region_entry_tick_[wire] = -1;
   set_on_field(wire, false, out);
   const std::string for_how_long = penalty_ticks_ > 0 ? "for " + seconds_text(rules_.penalty_s) : "until unpenalized";
-  emit(out, "penalized", id.name() + " penalized " + for_how_long + ": " + reason, {wire}, id.team);
+  emit(out, RefereeEventType::kPenalized, id.name() + " penalized " + for_how_long + ": " + reason, {wire}, id.team);
 }
 
 void RefereeCore::unpenalize(int wire, const std::string& why, RefereeStep* out) {
@@ -195,12 +195,12 @@ void RefereeCore::unpenalize(int wire, const std::string& why, RefereeStep* out)
   penalty_ticks_left_[wire] = 0;
   if (lost_[wire]) {
     // Its process is gone: it comes back when its restart answers.
-    emit(out, "unpenalized", id.name() + "'s penalty is over: " + why + "; it returns once its restart answers", {wire},
+    emit(out, RefereeEventType::kUnpenalized, id.name() + "'s penalty is over: " + why + "; it returns once its restart answers", {wire},
          id.team);
     return;
   }
   put_back(wire, out);
-  emit(out, "unpenalized", id.name() + " returns at the halfway line: " + why, {wire}, id.team);
+  emit(out, RefereeEventType::kUnpenalized, id.name() + " returns at the halfway line: " + why, {wire}, id.team);
 }
 
 void RefereeCore::set_on_field(int wire, bool on_field, RefereeStep* out) {
@@ -229,7 +229,7 @@ void RefereeCore::lose(int wire, const std::string& reason, RefereeStep* out) {
   state_.team(id.team).active[id.player - 1] = false;
   region_entry_tick_[wire] = -1;
   set_on_field(wire, false, out);
-  emit(out, "robot_lost", id.name() + " lost: " + reason + "; off the field until its restart answers", {wire},
+  emit(out, RefereeEventType::kRobotLost, id.name() + " lost: " + reason + "; off the field until its restart answers", {wire},
        id.team);
 }
 

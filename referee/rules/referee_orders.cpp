@@ -80,7 +80,7 @@ OrderAnswer RefereeCore::apply(const RefereeOrder& order, RefereeStep* out) {
     ControlRequest c;
     c.kind = pause ? ControlKind::kPause : ControlKind::kResume;
     control(out, c);
-    emit(out, pause ? "paused" : "resumed", pause ? "the referee stops the game" : "the referee restarts the game", {},
+    emit(out, pause ? RefereeEventType::kPaused : RefereeEventType::kResumed, pause ? "the referee stops the game" : "the referee restarts the game", {},
          std::nullopt);
     return applied(pause ? "paused at tick " + std::to_string(tick_) : "resumed at tick " + std::to_string(tick_));
   }
@@ -129,7 +129,7 @@ OrderAnswer RefereeCore::apply(const RefereeOrder& order, RefereeStep* out) {
     const auto team = parse_team(args[0]);
     if (!team) return rejected(team_error);
     if (finished) return rejected(illegal + "the match is over");
-    if (phase_ == Phase::kHalfTimeBreak) emit(out, "second_half", "second half", {}, std::nullopt);
+    if (phase_ == Phase::kHalfTimeBreak) emit(out, RefereeEventType::kSecondHalf, "second half", {}, std::nullopt);
     state_.kickoff_team = *team;
     enter_ready(out);
     return applied(std::string(team_colour_name(*team)) + " kicks off");
@@ -150,7 +150,7 @@ OrderAnswer RefereeCore::apply_state(const std::string& target, RefereeStep* out
     enter(Phase::kInitial, out);
   } else if (target == "ready") {
     if (from == Phase::kReady) return rejected(illegal);
-    if (from == Phase::kHalfTimeBreak) emit(out, "second_half", "second half", {}, std::nullopt);
+    if (from == Phase::kHalfTimeBreak) emit(out, RefereeEventType::kSecondHalf, "second half", {}, std::nullopt);
     enter_ready(out);
   } else if (target == "set") {
     if (from != Phase::kReady) return rejected(illegal);
@@ -164,7 +164,7 @@ OrderAnswer RefereeCore::apply_state(const std::string& target, RefereeStep* out
   } else {
     return rejected("bad arguments: state takes initial|ready|set|playing|finished, not " + target);
   }
-  emit(out, "state", std::string("the referee sets ") + play_state_name(state_.state), {}, std::nullopt);
+  emit(out, RefereeEventType::kState, std::string("the referee sets ") + play_state_name(state_.state), {}, std::nullopt);
   return applied(std::string("state ") + play_state_name(state_.state));
 }
 

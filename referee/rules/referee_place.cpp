@@ -97,7 +97,7 @@ OrderAnswer RefereeCore::apply_place(const RefereeOrder& order, RefereeStep* out
   control(out, c);
   std::vector<int> robots;
   if (wire) robots.push_back(*wire);
-  emit(out, "placed", d.str() + " by the referee", robots, std::nullopt);
+  emit(out, RefereeEventType::kPlaced, d.str() + " by the referee", robots, std::nullopt);
   return answer(true, d.str(), robots);
 }
 

@@ -57,8 +57,8 @@ TEST(MatchEval, GoalsByHalfAddUpToTheScoreAndUnseenBallsAreInView) {
   std::array<std::array<int, 2>, 2> goals_seen{};  // [red, blue][half]
   int half = 0;
   const auto played = play_match(s, {}, [&](const referee::GameEvent& e) {
-    if (e.type == "second_half") half = 1;
-    if (e.type == "goal" && e.team) ++goals_seen[*e.team == TeamColour::kRed ? 0 : 1][half];
+    if (e.type == RefereeEventType::kSecondHalf) half = 1;
+    if (e.type == RefereeEventType::kGoal && e.team) ++goals_seen[*e.team == TeamColour::kRed ? 0 : 1][half];
   });
   ASSERT_TRUE(played.ok()) << played.status().message();
   const MatchOutcome& m = *played;

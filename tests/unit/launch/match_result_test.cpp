@@ -113,10 +113,10 @@ TEST(MatchResult, WithoutTheRefereesFileTheMonitorsRecordIsUsed) {
   g.teams[0].score = 1;
   g.teams[1].score = 3;
   f.latest_game = g;
-  f.events = {{0, "", "kickoff", true, "red kicks off", {}},
-              {400, "supervisor/blue-2/1", "applied", true, "blue-2 lost", {4}},
-              {401, "", "robot_lost", true, "blue-2 lost: ...", {4}},
-              {500, "x", "rejected", false, "no", {}}};
+  f.events = {{0, "", RefereeEventType::kKickoff, true, "red kicks off", {}},
+              {400, "supervisor/blue-2/1", RefereeEventType::kApplied, true, "blue-2 lost", {4}},
+              {401, "", RefereeEventType::kRobotLost, true, "blue-2 lost: ...", {4}},
+              {500, "x", RefereeEventType::kRejected, false, "no", {}}};
   for (const json& referee : {json(), json::parse("not json", nullptr, false), json{{"half", 1}}}) {
     const json r = assemble_result(referee, f);
     EXPECT_EQ(r["status"], "aborted");

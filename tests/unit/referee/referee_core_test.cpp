@@ -33,7 +33,7 @@ class Match {
   RefereeStep step() {
     truth_.tick = next_tick_++;
     RefereeStep s = core_.step(truth_);
-    for (const GameEvent& e : s.events) EXPECT_EQ(e.tick, truth_.tick) << e.type;
+    for (const GameEvent& e : s.events) EXPECT_EQ(e.tick, truth_.tick) << referee_event_type_name(e.type);
     return s;
   }
   // Steps until the state is `want` (at most `limit` steps); returns that step.
@@ -56,7 +56,7 @@ class Match {
   int64_t next_tick_ = 0;
 };
 
-bool has_event(const RefereeStep& s, const std::string& type) {
+bool has_event(const RefereeStep& s, RefereeEventType type) {
   return std::any_of(s.events.begin(), s.events.end(), [&](const GameEvent& e) { return e.type == type; });
 }
 int count_kind(const RefereeStep& s, ControlKind k) {
@@ -88,7 +88,7 @@ TEST(RefereeCore, FirstStepPlacesEveryRobotAndTheBallAndAnnouncesRedsKickoff) {
   EXPECT_EQ(count_kind(s, ControlKind::kPlaceRobot), 6);
   EXPECT_EQ(count_kind(s, ControlKind::kPlaceBall), 1);
   ASSERT_EQ(s.events.size(), 1u);
-  EXPECT_EQ(s.events[0].type, "kickoff");
+  EXPECT_EQ(s.events[0].type, RefereeEventType::kKickoff);
   EXPECT_EQ(s.events[0].team, TeamColour::kRed);
   EXPECT_EQ(s.state.last_control_seq, 7u);
 }
@@ -101,7 +101,7 @@ TEST(RefereeCore, TwoSecondHalvesGiveFiftyPlayingTicksEachAndEndOnce) {
     const RefereeStep s = m.step();
     if (s.state.state == PlayState::kPlaying) ++playing_by_half[s.state.half];
     ends += count_kind(s, ControlKind::kEnd);
-    finished_events += has_event(s, "finished") ? 1 : 0;
+    finished_events += has_event(s, RefereeEventType::kFinished) ? 1 : 0;
   }
   EXPECT_EQ(playing_by_half[1], 50);
   EXPECT_EQ(playing_by_half[2], 50);
@@ -121,7 +121,7 @@ TEST(RefereeCore, ClockCountsDownOneTickPerPlayingStep) {
   EXPECT_EQ(s.state.state, PlayState::kPlaying);
   EXPECT_NEAR(s.state.half_remaining_s, 0.04, 1e-12);
   s = m.step();
-  EXPECT_TRUE(has_event(s, "half_time"));
+  EXPECT_TRUE(has_event(s, RefereeEventType::kHalfTime));
   EXPECT_EQ(s.state.half, 2);
 }
 
@@ -134,7 +134,7 @@ TEST(RefereeCore, GoalInYellowInFirstHalfScoresForRedAndBlueKicksOffAfterReplaci
   EXPECT_EQ(goal.state.teams[0].score, 1);
   EXPECT_EQ(goal.state.teams[1].score, 0);
   EXPECT_EQ(goal.state.kickoff_team, TeamColour::kBlue);
-  ASSERT_TRUE(has_event(goal, "goal"));
+  ASSERT_TRUE(has_event(goal, RefereeEventType::kGoal));
   EXPECT_EQ(goal.events[0].team, TeamColour::kRed);
   EXPECT_FALSE(goal.events[0].detail.empty());
   // Celebration: PLAYING with the clock stopped, the ball still in the goal counts once.
@@ -166,7 +166,7 @@ TEST(RefereeCore, GoalInYellowInFirstHalfScoresForRedAndBlueKicksOffAfterReplaci
     }
   }
   EXPECT_EQ(placed, (std::set<int>{0, 1, 2, 3, 4, 5}));
-  ASSERT_TRUE(has_event(ready, "kickoff"));
+  ASSERT_TRUE(has_event(ready, RefereeEventType::kKickoff));
   EXPECT_EQ(ready.events.back().team, TeamColour::kBlue);
 }
 
@@ -187,7 +187,7 @@ TEST(RefereeCore, GoalWhileNotPlayingDoesNotCount) {
   EXPECT_EQ(m.core().state().teams[0].score, 0);
   EXPECT_EQ(m.core().state().teams[1].score, 0);
   const std::vector<GameEvent>& ev = m.core().events();
-  EXPECT_EQ(std::count_if(ev.begin(), ev.end(), [](const GameEvent& e) { return e.type == "goal"; }), 0);
+  EXPECT_EQ(std::count_if(ev.begin(), ev.end(), [](const GameEvent& e) { return e.type == RefereeEventType::kGoal; }), 0);
 }
 
 TEST(RefereeCore, GoalOnTheLastTickCountsAndTheHalfEnds) {
@@ -197,8 +197,8 @@ TEST(RefereeCore, GoalOnTheLastTickCountsAndTheHalfEnds) {
   m.truth().ball_in_goal = GoalColour::kYellow;
   const RefereeStep s = m.step();
   EXPECT_EQ(s.state.teams[0].score, 1);
-  EXPECT_TRUE(has_event(s, "goal"));
-  EXPECT_TRUE(has_event(s, "half_time"));
+  EXPECT_TRUE(has_event(s, RefereeEventType::kGoal));
+  EXPECT_TRUE(has_event(s, RefereeEventType::kHalfTime));
   EXPECT_EQ(s.state.half, 2);
   EXPECT_EQ(s.state.kickoff_team, TeamColour::kBlue);  // second-half kick-off, not the conceding team
 }
@@ -210,8 +210,8 @@ TEST(RefereeCore, EndsSwitchAtHalfTimeAndBlueKicksOffTheSecondHalf) {
   do {
     s = m.step();
   } while (s.state.half == 1);
-  EXPECT_TRUE(has_event(s, "half_time"));
-  EXPECT_TRUE(has_event(s, "second_half"));
+  EXPECT_TRUE(has_event(s, RefereeEventType::kHalfTime));
+  EXPECT_TRUE(has_event(s, RefereeEventType::kSecondHalf));
   EXPECT_EQ(s.state.state, PlayState::kReady);
   EXPECT_FALSE(s.state.teams[0].attacks_yellow);
   EXPECT_TRUE(s.state.teams[1].attacks_yellow);
@@ -251,13 +251,13 @@ TEST(RefereeCore, HalfTimeBreakShowsInitialForItsTicks) {
   m.step_until(PlayState::kPlaying);
   for (int i = 0; i < 49; ++i) m.step();
   RefereeStep s = m.step();
-  ASSERT_TRUE(has_event(s, "half_time"));
+  ASSERT_TRUE(has_event(s, RefereeEventType::kHalfTime));
   EXPECT_EQ(s.state.state, PlayState::kInitial);
   EXPECT_TRUE(s.controls.empty());
   for (int i = 1; i < 5; ++i) EXPECT_EQ(m.step().state.state, PlayState::kInitial);
   s = m.step();
   EXPECT_EQ(s.state.state, PlayState::kReady);
-  EXPECT_TRUE(has_event(s, "second_half"));
+  EXPECT_TRUE(has_event(s, RefereeEventType::kSecondHalf));
   EXPECT_EQ(count_kind(s, ControlKind::kPlaceRobot), 6);
 }
 
@@ -267,19 +267,19 @@ TEST(RefereeCore, RobotInactiveAfterNMissedAnswersAndActiveWhenItAnswersAgain) {
   for (int i = 0; i < 4; ++i) {
     const RefereeStep s = m.step();
     EXPECT_TRUE(s.state.teams[1].active[1]);
-    EXPECT_FALSE(has_event(s, "robot_inactive"));
+    EXPECT_FALSE(has_event(s, RefereeEventType::kRobotInactive));
   }
   RefereeStep s = m.step();
   EXPECT_FALSE(s.state.teams[1].active[1]);
-  ASSERT_TRUE(has_event(s, "robot_inactive"));
+  ASSERT_TRUE(has_event(s, RefereeEventType::kRobotInactive));
   const GameEvent& e = s.events.back();
   EXPECT_EQ(e.robots, std::vector<int>{4});
   EXPECT_EQ(e.team, TeamColour::kBlue);
-  for (int i = 0; i < 10; ++i) EXPECT_FALSE(has_event(m.step(), "robot_inactive")) << "reported twice";
+  for (int i = 0; i < 10; ++i) EXPECT_FALSE(has_event(m.step(), RefereeEventType::kRobotInactive)) << "reported twice";
   m.truth().robots[4].answered = true;
   s = m.step();
   EXPECT_TRUE(s.state.teams[1].active[1]);
-  ASSERT_TRUE(has_event(s, "robot_active"));
+  ASSERT_TRUE(has_event(s, RefereeEventType::kRobotActive));
   EXPECT_EQ(s.events.back().robots, std::vector<int>{4});
   for (int t = 0; t < 2; ++t) {
     for (int p = 0; p < 3; ++p) EXPECT_FALSE(s.state.teams[t].penalized[p]);
@@ -359,8 +359,8 @@ TEST(RefereeCore, SummaryCarriesNamesScoreTicksAndEvents) {
   EXPECT_EQ(sum.ticks, m.core().ticks_stepped());
   EXPECT_NEAR(sum.sim_s, static_cast<double>(sum.ticks) * kTickS, 1e-9);
   ASSERT_FALSE(sum.events.empty());
-  EXPECT_EQ(sum.events.front().type, "kickoff");
-  EXPECT_EQ(sum.events.back().type, "finished");
+  EXPECT_EQ(sum.events.front().type, RefereeEventType::kKickoff);
+  EXPECT_EQ(sum.events.back().type, RefereeEventType::kFinished);
 }
 
 }  // namespace

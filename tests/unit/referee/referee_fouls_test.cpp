@@ -38,12 +38,12 @@ TEST(StuckBall, DroppedAtTheNearestNeutralSpotAfterNSecondsWithoutProgress) {
   // progress drop it.
   for (int i = 0; i < 50; ++i) {
     const RefereeStep s = m.step();
-    ASSERT_EQ(find_event(s, "dropball"), nullptr) << "step " << i;
+    ASSERT_EQ(find_event(s, RefereeEventType::kDropball), nullptr) << "step " << i;
     // Jitter below the progress threshold is no progress.
     m.truth().ball_m = {1.0 + (i % 2) * 0.05, 0.6};
   }
   const RefereeStep s = m.step();
-  const GameEvent* e = find_event(s, "dropball");
+  const GameEvent* e = find_event(s, RefereeEventType::kDropball);
   ASSERT_NE(e, nullptr);
   const auto balls = controls_of(s, ControlKind::kPlaceBall);
   ASSERT_EQ(balls.size(), 1u);
@@ -59,7 +59,7 @@ TEST(StuckBall, ProgressRestartsTheCount) {
   m.step_until(PlayState::kPlaying);
   for (int i = 0; i < 200; ++i) {
     m.truth().ball_m = {-1.0 + 0.011 * i, 0.0};  // 0.275 m a second
-    ASSERT_EQ(find_event(m.step(), "dropball"), nullptr) << "step " << i;
+    ASSERT_EQ(find_event(m.step(), RefereeEventType::kDropball), nullptr) << "step " << i;
   }
 }
 
@@ -69,7 +69,7 @@ TEST(StuckBall, ZeroTimeDisablesIt) {
   TestMatch m(r);
   m.step_until(PlayState::kPlaying);
   for (int i = 0; i < 1000; ++i) m.step();
-  EXPECT_EQ(count_events(m.core(), "dropball"), 0);
+  EXPECT_EQ(count_events(m.core(), RefereeEventType::kDropball), 0);
 }
 
 TEST(IllegalDefender, SecondDefenderPenalisedForThirtySecondsThenReturnedAtTheHalfwayLine) {
@@ -79,10 +79,10 @@ TEST(IllegalDefender, SecondDefenderPenalisedForThirtySecondsThenReturnedAtTheHa
   m.step_until(PlayState::kPlaying);
   // Red attacks yellow: it defends the blue goal at -x. Red-1 is in first.
   m.truth().robots[0].pose = {-1.3, 0.0, 0.0};
-  EXPECT_EQ(find_event(m.step(), "penalized"), nullptr);
+  EXPECT_EQ(find_event(m.step(), RefereeEventType::kPenalized), nullptr);
   m.truth().robots[1].pose = {-1.2, 0.3, 0.0};
   const RefereeStep s = m.step();
-  const GameEvent* e = find_event(s, "penalized");
+  const GameEvent* e = find_event(s, RefereeEventType::kPenalized);
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->robots, std::vector<int>{1});
   EXPECT_NE(e->detail.find("illegal defender"), std::string::npos) << e->detail;
@@ -97,12 +97,12 @@ TEST(IllegalDefender, SecondDefenderPenalisedForThirtySecondsThenReturnedAtTheHa
   // 30 s of game clock: 750 played ticks.
   for (int i = 1; i < 750; ++i) {
     const RefereeStep w = m.step();
-    ASSERT_EQ(find_event(w, "unpenalized"), nullptr) << "tick " << i;
+    ASSERT_EQ(find_event(w, RefereeEventType::kUnpenalized), nullptr) << "tick " << i;
     ASSERT_TRUE(w.state.teams[0].penalized[1]);
     ASSERT_NEAR(w.state.teams[0].penalty_remaining_s[1], 30.0 - i * kTickS, 1e-9);
   }
   const RefereeStep back = m.step();
-  const GameEvent* u = find_event(back, "unpenalized");
+  const GameEvent* u = find_event(back, RefereeEventType::kUnpenalized);
   ASSERT_NE(u, nullptr);
   EXPECT_EQ(u->robots, std::vector<int>{1});
   EXPECT_FALSE(back.state.teams[0].penalized[1]);
@@ -138,7 +138,7 @@ TEST(IllegalDefender, OneDefenderAndTheOtherTeamsRobotsAreAllowed) {
   m.truth().robots[3].pose = {-1.2, 0.2, 0.0};   // blue attackers in red's region
   m.truth().robots[4].pose = {-1.1, -0.2, 0.0};
   for (int i = 0; i < 100; ++i) m.step();
-  EXPECT_EQ(count_events(m.core(), "penalized"), 0);
+  EXPECT_EQ(count_events(m.core(), RefereeEventType::kPenalized), 0);
 }
 
 TEST(IllegalDefender, CanBeSwitchedOff) {
@@ -149,7 +149,7 @@ TEST(IllegalDefender, CanBeSwitchedOff) {
   m.truth().robots[0].pose = {-1.3, 0.0, 0.0};
   m.truth().robots[1].pose = {-1.2, 0.3, 0.0};
   for (int i = 0; i < 10; ++i) m.step();
-  EXPECT_EQ(count_events(m.core(), "penalized"), 0);
+  EXPECT_EQ(count_events(m.core(), RefereeEventType::kPenalized), 0);
 }
 
 TEST(IllegalDefender, APenalisedRobotIsLeftOffTheFieldAtKickoff) {
@@ -170,12 +170,12 @@ TEST(LockedRobots, TwoOpponentsCloseAndStillForLockedSecondsAreMovedApart) {
   m.truth().robots[1].pose = {0.1, 0.0, 0.0};   // red-2
   m.truth().robots[4].pose = {0.3, 0.0, 3.0};   // blue-2, 0.2 m away
   for (int i = 1; i < 25; ++i) {
-    ASSERT_EQ(find_event(m.step(), "robots_separated"), nullptr) << "tick " << i;
+    ASSERT_EQ(find_event(m.step(), RefereeEventType::kRobotsSeparated), nullptr) << "tick " << i;
     m.truth().robots[1].pose.x_m = 0.1 + (i % 2) * 0.02;  // shoving, going nowhere
   }
   m.truth().robots[1].pose.x_m = 0.1;
   const RefereeStep s = m.step();
-  const GameEvent* e = find_event(s, "robots_separated");
+  const GameEvent* e = find_event(s, RefereeEventType::kRobotsSeparated);
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->robots, (std::vector<int>{1, 4}));
   const auto placed = controls_of(s, ControlKind::kPlaceRobot);
@@ -201,7 +201,7 @@ TEST(LockedRobots, MovingTogetherOrTeammatesAreNotLocked) {
     m.truth().robots[5].pose = {-0.8 + 0.01 * i, -0.5, 0.0};
     m.step();
   }
-  EXPECT_EQ(count_events(m.core(), "robots_separated"), 0);
+  EXPECT_EQ(count_events(m.core(), RefereeEventType::kRobotsSeparated), 0);
 }
 
 TEST(LockedRobots, SeparationStaysInsideTheField) {
@@ -213,7 +213,7 @@ TEST(LockedRobots, SeparationStaysInsideTheField) {
   m.truth().robots[3].pose = {0.0, 0.85, 0.0};
   for (int i = 0; i < 100; ++i) m.step();
   // Moved apart along the wall's normal and kept inside: separated once.
-  ASSERT_EQ(count_events(m.core(), "robots_separated"), 1);
+  ASSERT_EQ(count_events(m.core(), RefereeEventType::kRobotsSeparated), 1);
   EXPECT_LE(m.truth().robots[0].pose.y_m, m.field().half_width_m() - 0.15 + 1e-9);
   EXPECT_GE(m.truth().robots[0].pose.y_m - m.truth().robots[3].pose.y_m, r.locked_distance_m);
 }

@@ -32,7 +32,7 @@ TEST(RefereeOrders, PauseStopsTheClockAndResumeStartsIt) {
   EXPECT_EQ(a.tick, p.state.tick);
   EXPECT_EQ(controls_of(p, ControlKind::kPause).size(), 1u);
   EXPECT_TRUE(p.state.paused);
-  EXPECT_NE(find_event(p, "paused"), nullptr);
+  EXPECT_NE(find_event(p, RefereeEventType::kPaused), nullptr);
   const double clock = p.state.half_remaining_s;
   const int64_t played = m.core().playing_ticks();
   for (int i = 0; i < 50; ++i) {
@@ -71,7 +71,7 @@ TEST(RefereeOrders, GoalCommandScoresAndTheOtherTeamKicksOff) {
   EXPECT_EQ(s.state.teams[1].score, 1);
   EXPECT_EQ(s.state.teams[0].score, 0);
   EXPECT_EQ(s.state.kickoff_team, TeamColour::kRed);
-  const GameEvent* e = find_event(s, "goal");
+  const GameEvent* e = find_event(s, RefereeEventType::kGoal);
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->team, TeamColour::kBlue);
   // Celebration, then READY with red kicking off.
@@ -104,7 +104,7 @@ TEST(RefereeOrders, PenalizeAndUnpenalize) {
   const OrderAnswer a = only_answer(p);
   EXPECT_TRUE(a.applied) << a.detail;
   EXPECT_EQ(a.robots, std::vector<int>{5});
-  const GameEvent* e = find_event(p, "penalized");
+  const GameEvent* e = find_event(p, RefereeEventType::kPenalized);
   ASSERT_NE(e, nullptr);
   EXPECT_NE(e->detail.find("pushing"), std::string::npos) << e->detail;
   EXPECT_TRUE(p.state.teams[1].penalized[2]);
@@ -123,7 +123,7 @@ TEST(RefereeOrders, PenalizeAndUnpenalize) {
   EXPECT_TRUE(u.controls[0].active);
   EXPECT_EQ(u.controls[1].kind, ControlKind::kPlaceRobot);
   EXPECT_GT(u.controls[1].pose.x_m, 0.0);  // blue's own half is +x in the first half
-  EXPECT_NE(find_event(u, "unpenalized"), nullptr);
+  EXPECT_NE(find_event(u, RefereeEventType::kUnpenalized), nullptr);
   EXPECT_TRUE(starts_with(only_answer(m.order("u2", "unpenalize", {"blue", "3"})).detail, "illegal in this state"));
 }
 
@@ -161,7 +161,7 @@ TEST(RefereeOrders, ManualMatchWaitsInInitialAndIllegalStateChangesAreRejected) 
   const RefereeStep ready = m.order("s2", "state", {"ready"});
   EXPECT_TRUE(only_answer(ready).applied);
   EXPECT_EQ(ready.state.state, PlayState::kReady);
-  EXPECT_NE(find_event(ready, "kickoff"), nullptr);
+  EXPECT_NE(find_event(ready, RefereeEventType::kKickoff), nullptr);
   EXPECT_EQ(controls_of(ready, ControlKind::kPlaceRobot).size(), 6u);
   EXPECT_EQ(only_answer(m.order("s3", "state", {"set"})).applied, true);
   EXPECT_EQ(m.core().state().state, PlayState::kSet);
@@ -217,7 +217,7 @@ TEST(RefereeOrders, ADuplicateIdIsAppliedOnceAndGetsTheOriginalAnswer) {
     EXPECT_EQ(a.detail, first.answers[0].detail);
   }
   EXPECT_EQ(m.core().state().teams[0].score, 1);
-  EXPECT_EQ(count_events(m.core(), "goal"), 1);
+  EXPECT_EQ(count_events(m.core(), RefereeEventType::kGoal), 1);
   // A rejected id stays rejected, even when it would now be legal.
   m.order("later", "resume");
   m.order("p", "pause");

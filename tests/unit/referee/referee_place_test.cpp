@@ -25,7 +25,7 @@ TEST(RefereePlace, PlaceBallSendsOnePlacementAndAnEvent) {
   ASSERT_EQ(placed.size(), 1u);
   EXPECT_DOUBLE_EQ(placed[0].pose.x_m, 0.75);
   EXPECT_DOUBLE_EQ(placed[0].pose.y_m, -0.25);
-  ASSERT_NE(find_event(s, "placed"), nullptr);
+  ASSERT_NE(find_event(s, RefereeEventType::kPlaced), nullptr);
   EXPECT_EQ(s.controls.size(), 1u);
 }
 
@@ -66,7 +66,7 @@ TEST(RefereePlace, BadPlacementsAreRejectedAndChangeNothing) {
     EXPECT_TRUE(starts_with(s.answers[0].detail, prefix)) << s.answers[0].detail;
     EXPECT_TRUE(controls_of(s, ControlKind::kPlaceBall).empty());
     EXPECT_TRUE(controls_of(s, ControlKind::kPlaceRobot).empty());
-    EXPECT_EQ(find_event(s, "placed"), nullptr);
+    EXPECT_EQ(find_event(s, RefereeEventType::kPlaced), nullptr);
   }
 }
 
@@ -88,11 +88,11 @@ TEST(RefereePlace, APlacedBallRestartsTheStuckBallCount) {
   rules.stuck_ball_s = 1.0;  // 25 ticks
   TestMatch m(rules);
   m.step_until(PlayState::kPlaying);
-  for (int i = 0; i < 20; ++i) ASSERT_EQ(find_event(m.step(), "dropball"), nullptr);
+  for (int i = 0; i < 20; ++i) ASSERT_EQ(find_event(m.step(), RefereeEventType::kDropball), nullptr);
   m.order("b", "place", {"ball", "0.04", "0"});  // within progress distance: no progress by itself
-  for (int i = 0; i < 20; ++i) ASSERT_EQ(find_event(m.step(), "dropball"), nullptr) << i;
+  for (int i = 0; i < 20; ++i) ASSERT_EQ(find_event(m.step(), RefereeEventType::kDropball), nullptr) << i;
   bool dropped = false;
-  for (int i = 0; i < 10 && !dropped; ++i) dropped = find_event(m.step(), "dropball") != nullptr;
+  for (int i = 0; i < 10 && !dropped; ++i) dropped = find_event(m.step(), RefereeEventType::kDropball) != nullptr;
   EXPECT_TRUE(dropped);
 }
 

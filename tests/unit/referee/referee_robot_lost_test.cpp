@@ -37,7 +37,7 @@ TEST(RefereeRobotLost, ALostRobotIsInactiveAndOffTheFieldAtOnce) {
   ASSERT_EQ(off.size(), 1u);
   EXPECT_EQ(off[0].robot_wire_id, kBlue2);
   EXPECT_FALSE(off[0].active);
-  const GameEvent* e = find_event(s, "robot_lost");
+  const GameEvent* e = find_event(s, RefereeEventType::kRobotLost);
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->robots, std::vector<int>{kBlue2});
   EXPECT_NE(e->detail.find("SIGKILL"), std::string::npos) << e->detail;
@@ -52,14 +52,14 @@ TEST(RefereeRobotLost, ItReturnsAtThePenaltyReturnSpotWhenItsRestartAnswers) {
   for (int i = 0; i < 20; ++i) {
     const RefereeStep s = m.step();
     EXPECT_FALSE(s.state.teams[1].active[1]);
-    EXPECT_EQ(find_event(s, "robot_returned"), nullptr);
+    EXPECT_EQ(find_event(s, RefereeEventType::kRobotReturned), nullptr);
   }
-  EXPECT_EQ(count_events(m.core(), "robot_inactive"), 0);
+  EXPECT_EQ(count_events(m.core(), RefereeEventType::kRobotInactive), 0);
   // Its restart answers.
   m.truth().robots[kBlue2].answered = true;
   const RefereeStep back = m.step();
   EXPECT_TRUE(back.state.teams[1].active[1]);
-  ASSERT_NE(find_event(back, "robot_returned"), nullptr);
+  ASSERT_NE(find_event(back, RefereeEventType::kRobotReturned), nullptr);
   const auto on = controls_of(back, ControlKind::kSetActive);
   ASSERT_EQ(on.size(), 1u);
   EXPECT_TRUE(on[0].active);
@@ -69,7 +69,7 @@ TEST(RefereeRobotLost, ItReturnsAtThePenaltyReturnSpotWhenItsRestartAnswers) {
   EXPECT_DOUBLE_EQ(place[0].pose.x_m, expected.x_m);
   EXPECT_DOUBLE_EQ(place[0].pose.y_m, expected.y_m);
   EXPECT_GT(place[0].pose.x_m, 0.0);  // blue's own half in the first half
-  EXPECT_EQ(count_events(m.core(), "robot_returned"), 1);
+  EXPECT_EQ(count_events(m.core(), RefereeEventType::kRobotReturned), 1);
 }
 
 TEST(RefereeRobotLost, AnAnswerInTheStepOfTheLossDoesNotCountAsTheReturn) {
@@ -78,10 +78,10 @@ TEST(RefereeRobotLost, AnAnswerInTheStepOfTheLossDoesNotCountAsTheReturn) {
   // The truth of the step the order is applied in still shows the answer
   // the robot gave before it died.
   const RefereeStep s = m.order("l1", "robot_lost", {"red", "3"});
-  EXPECT_EQ(find_event(s, "robot_returned"), nullptr);
+  EXPECT_EQ(find_event(s, RefereeEventType::kRobotReturned), nullptr);
   EXPECT_FALSE(s.state.teams[0].active[2]);
   // From the next step on, an answer is its restart's.
-  EXPECT_NE(find_event(m.step(), "robot_returned"), nullptr);
+  EXPECT_NE(find_event(m.step(), RefereeEventType::kRobotReturned), nullptr);
 }
 
 TEST(RefereeRobotLost, ALostRobotIsLeftOutOfKickOffPlacement) {
@@ -105,12 +105,12 @@ TEST(RefereeRobotLost, APenalisedLostRobotStaysOffUntilItsPenaltyEnds) {
   m.step();
   m.truth().robots[kBlue2].answered = true;
   const RefereeStep back = m.step();
-  ASSERT_NE(find_event(back, "robot_returned"), nullptr);
+  ASSERT_NE(find_event(back, RefereeEventType::kRobotReturned), nullptr);
   EXPECT_TRUE(controls_of(back, ControlKind::kPlaceRobot).empty());
   EXPECT_TRUE(back.state.teams[1].penalized[1]);
   RefereeStep s;
   for (int i = 0; i < 40 && s.events.empty(); ++i) s = m.step();
-  ASSERT_NE(find_event(s, "unpenalized"), nullptr);
+  ASSERT_NE(find_event(s, RefereeEventType::kUnpenalized), nullptr);
   EXPECT_EQ(controls_of(s, ControlKind::kPlaceRobot).size(), 1u);
 }
 
@@ -139,7 +139,7 @@ TEST(RefereeRobotLost, AResentLossIsAnsweredButAppliedOnce) {
   ASSERT_EQ(again.answers.size(), 1u);
   EXPECT_TRUE(again.answers[0].applied);
   EXPECT_TRUE(again.controls.empty());
-  EXPECT_EQ(count_events(m.core(), "robot_lost"), 1);
+  EXPECT_EQ(count_events(m.core(), RefereeEventType::kRobotLost), 1);
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ class TestMatch {
   RefereeStep step(const std::vector<RefereeOrder>& orders = {}) {
     truth_.tick = next_tick_++;
     RefereeStep s = core_.step(truth_, orders);
-    for (const GameEvent& e : s.events) EXPECT_EQ(e.tick, truth_.tick) << e.type;
+    for (const GameEvent& e : s.events) EXPECT_EQ(e.tick, truth_.tick) << referee_event_type_name(e.type);
     for (const ControlRequest& c : s.controls) {
       // The world applies the placements before the next truth.
       if (c.kind == ControlKind::kPlaceRobot) truth_.robots[c.robot_wire_id].pose = c.pose;
@@ -69,11 +69,11 @@ class TestMatch {
   int64_t next_tick_ = 0;
 };
 
-inline const GameEvent* find_event(const RefereeStep& s, const std::string& type) {
+inline const GameEvent* find_event(const RefereeStep& s, RefereeEventType type) {
   auto it = std::find_if(s.events.begin(), s.events.end(), [&](const GameEvent& e) { return e.type == type; });
   return it == s.events.end() ? nullptr : &*it;
 }
-inline int count_events(const RefereeCore& core, const std::string& type) {
+inline int count_events(const RefereeCore& core, RefereeEventType type) {
   return static_cast<int>(std::count_if(core.events().begin(), core.events().end(),
                                         [&](const GameEvent& e) { return e.type == type; }));
 }

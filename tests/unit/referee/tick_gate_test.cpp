@@ -35,7 +35,7 @@ TEST(TickGate, HoldsUntilGrantedAndMarksTheGrantedTick) {
   EXPECT_TRUE(g.after(1).empty());
   const auto marks = g.after(2);
   ASSERT_EQ(marks.size(), 1u);
-  EXPECT_EQ(marks[0].type(), kHeldEvent);
+  EXPECT_EQ(marks[0].type().to_string(), "held");
   EXPECT_EQ(marks[0].tick(), 2);
   EXPECT_EQ(marks[0].command_id(), "g2");
   EXPECT_TRUE(g.holding(3));

@@ -97,6 +97,8 @@ TEST(ScenarioParse, MistakesNameTheLine) {
       {"name: x\nmatch: {in_process: true}\nsteps:\n  - do:\n      - kill: red-2\n",
        "5: kill, restart and stop need processes; match.in_process runs none"},
       {"name: x\nsteps:\n  - never: [goal]\n", "3: steps[0]: never and for_s go together"},
+      {"name: x\nsteps:\n  - on_event: goals\n", "3: steps[0].on_event: goals is not a referee event type"},
+      {"name: x\nsteps:\n  - on_event: {type: Goal}\n", "3: steps[0].on_event.type: Goal is not a referee event type"},
       {"name: x\nsteps: [\n", "3:"},
       {"name: x\nsteps:\n  - do: [{stop: worldsim}]\n", "3: steps[0].do: stop needs ms"},
       {"name: x\nsteps:\n  - do:\n      - ref: pause\n        id: 0123456789012345678901234567890123456789012345678901234567890123456789\n",

@@ -78,15 +78,15 @@ TEST(ScenarioTimeline, AFailedExpectationSaysExpectedSeenAndTick) {
 TEST(ScenarioTimeline, NeverFailsAtTheEventInsideTheSpanOnly) {
   const Scenario sc = parse("name: t\nsteps:\n  - at_tick: 10\n    never: [goal]\n    for_s: 0.4\n");
   Match m;
-  m.events.push_back(SeenEvent{10, "", "goal", true, "at the start: not in the span", {}});
-  m.events.push_back(SeenEvent{21, "", "goal", true, "after the span", {}});
+  m.events.push_back(SeenEvent{10, "", RefereeEventType::kGoal, true, "at the start: not in the span", {}});
+  m.events.push_back(SeenEvent{21, "", RefereeEventType::kGoal, true, "after the span", {}});
   Timeline quiet(sc);
   quiet.at(m.at(10));
   EXPECT_EQ(quiet.next_hold(), 20);
   quiet.at(m.at(20));
   EXPECT_TRUE(quiet.passed());
 
-  m.events.push_back(SeenEvent{15, "", "goal", true, "red scores", {}});
+  m.events.push_back(SeenEvent{15, "", RefereeEventType::kGoal, true, "red scores", {}});
   Timeline loud(sc);
   loud.at(m.at(10));
   loud.at(m.at(20));
@@ -100,15 +100,15 @@ TEST(ScenarioTimeline, EventsCountFromTheStepStartAndAnswersByTheirId) {
       "name: t\nsteps:\n  - at_tick: 5\n  - after_ticks: 2\n    expect:\n      - event: penalized\n"
       "      - answer: {id: x, applied: false, detail_contains: unknown robot}\n");
   Match m;
-  m.events.push_back(SeenEvent{4, "", "penalized", true, "before the step", {}});
-  m.events.push_back(SeenEvent{6, "x", "rejected", false, "unknown robot: player 4", {}});
+  m.events.push_back(SeenEvent{4, "", RefereeEventType::kPenalized, true, "before the step", {}});
+  m.events.push_back(SeenEvent{6, "x", RefereeEventType::kRejected, false, "unknown robot: player 4", {}});
   Timeline early(sc);
   early.at(m.at(5));
   early.at(m.at(7));
   ASSERT_TRUE(early.failure().has_value());  // the penalty was before the step began
   EXPECT_NE(early.failure()->message.find("since the step began"), std::string::npos);
 
-  m.events.push_back(SeenEvent{7, "", "penalized", true, "in the step", {}});
+  m.events.push_back(SeenEvent{7, "", RefereeEventType::kPenalized, true, "in the step", {}});
   Timeline ok(sc);
   ok.at(m.at(5));
   ok.at(m.at(7));
