@@ -6,9 +6,11 @@
 //   build/bin/core_benchmarks [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
+#include "common/config/config_paths.h"
 #include "common/core/rng.h"
 #include "common/field/kickoff.h"
 #include "robot/core/robot_brain.h"
+#include "robot/perception/robots/robot_distance_file.h"
 #include "worldsim/camera/blob_camera.h"
 #include "worldsim/physics/world.h"
 
@@ -71,7 +73,12 @@ void BM_RobotBrainCycle(benchmark::State& state) {
   TeamConfig team;
   team.name = "bench";
   const RobotId id{TeamColour::kRed, 2};
-  robot::RobotBrain brain(id, team, model, field, 1);
+  const auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(config_dir()));
+  if (!robot_distance) {
+    state.SkipWithError(robot_distance.status().message().c_str());
+    return;
+  }
+  robot::RobotBrain brain(id, team, model, field, *robot_distance, 1);
   const worldsim::BlobCamera camera(field, model);
   std::vector<robot::RobotInputs> inputs;
   for (uint64_t s = 1; s <= 64; ++s) {

@@ -20,6 +20,7 @@
 #include "robot/perception/camera_view.h"
 #include "robot/perception/perceive.h"
 #include "robot/perception/robots/recognise_robots.h"
+#include "robot/perception/robots/robot_distance_file.h"
 #include "robot/vision/default_colour_table.h"
 #include "robot/vision/frame_vision.h"
 #include "tools/frames/scene_sampler.h"
@@ -43,6 +44,7 @@ struct Data {
   RobotModel model = *RobotModel::load(config_dir() + "/robot.yaml");
   std::shared_ptr<const robot::vision::ColourTable> table =
       *robot::vision::load_colour_table(robot::vision::default_colour_table_path());
+  robot::RobotDistanceFit robot_distance = *robot::load_robot_distance(robot::robot_distance_path(config_dir()));
   std::vector<View> views;
 
   Data() {
@@ -74,7 +76,7 @@ void BM_Perceive(benchmark::State& state) {
   size_t i = 0, robots = 0;
   for (auto _ : state) {
     const View& v = d.views[i++ % d.views.size()];
-    const robot::Percepts p = robot::perceive(v.blobs, v.head, d.model, d.field);
+    const robot::Percepts p = robot::perceive(v.blobs, v.head, d.model, d.field, d.robot_distance);
     robots += p.robots.size();
     benchmark::DoNotOptimize(p);
   }
@@ -87,7 +89,7 @@ void BM_RecogniseRobots(benchmark::State& state) {
   for (const View& v : d.views) {
     if (v.has_uniform) with_uniform.push_back(&v);
   }
-  const robot::RobotRecognitionParams params = robot::default_robot_recognition_params();
+  const robot::RobotRecognitionParams params = robot::robot_recognition_params(d.robot_distance);
   size_t i = 0, robots = 0;
   for (auto _ : state) {
     const View& v = *with_uniform[i++ % with_uniform.size()];
@@ -109,7 +111,7 @@ void BM_VisionAndRecognition(benchmark::State& state) {
   for (auto _ : state) {
     const View& v = d.views[i++ % d.views.size()];
     const BlobList& blobs = vision.process({v.frame.yuv.data(), v.frame.width, v.frame.height});
-    const robot::Percepts p = robot::perceive(blobs, v.head, d.model, d.field);
+    const robot::Percepts p = robot::perceive(blobs, v.head, d.model, d.field, d.robot_distance);
     benchmark::DoNotOptimize(p);
   }
 }

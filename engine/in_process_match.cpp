@@ -95,7 +95,7 @@ struct InProcessMatch::State {
     for (int w = 0; w < kMaxRobots; ++w) {
       const RobotId id = *RobotId::from_wire(static_cast<uint32_t>(w));
       const TeamConfig& team = def.teams[team_index(id)];
-      brains[w] = std::make_unique<robot::RobotBrain>(id, team, def.robot, def.field, def.seed);
+      brains[w] = std::make_unique<robot::RobotBrain>(id, team, def.robot, def.field, def.robot_distance, def.seed);
       if (def.colour_table) brains[w]->set_colour_table(def.colour_table);
       if (def.teamcomm[team_index(id)]) {
         mailboxes[w].emplace(id, teamcomm::MailboxPolicy::from(team.teamcomm, def.field));

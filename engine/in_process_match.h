@@ -40,6 +40,7 @@
 #include "common/field/field_model.h"
 #include "referee/rules/referee_core.h"
 #include "robot/core/robot_brain.h"
+#include "robot/perception/robots/robot_distance.h"
 #include "robot/vision/colour_table.h"
 #include "worldsim/camera/camera_mode.h"
 #include "worldsim/camera/image_camera.h"
@@ -62,6 +63,9 @@ struct MatchDef {
   worldsim::ImageCameraDef image_camera;
   bool legs = true;                  // PhysicsDef::legs_move_bodies (worldsim --legs)
   std::shared_ptr<const robot::vision::ColourTable> colour_table;  // every robot's, as the robot process loads it
+  // Every robot's distance curve, as the robot process loads it
+  // (robot/perception/robots/robot_distance_file.h); the default is none of theirs.
+  robot::RobotDistanceFit robot_distance;
   std::string result_path;           // the referee's result JSON (match_record.h); empty: none
   std::string log_path;              // the referee's match log (.jsonl or .mcap: match_record.h); empty: none
 };

@@ -22,9 +22,9 @@ struct Session::State {
     for (const SessionRobotDef& r : def.robots) {
       const int w = static_cast<int>(r.id.wire());
       brains[w] = r.behaviour ? std::make_unique<robot::RobotBrain>(r.id, r.team, def.world.robot, def.world.field,
-                                                                    def.world.seed, r.behaviour())
+                                                                    def.robot_distance, def.world.seed, r.behaviour())
                               : std::make_unique<robot::RobotBrain>(r.id, r.team, def.world.robot, def.world.field,
-                                                                    def.world.seed);
+                                                                    def.robot_distance, def.world.seed);
       if (def.colour_table) brains[w]->set_colour_table(def.colour_table);
       if (r.start_unplaced) brains[w]->start_unplaced();
       world.set_active(w, true);

@@ -27,6 +27,7 @@
 #include "common/core/robot_id.h"
 #include "common/core/status.h"
 #include "robot/core/robot_brain.h"
+#include "robot/perception/robots/robot_distance.h"
 #include "robot/vision/colour_table.h"
 #include "worldsim/camera/camera_mode.h"
 #include "worldsim/camera/image_camera.h"
@@ -55,6 +56,9 @@ struct SessionDef {
   worldsim::CameraMode camera = worldsim::CameraMode::kBlobs;
   worldsim::ImageCameraDef image_camera;
   std::shared_ptr<const robot::vision::ColourTable> colour_table;  // image mode
+  // The robots' distance curve (robot/perception/robots/robot_distance_file.h:
+  // the loaded one; the default is none of theirs).
+  robot::RobotDistanceFit robot_distance;
   std::vector<SessionRobotDef> robots;  // distinct ids
   std::vector<StandingBodyDef> standing;  // ids distinct from each other and the robots'
   Vec2 ball_m;                          // where the ball is put before tick 0

@@ -11,6 +11,7 @@
 #include "engine/in_process_match.h"
 #include "launch/match_result.h"
 #include "launch/progress_line.h"
+#include "robot/perception/robots/robot_distance_file.h"
 #include "robot/vision/default_colour_table.h"
 
 namespace legged::launch {
@@ -56,6 +57,9 @@ Expected<engine::MatchDef> match_def(const MatchOptions& o, const std::string& r
   auto table = robot::vision::load_colour_table(robot::vision::default_colour_table_path());
   if (!table) return Status::Error("colour table: " + table.status().message());
   d.colour_table = *table;
+  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
+  if (!robot_distance) return robot_distance.status();
+  d.robot_distance = *robot_distance;
   d.result_path = referee_result;
   d.log_path = o.log_path;
   return d;

@@ -31,6 +31,7 @@
 #include "launch/view/live_view.h"
 #include "launch/view/static_files.h"
 #include "referee/rules/referee_core.h"
+#include "robot/perception/robots/robot_distance_file.h"
 
 namespace legged::launch {
 
@@ -152,6 +153,9 @@ Status validate(MatchOptions& o, std::string* home_display, std::string* away_di
   // reported once, as bad input, before anything starts.
   if (auto field = FieldModel::load(o.config_dir + "/field.yaml"); !field) return field.status();
   if (auto robot = RobotModel::load(o.config_dir + "/robot.yaml"); !robot) return robot.status();
+  if (auto curve = robot::load_robot_distance(robot::robot_distance_path(o.config_dir)); !curve) {
+    return curve.status();
+  }
   if (auto rules = referee::RulesDef::load(o.config_dir + "/rules/robocup2000.yaml"); !rules) return rules.status();
   if (!std::filesystem::exists(o.dds_profile)) return Status::Error("--dds-profile: " + o.dds_profile + ": no such file");
   if (!o.log_path.empty()) {

@@ -34,6 +34,7 @@
 #include "referee/tournament/render.h"
 #include "referee/tournament/tournament.h"
 #include "referee/tournament/tournament_json.h"
+#include "robot/perception/robots/robot_distance_file.h"
 
 namespace legged::launch {
 
@@ -154,6 +155,9 @@ Status validate(Context* c, tour::TournamentDef* def) {
   // reported once, as bad input, before anything starts.
   if (auto field = FieldModel::load(o.config_dir + "/field.yaml"); !field) return field.status();
   if (auto robot = RobotModel::load(o.config_dir + "/robot.yaml"); !robot) return robot.status();
+  if (auto curve = robot::load_robot_distance(robot::robot_distance_path(o.config_dir)); !curve) {
+    return curve.status();
+  }
   if (auto rules = referee::RulesDef::load(o.config_dir + "/rules/robocup2000.yaml"); !rules) return rules.status();
   if (!std::filesystem::exists(o.dds_profile))
     return Status::Error("--dds-profile: " + o.dds_profile + ": no such file");

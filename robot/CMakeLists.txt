@@ -8,7 +8,6 @@ add_library(legged_robot_core STATIC
   perception/sanity_checks.cpp
   perception/robots/recognise_robots.cpp
   perception/robots/robot_sanity_checks.cpp
-  perception/robots/fitted_robot_distance.cpp
   localisation/world_model.cpp
   localisation/localised_world_model.cpp
   behaviour/simple_behaviour.cpp
@@ -52,11 +51,6 @@ add_library(legged_robot_core STATIC
 target_link_libraries(legged_robot_core PUBLIC legged_common legged_pwalk legged_vision legged_localisers
                       legged_robot_rra)
 legged_project_target(legged_robot_core)
-# The robot distance curve the build fitted (fitted_robot_distance.cpp
-# compiles in robot_distance_fit.generated.h, made by tools/CMakeLists.txt's
-# robot_distance_fit_header target).
-target_include_directories(legged_robot_core PRIVATE ${CMAKE_BINARY_DIR}/robot_distance_fit)
-add_dependencies(legged_robot_core robot_distance_fit_header)
 
 # The stage libraries.
 foreach(stage localisation motion/pwalk vision perception/figure perception/robots)

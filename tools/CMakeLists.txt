@@ -42,9 +42,13 @@ add_custom_target(default_colour_table ALL DEPENDS ${LEGGED_COLOUR_DIR}/default.
 
 # The robot distance curve (seed 4.3.2): robot_distance_fit renders robots at
 # known distances (seed 4300), classifies them with the default table and
-# least-squares fits A, B, C into a header legged_robot_core compiles in
-# (robot/perception/robots/CMakeLists.txt). Deterministic.
-add_library(legged_robot_distance_fit STATIC robot_distance_fit/curve_fit.cpp robot_distance_fit/robot_samples.cpp)
+# least-squares fits A, B, C into the data file the robot loads at run time,
+# configs/vision/robot_distance.yaml (committed; nothing in the robot's
+# build runs this tool). Deterministic. The robot_distance_curve target
+# remakes the committed file (run it by hand after the default table or the
+# rendering changed; tools_robot_distance_fit_test says when it must be).
+add_library(legged_robot_distance_fit STATIC robot_distance_fit/curve_fit.cpp robot_distance_fit/robot_samples.cpp
+            robot_distance_fit/curve_file.cpp)
 target_link_libraries(legged_robot_distance_fit PUBLIC legged_robot_rra legged_vision legged_worldsim_core)
 legged_project_target(legged_robot_distance_fit)
 
@@ -52,20 +56,12 @@ add_executable(robot_distance_fit robot_distance_fit/main.cpp)
 target_link_libraries(robot_distance_fit PRIVATE legged_robot_distance_fit nlohmann_json::nlohmann_json)
 legged_project_target(robot_distance_fit)
 
-set(LEGGED_ROBOT_DISTANCE_FIT_HEADER ${CMAKE_BINARY_DIR}/robot_distance_fit/robot_distance_fit.generated.h)
-add_custom_command(
-  OUTPUT ${LEGGED_ROBOT_DISTANCE_FIT_HEADER}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/robot_distance_fit
-  COMMAND robot_distance_fit --out ${LEGGED_ROBOT_DISTANCE_FIT_HEADER}
-          --colour-table ${LEGGED_COLOUR_DIR}/default.lct --config-dir ${CMAKE_SOURCE_DIR}/configs
-  DEPENDS robot_distance_fit ${LEGGED_COLOUR_DIR}/default.lct ${CMAKE_SOURCE_DIR}/configs/field.yaml
-          ${CMAKE_SOURCE_DIR}/configs/robot.yaml
-  COMMENT "Fitting the robot distance curve (robot_distance_fit/robot_distance_fit.generated.h)"
+add_custom_target(robot_distance_curve
+  COMMAND robot_distance_fit --out configs/vision/robot_distance.yaml
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  COMMENT "Remaking configs/vision/robot_distance.yaml (the committed robot distance curve)"
   VERBATIM)
-add_custom_target(robot_distance_fit_header DEPENDS ${LEGGED_ROBOT_DISTANCE_FIT_HEADER})
-# Order after the table's own target, so that the table's rule (which the
-# file dependency above also pulls in) never runs twice at once.
-add_dependencies(robot_distance_fit_header default_colour_table)
+add_dependencies(robot_distance_curve robot_distance_fit default_colour_table)
 
 # `legged view-frame` (view_frame/view_frame_command.h): one Figure-7 PNG.
 add_library(legged_view_frame_command STATIC view_frame/view_frame_command.cpp)

@@ -15,6 +15,7 @@
 #include "common/core/timing.h"
 #include "launch/eval/challenge_eval.h"
 #include "launch/eval/target_sheet.h"
+#include "robot/perception/robots/robot_distance_file.h"
 
 namespace legged::launch {
 namespace {
@@ -85,6 +86,9 @@ int run_challenge_command(ChallengeOptions o) {
   if (!team) return cli::fail(team.status());
   setup.field = *field;
   setup.robot = *robot;
+  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
+  if (!robot_distance) return cli::fail(robot_distance.status());
+  setup.robot_distance = *robot_distance;
   setup.team = *team;
   setup.time_limit_s = o.time_limit_s;
   const double limit_s = o.time_limit_s > 0.0 ? o.time_limit_s : eval::rules_time_limit_s(setup.kind);

@@ -89,6 +89,7 @@ ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgr
 
   engine::SessionDef def;
   def.world = sim::evaluation_world(setup.field, setup.robot, setup.seed);
+  def.robot_distance = setup.robot_distance;
   for (size_t i = 0; i < out.layout.players.size(); ++i) {
     const RobotId id = *RobotId::from_wire(out.layout.players[i].wire_id);
     const robot::challenge::ChallengeParams params = params_for(setup.kind, i, setup.field, setup.avoid_obstacles);

@@ -39,6 +39,7 @@
 #include "common/field/field_model.h"
 #include "launch/eval/challenge_setup.h"
 #include "robot/core/robot_brain.h"
+#include "robot/perception/robots/robot_distance.h"
 
 namespace legged::launch::eval {
 
@@ -50,6 +51,7 @@ constexpr double kContactGapM = 0.025;
 struct ChallengeSetup {
   FieldModel field;
   RobotModel robot;
+  robot::RobotDistanceFit robot_distance;  // the robots' loaded curve (robot_distance_file.h)
   TeamConfig team;
   ChallengeKind kind = ChallengeKind::kStriker;
   uint64_t seed = 1;

@@ -194,14 +194,14 @@ class ScriptedPerception {
     }
   }
   robot::Percepts perceive(const robot::RobotInputs& in) {
-    if (in.image.empty()) return robot::perceive(in.blobs, in.joints, setup_.robot, setup_.field);
+    if (in.image.empty()) return robot::perceive(in.blobs, in.joints, setup_.robot, setup_.field, setup_.robot_distance);
     if (!vision_) return robot::Percepts();
     RobotModel image_model = setup_.robot;
     image_model.camera.width_px = in.image.width_px;
     image_model.camera.height_px = in.image.height_px;
     const BlobList& blobs =
         vision_->process(robot::vision::YuvImageView{in.image.yuv.data(), in.image.width_px, in.image.height_px});
-    return robot::perceive(blobs, in.joints, image_model, setup_.field);
+    return robot::perceive(blobs, in.joints, image_model, setup_.field, setup_.robot_distance);
   }
 
  private:
@@ -340,7 +340,8 @@ ScenarioResult run_chase(const LocEvalSetup& setup, LocalisationMethod method, c
   for (int player = 1; player <= kPlayersPerTeam; ++player) {
     const RobotId id{TeamColour::kRed, player};
     ids.push_back(id);
-    brains.push_back(std::make_unique<robot::RobotBrain>(id, team, setup.robot, setup.field, setup.seed));
+    brains.push_back(std::make_unique<robot::RobotBrain>(id, team, setup.robot, setup.field, setup.robot_distance,
+                                                         setup.seed));
     if (setup.camera == CameraMode::kImage) brains.back()->set_colour_table(setup.colour_table);
   }
   for (int w = 0; w < kMaxRobots; ++w) world.set_active(w, w < kPlayersPerTeam);

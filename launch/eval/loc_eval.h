@@ -58,6 +58,7 @@
 #include "common/config/team_config.h"
 #include "common/core/geometry.h"
 #include "common/field/field_model.h"
+#include "robot/perception/robots/robot_distance.h"
 #include "robot/vision/colour_table.h"
 #include "worldsim/camera/camera_mode.h"
 
@@ -95,6 +96,7 @@ constexpr double kRecoveredHoldS = 1.0;
 struct LocEvalSetup {
   FieldModel field;
   RobotModel robot;
+  robot::RobotDistanceFit robot_distance;  // the robots' loaded curve (robot_distance_file.h)
   TeamConfig team;  // walk and step period; its localisation.method is overridden per run
   CameraMode camera = CameraMode::kBlobs;
   // Image mode: the robots' colour table (robot/vision/default_colour_table.h

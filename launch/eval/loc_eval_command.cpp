@@ -13,6 +13,7 @@
 #include "common/config/config_paths.h"
 #include "launch/eval/loc_eval.h"
 #include "launch/eval/target_sheet.h"
+#include "robot/perception/robots/robot_distance_file.h"
 #include "robot/vision/default_colour_table.h"
 
 namespace legged::launch {
@@ -115,6 +116,9 @@ int run_loc_eval(LocEvalOptions o) {
   if (!team) return cli::fail(team.status());
   setup.field = *field;
   setup.robot = *robot;
+  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
+  if (!robot_distance) return cli::fail(robot_distance.status());
+  setup.robot_distance = *robot_distance;
   setup.team = *team;
   if (o.seed_improvements != "config") setup.team.localisation.seed_improvements = o.seed_improvements == "on";
   setup.seed = o.seed;

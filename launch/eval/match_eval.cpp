@@ -63,6 +63,7 @@ Expected<MatchOutcome> play_match(const MatchEvalSetup& setup, const MatchProgre
   engine::MatchDef def;
   def.field = setup.field;
   def.robot = setup.robot;
+  def.robot_distance = setup.robot_distance;
   def.rules = setup.rules;
   def.teams = {setup.home, setup.away};
   def.teamcomm = {setup.teamcomm_home, setup.teamcomm_away};

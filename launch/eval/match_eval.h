@@ -33,6 +33,7 @@
 #include "common/core/status.h"
 #include "common/field/field_model.h"
 #include "referee/rules/referee_core.h"
+#include "robot/perception/robots/robot_distance.h"
 
 namespace legged::launch::eval {
 
@@ -41,6 +42,7 @@ constexpr double kPossessionRangeM = 0.35;
 struct MatchEvalSetup {
   FieldModel field;
   RobotModel robot;
+  robot::RobotDistanceFit robot_distance;  // the robots' loaded curve (robot_distance_file.h)
   referee::RulesDef rules;
   TeamConfig home;  // red
   TeamConfig away;  // blue

@@ -15,6 +15,7 @@
 #include "common/config/config_paths.h"
 #include "launch/eval/match_eval.h"
 #include "launch/eval/target_sheet.h"
+#include "robot/perception/robots/robot_distance_file.h"
 
 namespace legged::launch {
 namespace {
@@ -101,6 +102,8 @@ int run_match_eval(MatchEvalOptions o) {
   if (!field) return cli::fail(field.status());
   auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
   if (!robot) return cli::fail(robot.status());
+  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
+  if (!robot_distance) return cli::fail(robot_distance.status());
   auto rules = referee::RulesDef::load(o.config_dir + "/rules/robocup2000.yaml");
   if (!rules) return cli::fail(rules.status());
   for (auto [name, out] : {std::pair{&o.home, &setup.home}, std::pair{&o.away, &setup.away}}) {
@@ -112,6 +115,7 @@ int run_match_eval(MatchEvalOptions o) {
   }
   setup.field = *field;
   setup.robot = *robot;
+  setup.robot_distance = *robot_distance;
   setup.rules = *rules;
   setup.rules.half_s = o.half_s;
 

@@ -16,7 +16,7 @@ std::vector<ShootoutEvalCell> evaluate_shootout_kicks(const ShootoutEvalSetup& s
       cell.goalie = goalie.label;
       int64_t ticks = 0;
       for (int k = 1; k <= setup.kicks; ++k) {
-        KickSetup kick{setup.field, setup.robot, setup.strikers[s], goalie.team, kick_seed(setup.seed, 0, k),
+        KickSetup kick{setup.field, setup.robot, setup.robot_distance, setup.strikers[s], goalie.team, kick_seed(setup.seed, 0, k),
                        setup.kick_duration_s};
         kick.goalie_plays = goalie.plays;
         const KickOutcome outcome = simulate_kick(kick);

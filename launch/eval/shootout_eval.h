@@ -25,6 +25,7 @@
 #include "common/config/team_config.h"
 #include "common/field/field_model.h"
 #include "referee/app/tournament/shootout_kick.h"
+#include "robot/perception/robots/robot_distance.h"
 
 namespace legged::launch {
 // The tournament referee's penalty kick and shoot-out, evaluated here.
@@ -49,6 +50,7 @@ struct ShootoutGoalie {
 struct ShootoutEvalSetup {
   FieldModel field;
   RobotModel robot;
+  robot::RobotDistanceFit robot_distance;  // the robots' loaded curve (robot_distance_file.h)
   std::vector<TeamConfig> strikers;
   std::vector<ShootoutGoalie> goalies;
   int kicks = 10;

@@ -12,6 +12,7 @@
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
 #include "launch/eval/shootout_eval.h"
+#include "robot/perception/robots/robot_distance_file.h"
 
 namespace legged::launch {
 namespace {
@@ -84,6 +85,9 @@ int run_shootout_eval(ShootoutEvalOptions o) {
   eval::ShootoutEvalSetup setup;
   setup.field = *field;
   setup.robot = *robot;
+  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
+  if (!robot_distance) return cli::fail(robot_distance.status());
+  setup.robot_distance = *robot_distance;
   setup.kicks = o.kicks;
   setup.seed = o.seed;
   setup.kick_duration_s = o.duration_s;

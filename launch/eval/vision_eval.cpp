@@ -161,6 +161,7 @@ double LevelResult::class_accuracy(ColourClass c) const {
 
 std::vector<LevelResult> run_vision_eval(const FieldModel& field, const RobotModel& model,
                                          std::shared_ptr<const robot::vision::ColourTable> table,
+                                         const robot::RobotDistanceFit& robot_distance,
                                          const VisionEvalParams& params, void (*progress)(int, int)) {
   std::vector<LevelResult> results;
   robot::vision::FrameVision vision(std::move(table));
@@ -187,7 +188,7 @@ std::vector<LevelResult> run_vision_eval(const FieldModel& field, const RobotMod
       robot::JointAngles head;
       head.head_tilt_rad = me.head_tilt_rad;
       head.head_pan_rad = me.head_pan_rad;
-      const robot::Percepts percepts = robot::perceive(blobs, head, model, field);
+      const robot::Percepts percepts = robot::perceive(blobs, head, model, field, robot_distance);
       score_frame(me, view.scene, objects, percepts, field, model, &r);
       score_robots(me, view.viewer, view.scene, objects, percepts, model, &r);
       ++r.frames;

@@ -49,6 +49,7 @@
 #include "common/config/robot_model.h"
 #include "common/core/colour_class.h"
 #include "common/field/field_model.h"
+#include "robot/perception/robots/robot_distance.h"
 #include "robot/vision/colour_table.h"
 
 namespace legged::eval {
@@ -99,8 +100,11 @@ struct LevelResult {
 
 
 // progress(level_index, frames_done) is called every 50 frames; may be empty.
+// robot_distance: the curve recognition measures robots with (the loaded one,
+// robot/perception/robots/robot_distance_file.h).
 std::vector<LevelResult> run_vision_eval(const FieldModel& field, const RobotModel& model,
                                          std::shared_ptr<const robot::vision::ColourTable> table,
+                                         const robot::RobotDistanceFit& robot_distance,
                                          const VisionEvalParams& params,
                                          void (*progress)(int level, int frames_done) = nullptr);
 

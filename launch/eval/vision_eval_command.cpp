@@ -11,6 +11,7 @@
 #include "common/core/statistics.h"
 #include "launch/eval/target_sheet.h"
 #include "launch/eval/vision_eval.h"
+#include "robot/perception/robots/robot_distance_file.h"
 #include "robot/vision/default_colour_table.h"
 
 namespace legged::launch {
@@ -102,6 +103,8 @@ int run_vision_eval(VisionEvalOptions o) {
   const std::string table_path = o.colour_table.empty() ? robot::vision::default_colour_table_path() : o.colour_table;
   auto table = robot::vision::load_colour_table(table_path);
   if (!table) return cli::fail("--colour-table: " + table.status().message());
+  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
+  if (!robot_distance) return cli::fail(robot_distance.status());
   const bool held_out = !(o.colour_table.empty() && o.seed == kDefaultTableTrainingSeed);
   if (!held_out) std::printf("warning: seed %llu is the default table's training seed: these images are not held out\n",
                              static_cast<unsigned long long>(o.seed));
@@ -111,7 +114,7 @@ int run_vision_eval(VisionEvalOptions o) {
   params.frames_per_level = o.frames;
   params.lighting = o.lighting;
   params.noise_sigma = o.noise;
-  const auto results = eval::run_vision_eval(*field, *model, *table, params, progress);
+  const auto results = eval::run_vision_eval(*field, *model, *table, *robot_distance, params, progress);
 
   std::printf("vision-eval: %d frames per level, seed %llu, %dx%d, noise %.1f, table %s\n", o.frames,
               static_cast<unsigned long long>(o.seed), model->camera.width_px, model->camera.height_px, o.noise,

@@ -25,12 +25,14 @@ struct CameraView::Impl {
   FieldModel field;
   RobotModel model;
   std::shared_ptr<const robot::vision::ColourTable> table;
+  robot::RobotDistanceFit robot_distance;
   std::unique_ptr<robot::vision::FrameVision> vision;
 };
 
 CameraView::CameraView(const FieldModel& field, const RobotModel& model,
-                       std::shared_ptr<const robot::vision::ColourTable> table)
-    : impl_(std::make_unique<Impl>(Impl{field, model, table, nullptr})) {
+                       std::shared_ptr<const robot::vision::ColourTable> table,
+                       const robot::RobotDistanceFit& robot_distance)
+    : impl_(std::make_unique<Impl>(Impl{field, model, table, robot_distance, nullptr})) {
   if (table) impl_->vision = std::make_unique<robot::vision::FrameVision>(table);
 }
 
@@ -58,7 +60,7 @@ std::string CameraView::message(const legged::msg::SensorFrame& frame) {
     blobs = &impl_->vision->process(fig.image);
     fig.labels = impl_->vision->labels();
   }
-  const robot::Percepts percepts = robot::perceive(*blobs, in.joints, impl_->model, impl_->field);
+  const robot::Percepts percepts = robot::perceive(*blobs, in.joints, impl_->model, impl_->field, impl_->robot_distance);
   fig.blobs = blobs;
   fig.percepts = &percepts;
   auto png = robot::figure::encode_png_rgb(robot::figure::frame_figure(fig, kFigureScale));

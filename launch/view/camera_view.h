@@ -21,6 +21,7 @@
 
 #include "common/config/robot_model.h"
 #include "common/field/field_model.h"
+#include "robot/perception/robots/robot_distance.h"
 #include "sensor.h"
 
 namespace legged::robot::vision {
@@ -32,7 +33,9 @@ namespace legged::launch::view {
 class CameraView {
  public:
   // `table` may be null: image frames then get an error message.
-  CameraView(const FieldModel& field, const RobotModel& model, std::shared_ptr<const robot::vision::ColourTable> table);
+  // robot_distance: the robots' curve (the loaded one, robot_distance_file.h).
+  CameraView(const FieldModel& field, const RobotModel& model, std::shared_ptr<const robot::vision::ColourTable> table,
+             const robot::RobotDistanceFit& robot_distance);
   ~CameraView();
   std::string message(const legged::msg::SensorFrame& frame);
 

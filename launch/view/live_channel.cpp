@@ -10,11 +10,13 @@
 namespace legged::launch::view {
 
 LiveChannel::LiveChannel(LiveSource& source, const FieldModel& field, const RobotModel& model,
-                         std::shared_ptr<const robot::vision::ColourTable> table)
+                         std::shared_ptr<const robot::vision::ColourTable> table,
+                         const robot::RobotDistanceFit& robot_distance)
     : source_(source),
       field_(field),
       model_(model),
       table_(std::move(table)),
+      robot_distance_(robot_distance),
       hello_(hello_message(FrameMode::kLive, field, nullptr)) {
   publisher_ = std::thread([this] { publish_loop(); });
 }
@@ -58,7 +60,7 @@ bool LiveChannel::final_frame_sent() {
 
 void LiveChannel::publish_loop() {
   using Clock = std::chrono::steady_clock;
-  CameraView camera(field_, model_, table_);
+  CameraView camera(field_, model_, table_, robot_distance_);
   uint64_t seen = 0;
   std::string last_frame;
   std::array<int64_t, kRobots> camera_seen;

@@ -23,6 +23,7 @@
 
 #include "common/config/robot_model.h"
 #include "common/field/field_model.h"
+#include "robot/perception/robots/robot_distance.h"
 #include "launch/view/live_source.h"
 #include "launch/view/view_endpoint.h"
 
@@ -43,7 +44,7 @@ inline constexpr std::chrono::milliseconds kTruthLostRelease{3000};
 class LiveChannel : public WebSocketChannel {
  public:
   LiveChannel(LiveSource& source, const FieldModel& field, const RobotModel& model,
-              std::shared_ptr<const robot::vision::ColourTable> table);
+              std::shared_ptr<const robot::vision::ColourTable> table, const robot::RobotDistanceFit& robot_distance);
   ~LiveChannel() override;
 
   void on_open(const std::shared_ptr<ClientSession>& session) override;
@@ -70,6 +71,7 @@ class LiveChannel : public WebSocketChannel {
   FieldModel field_;
   RobotModel model_;
   std::shared_ptr<const robot::vision::ColourTable> table_;
+  robot::RobotDistanceFit robot_distance_;
   std::string hello_;
   std::mutex mu_;  // clients_
   std::map<int, Client> clients_;

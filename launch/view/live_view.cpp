@@ -10,6 +10,7 @@
 #include "launch/view/live_channel.h"
 #include "launch/view/live_source.h"
 #include "launch/view/view_server.h"
+#include "robot/perception/robots/robot_distance_file.h"
 #include "robot/vision/default_colour_table.h"
 
 namespace legged::launch::view {
@@ -42,12 +43,14 @@ Expected<std::unique_ptr<LiveView>> LiveView::start_here(const LiveViewDef& def)
   // Without a table an image match's camera view says so; the rest works.
   auto table = robot::vision::load_colour_table(robot::vision::default_colour_table_path());
   std::shared_ptr<const robot::vision::ColourTable> shared_table = table ? *table : nullptr;
+  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(def.config_dir));
+  if (!robot_distance) return robot_distance.status();
   std::unique_ptr<LiveView> v(new LiveView());
   auto source = LiveSource::create(def.domain_id, def.dds_profile);
   if (!source) return Status::Error("view: cannot join DDS domain " + std::to_string(def.domain_id) + ": " +
                                     source.status().message());
   v->source_ = std::move(*source);
-  v->channel_ = std::make_unique<LiveChannel>(*v->source_, *field, *model, shared_table);
+  v->channel_ = std::make_unique<LiveChannel>(*v->source_, *field, *model, shared_table, *robot_distance);
   ViewServerOptions so;
   so.bind_address = def.serve.bind_address;
   so.port = def.serve.port;

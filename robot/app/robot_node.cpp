@@ -27,6 +27,7 @@
 #include "robot/app/robot_tick.h"
 #include "robot/core/robot_brain.h"
 #include "robot/perception/figure/frame_dumper.h"
+#include "robot/perception/robots/robot_distance_file.h"
 #include "robot/vision/default_colour_table.h"
 #include "sensorPubSubTypes.h"
 #include "statusPubSubTypes.h"
@@ -356,6 +357,8 @@ int run_robot_node(const RobotNodeOptions& o) {
   if (!field) return cli::fail(field.status());
   auto model = RobotModel::load(o.config_dir + "/robot.yaml");
   if (!model) return cli::fail(model.status());
+  auto robot_distance = load_robot_distance(robot_distance_path(o.config_dir));
+  if (!robot_distance) return cli::fail(robot_distance.status());
   auto colour_table =
       vision::load_colour_table(o.colour_table.empty() ? vision::default_colour_table_path() : o.colour_table);
   if (!colour_table) return cli::fail("--colour-table: " + colour_table.status().message());
@@ -374,7 +377,7 @@ int run_robot_node(const RobotNodeOptions& o) {
   // the loop starts, and a duplicate leaves without having written.
   Endpoints ep;
   if (Status s = ep.init(**ctx, o.id); !s.ok()) return cli::fail(s, cli::kExitFailed);
-  RobotBrain brain(o.id, *team, *model, *field, o.seed);
+  RobotBrain brain(o.id, *team, *model, *field, *robot_distance, o.seed);
   brain.set_colour_table(*colour_table);
   // A rebooted robot knows nothing of where it was put back.
   if (o.incarnation > 0) brain.start_unplaced();

@@ -23,11 +23,12 @@ namespace legged::robot {
 
 struct RobotBrain::Impl {
   Impl(RobotId id_in, const TeamConfig& team_in, const RobotModel& model_in, const FieldModel& field_in,
-       uint64_t seed, std::unique_ptr<Behaviour> behaviour_in)
+       const RobotDistanceFit& robot_distance_in, uint64_t seed, std::unique_ptr<Behaviour> behaviour_in)
       : id(id_in),
         team(team_in),
         model(model_in),
         field(field_in),
+        robot_distance(robot_distance_in),
         world(make_world_model(id_in, field_in, team_in.localisation, seed, kTickS)),
         behaviour(behaviour_in ? std::move(behaviour_in) : make_behaviour(id_in, team_in, model_in, field_in)),
         rng(seed, RngEntity::kRobotBase, id_in.wire()),
@@ -39,6 +40,7 @@ struct RobotBrain::Impl {
   TeamConfig team;
   RobotModel model;
   FieldModel field;
+  RobotDistanceFit robot_distance;
   std::unique_ptr<WorldModel> world;  // chosen by TeamConfig::localisation
   std::unique_ptr<Behaviour> behaviour;  // chosen by TeamConfig::behaviour.kind
   RngStream rng;  // reserved for stochastic behaviour; not drawn from yet
@@ -68,12 +70,12 @@ struct RobotBrain::Impl {
 };
 
 RobotBrain::RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
-                       uint64_t seed)
-    : impl_(std::make_unique<Impl>(id, team, model, field, seed, nullptr)) {}
+                       const RobotDistanceFit& robot_distance, uint64_t seed)
+    : impl_(std::make_unique<Impl>(id, team, model, field, robot_distance, seed, nullptr)) {}
 
 RobotBrain::RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
-                       uint64_t seed, std::unique_ptr<Behaviour> behaviour)
-    : impl_(std::make_unique<Impl>(id, team, model, field, seed, std::move(behaviour))) {}
+                       const RobotDistanceFit& robot_distance, uint64_t seed, std::unique_ptr<Behaviour> behaviour)
+    : impl_(std::make_unique<Impl>(id, team, model, field, robot_distance, seed, std::move(behaviour))) {}
 
 RobotBrain::~RobotBrain() = default;
 
@@ -82,7 +84,7 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
   const RobotModel* camera_model = nullptr;
   RobotOutputs out;
   out.trace.blobs = s.blobs_of(in, &camera_model);
-  out.trace.percepts = perceive(out.trace.blobs, in.joints, in.ir_range_m, *camera_model, s.field);
+  out.trace.percepts = perceive(out.trace.blobs, in.joints, in.ir_range_m, *camera_model, s.field, s.robot_distance);
   s.pending.push_back(out.trace.percepts);
   // Until the delay line has filled, the robot has seen nothing yet.
   Percepts percepts;

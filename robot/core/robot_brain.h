@@ -20,7 +20,8 @@
 //   vision         robot/vision/frame_vision.h         CameraImage, the colour table          BlobList
 //                  (image mode only)
 //   perception     robot/perception/perceive.h         BlobList, JointAngles (head),          Percepts
-//                                                      IR range, RobotModel, FieldModel
+//                                                      IR range, RobotModel, FieldModel,
+//                                                      the robot distance curve
 //   world model    robot/localisation/world_model.h    Percepts (after the reaction delay),   WorldState, Belief
 //                  (localised_world_model.h)           the previous tick's Odometry,
 //                                                      GameState, tick
@@ -52,6 +53,7 @@
 #include "robot/core/sensor_inputs.h"
 #include "robot/core/walk_command.h"
 #include "robot/perception/percepts.h"
+#include "robot/perception/robots/robot_distance.h"
 #include "robot/vision/colour_table.h"
 #include "robot/vision/image.h"
 #include "teamcomm/team_report.h"
@@ -83,14 +85,18 @@ struct RobotOutputs {
 // worlds move bodies by their legs) or the thin stage
 // (standing legs, odometry = commanded speed, robot/motion/motion.h; for a
 // world run with legs off).
+//
+// robot_distance: the robot recognition's distance curve, the one read from
+// configs/vision/robot_distance.yaml (load_robot_distance,
+// robot/perception/robots/robot_distance_file.h); copied.
 class RobotBrain {
  public:
   RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
-             uint64_t seed);
+             const RobotDistanceFit& robot_distance, uint64_t seed);
   // As above, with this behaviour instead of the one TeamConfig::behaviour
   // names (the challenges' behaviour, robot/behaviour/challenge/). Not null.
   RobotBrain(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
-             uint64_t seed, std::unique_ptr<Behaviour> behaviour);
+             const RobotDistanceFit& robot_distance, uint64_t seed, std::unique_ptr<Behaviour> behaviour);
   ~RobotBrain();
   RobotBrain(const RobotBrain&) = delete;
   RobotBrain& operator=(const RobotBrain&) = delete;

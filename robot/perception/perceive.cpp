@@ -256,12 +256,12 @@ std::optional<ObjectPercept> measure_goal(const Blob& b, const CameraView& view,
 }  // namespace
 
 Percepts perceive(const BlobList& blobs, const JointAngles& head, const RobotModel& model,
-                  const FieldModel& field) {
-  return perceive(blobs, head, model.ir.no_target_m, model, field);
+                  const FieldModel& field, const RobotDistanceFit& robot_distance) {
+  return perceive(blobs, head, model.ir.no_target_m, model, field, robot_distance);
 }
 
 Percepts perceive(const BlobList& blobs, const JointAngles& head, double ir_range_m, const RobotModel& model,
-                  const FieldModel& field) {
+                  const FieldModel& field, const RobotDistanceFit& robot_distance) {
   const CameraView view(model, head.head_tilt_rad, head.head_pan_rad, head.head_roll_rad);
   const FieldDef& def = field.def();
   Percepts out;
@@ -354,7 +354,7 @@ Percepts perceive(const BlobList& blobs, const JointAngles& head, double ir_rang
   }
 
   // Robots: one of each team at most (seed 4.3).
-  const RobotRecognitionParams robot_params = default_robot_recognition_params();
+  const RobotRecognitionParams robot_params = robot_recognition_params(robot_distance);
   for (TeamColour team : {TeamColour::kRed, TeamColour::kBlue}) {
     if (auto r = recognise_robot(blobs, team, ir_range_m, view, model, robot_params)) out.robots.push_back(*r);
   }

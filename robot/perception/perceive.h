@@ -40,7 +40,9 @@
 //     (with a cut blob: the tangent ray through its uncut top or bottom
 //     edge). BallCF = 1000*mass/(pi*w/2*h/2), capped at 1000.
 //   - robots: recognise_robot (robot/perception/robots/recognise_robots.h,
-//     the seed's RRA with IR fusion) for red, then blue.
+//     the seed's RRA with IR fusion) for red, then blue, measuring distance
+//     with `robot_distance` (the curve the robot loaded,
+//     robot/perception/robots/robot_distance_file.h).
 // Pure; never fails: objects that cannot be measured are left unseen.
 #pragma once
 
@@ -49,6 +51,7 @@
 #include "common/field/field_model.h"
 #include "robot/core/sensor_inputs.h"
 #include "robot/perception/percepts.h"
+#include "robot/perception/robots/robot_distance.h"
 
 namespace legged::robot {
 
@@ -56,10 +59,10 @@ namespace legged::robot {
 constexpr double kMaxBallElevationRad = 20.0 * kPi / 180.0;
 
 Percepts perceive(const BlobList& blobs, const JointAngles& head, double ir_range_m, const RobotModel& model,
-                  const FieldModel& field);
+                  const FieldModel& field, const RobotDistanceFit& robot_distance);
 
 // The same without an IR reading (the IR reads no target).
 Percepts perceive(const BlobList& blobs, const JointAngles& head, const RobotModel& model,
-                  const FieldModel& field);
+                  const FieldModel& field, const RobotDistanceFit& robot_distance);
 
 }  // namespace legged::robot

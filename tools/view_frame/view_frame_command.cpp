@@ -11,6 +11,7 @@
 #include "common/core/rng.h"
 #include "robot/perception/figure/frame_figure.h"
 #include "robot/perception/perceive.h"
+#include "robot/perception/robots/robot_distance_file.h"
 #include "robot/vision/default_colour_table.h"
 #include "robot/vision/frame_vision.h"
 #include "tools/frames/scene_sampler.h"
@@ -54,6 +55,8 @@ int run_view_frame(ViewFrameOptions o) {
   auto table = robot::vision::load_colour_table(o.colour_table.empty() ? robot::vision::default_colour_table_path()
                                                                        : o.colour_table);
   if (!table) return cli::fail("--colour-table: " + table.status().message());
+  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
+  if (!robot_distance) return cli::fail(robot_distance.status());
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
   if (!std::filesystem::is_directory(o.out_dir)) return cli::fail("--out: " + o.out_dir + ": cannot create the directory");
@@ -77,7 +80,7 @@ int run_view_frame(ViewFrameOptions o) {
   robot::JointAngles head;
   head.head_tilt_rad = me.head_tilt_rad;
   head.head_pan_rad = me.head_pan_rad;
-  const robot::Percepts percepts = robot::perceive(blobs, head, *model, *field);
+  const robot::Percepts percepts = robot::perceive(blobs, head, *model, *field, *robot_distance);
 
   robot::figure::FrameFigureInput in{frame.width, frame.height, image, vision.labels(), &blobs, &percepts};
   char name[96];

@@ -32,7 +32,7 @@ Expected<tour::MatchResult> finish_fixture(const TournamentFiles& files, const t
   r["tries"] = tries;
   r["domain"] = domain;
   if (f.knockout() && result.home_goals == result.away_goals) {
-    ShootoutSetup s{setup.field,  setup.robot,  setup.home, setup.away, f.match_seed, setup.kick_s,
+    ShootoutSetup s{setup.field,  setup.robot,  setup.robot_distance, setup.home, setup.away, f.match_seed, setup.kick_s,
                     setup.max_sudden_death_rounds};
     const auto start = std::chrono::steady_clock::now();
     auto shootout = simulate_shootout(s);

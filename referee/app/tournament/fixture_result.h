@@ -15,12 +15,14 @@
 #include "common/field/field_model.h"
 #include "referee/app/tournament/tournament_files.h"
 #include "referee/tournament/tournament.h"
+#include "robot/perception/robots/robot_distance.h"
 
 namespace legged::referee {
 
 struct FixtureResultSetup {
   FieldModel field;
   RobotModel robot;
+  robot::RobotDistanceFit robot_distance;  // the robots' loaded curve (robot_distance_file.h)
   TeamConfig home;
   TeamConfig away;
   double kick_s = 15.0;               // PLAYING time of one penalty kick

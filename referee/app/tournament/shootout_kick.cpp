@@ -72,6 +72,7 @@ KickOutcome simulate_kick(const KickSetup& setup) {
   engine::SessionDef def;
   def.world.field = arena;
   def.world.robot = setup.robot;
+  def.robot_distance = setup.robot_distance;
   def.world.seed = setup.seed;
   def.robots.push_back({striker, setup.striker, striker_pose, nullptr, false});
   if (setup.goalie) def.robots.push_back({goalie, *setup.goalie, goalie_pose, nullptr, false});
@@ -111,6 +112,7 @@ Expected<referee::tournament::Shootout> simulate_shootout(const ShootoutSetup& s
     const bool home = k.side == Side::kHome;
     KickSetup ks{setup.field,
                  setup.robot,
+                 setup.robot_distance,
                  home ? setup.home : setup.away,
                  home ? setup.away : setup.home,
                  kick_seed(setup.match_seed, home ? 0 : 1, k.number),

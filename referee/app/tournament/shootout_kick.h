@@ -46,6 +46,7 @@
 #include "common/core/status.h"
 #include "common/field/field_model.h"
 #include "referee/tournament/shootout.h"
+#include "robot/perception/robots/robot_distance.h"
 
 namespace legged::referee {
 
@@ -63,6 +64,7 @@ constexpr double kGoalieFromLineM = 0.14;
 struct KickSetup {
   FieldModel field;
   RobotModel robot;
+  robot::RobotDistanceFit robot_distance;  // the robots' loaded curve (robot_distance_file.h)
   TeamConfig striker;
   std::optional<TeamConfig> goalie;  // none: an empty goal
   uint64_t seed = 1;
@@ -101,6 +103,7 @@ uint64_t kick_seed(uint64_t match_seed, int side, int number);
 struct ShootoutSetup {
   FieldModel field;
   RobotModel robot;
+  robot::RobotDistanceFit robot_distance;  // the robots' loaded curve (robot_distance_file.h)
   TeamConfig home;
   TeamConfig away;
   uint64_t match_seed = 1;

@@ -20,6 +20,7 @@
 #include "referee/app/tournament/tournament_state_msg.h"
 #include "referee/tournament/render.h"
 #include "referee/tournament/tournament_def.h"
+#include "robot/perception/robots/robot_distance_file.h"
 #include "tournamentPubSubTypes.h"
 
 namespace legged::referee {
@@ -36,6 +37,7 @@ struct Setup {
   TournamentFiles files;
   FieldModel field;
   RobotModel robot;
+  robot::RobotDistanceFit robot_distance;
   std::map<std::string, TeamConfig> teams;
 };
 
@@ -88,6 +90,9 @@ Status validate(Setup* s) {
   auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
   if (!robot) return robot.status();
   s->robot = *robot;
+  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
+  if (!robot_distance) return robot_distance.status();
+  s->robot_distance = *robot_distance;
   if (o.rules_path.empty()) o.rules_path = o.config_dir + "/rules/robocup2000.yaml";
   if (!std::filesystem::is_regular_file(o.rules_path)) return Status::Error("--rules: " + o.rules_path + ": no such file");
   s->files.out = o.out_dir.empty() ? "results/tournament-" + s->def.name + "-seed" + std::to_string(s->def.seed)
@@ -158,7 +163,7 @@ class TournamentRun {
       m.result_path = s_.files.referee_result_path(f.id);
       if (!s_.o.log_ext.empty()) m.log_path = s_.files.match_path(f.id, s_.o.log_ext);
       m.camera_mode = s_.o.camera_mode;
-      FixtureResultSetup r{s_.field, s_.robot, s_.teams.at(f.home), s_.teams.at(f.away), s_.o.kick_s,
+      FixtureResultSetup r{s_.field, s_.robot, s_.robot_distance, s_.teams.at(f.home), s_.teams.at(f.away), s_.o.kick_s,
                            s_.def.max_sudden_death_rounds};
       auto ref = std::make_unique<FixtureReferee>(std::move(m), f, std::move(r), s_.files, attempt);
       ref->start();

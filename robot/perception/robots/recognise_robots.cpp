@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "robot/perception/robots/fitted_robot_distance.h"
 #include "robot/perception/robots/robot_sanity_checks.h"
 
 namespace legged::robot {
 
-RobotRecognitionParams default_robot_recognition_params() {
+RobotRecognitionParams robot_recognition_params(const RobotDistanceFit& fit) {
   RobotRecognitionParams p;
-  p.fit = fitted_robot_distance();
+  p.fit = fit;
   return p;
 }
 

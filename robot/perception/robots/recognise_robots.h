@@ -5,8 +5,8 @@
 // REQUIRES: the blobs of one image, the IR reading taken with it, the
 //           image's CameraView (camera-to-neck transform from tilt, pan and
 //           roll), the robot model (body geometry, IR limits) and
-//           RobotRecognitionParams (the defaults carry the build's fitted
-//           distance curve).
+//           RobotRecognitionParams (the distance curve: the one loaded
+//           from configs/vision/robot_distance.yaml, robot_distance_file.h).
 // PROVIDES: recognise_robot(): for one team colour, nothing or a
 //           RobotPercept (robot/perception/percepts.h):
 //   1. group_uniform_patches (uniform_patches.h): noise floor, counted
@@ -37,16 +37,16 @@
 namespace legged::robot {
 
 struct RobotRecognitionParams {
-  RobotDistanceFit fit;  // default_robot_recognition_params() sets the fitted one
+  RobotDistanceFit fit;  // the robot's: loaded (robot_distance_file.h), not this default
   UniformPatchParams patches;
   IrFusionRules ir_rules;
   double max_range_m = 0.60;       // the seed's long-range cut
   double max_height_ratio = 2.0;   // partially-on-camera test
 };
 
-// The parameters the robot runs with: the build's fitted curve
-// (fitted_robot_distance.h) and the seed's rules.
-RobotRecognitionParams default_robot_recognition_params();
+// The parameters the robot runs with: curve `fit` (the loaded one) and the
+// seed's rules.
+RobotRecognitionParams robot_recognition_params(const RobotDistanceFit& fit);
 
 std::optional<RobotPercept> recognise_robot(const BlobList& blobs, TeamColour team, double ir_range_m,
                                             const CameraView& view, const RobotModel& model,

@@ -2,10 +2,11 @@
 // section 4.3.2): the visual distance curve and when the IR range finder
 // replaces it.
 //
-// REQUIRES: the curve's constants (RobotDistanceFit; the robot's defaults are
-//           fitted at build time by tools/robot_distance_fit, see
-//           fitted_robot_distance.h), a patch group's average pixels, the IR
-//           reading and the robot's heading relative to the camera.
+// REQUIRES: the curve's constants (RobotDistanceFit; the robot's are fitted
+//           by tools/robot_distance_fit and read at run time from
+//           configs/vision/robot_distance.yaml, robot_distance_file.h), a
+//           patch group's average pixels, the IR reading and the robot's
+//           heading relative to the camera.
 // PROVIDES:
 //   - visual_distance_m: visualDist = A * [ln(B / avgPixels)]^C, the
 //     horizontal distance from the camera to the nearest surface of the
@@ -26,7 +27,8 @@
 
 namespace legged::robot {
 
-// visualDist = a_m * [ln(b_px / avgPixels)]^c.
+// visualDist = a_m * [ln(b_px / avgPixels)]^c: a_m in metres, b_px in
+// pixels, c no unit. The defaults are only a valid curve, not the robot's.
 struct RobotDistanceFit {
   double a_m = 0.1;
   double b_px = 1000.0;

@@ -17,6 +17,7 @@
 #include "robot/perception/perceive.h"
 #include "robot/vision/default_colour_table.h"
 #include "robot/vision/frame_vision.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 #include "worldsim/app/sensor_frames.h"
 #include "worldsim/camera/world_scene.h"
 
@@ -159,8 +160,8 @@ TEST(CameraImage, VisionOnTheImageSeesTheBallLikeTheBlobCamera) {
   EXPECT_NEAR(seen->centroid_y_px, truth->centroid_y_px, 1.0);
   EXPECT_NEAR(static_cast<double>(seen->pixel_count), truth->pixel_count, 0.15 * truth->pixel_count);
 
-  const robot::Percepts from_image = robot::perceive(formed, image_in.joints, s.robot, s.field);
-  const robot::Percepts from_blobs = robot::perceive(blob_in.blobs, blob_in.joints, s.robot, s.field);
+  const robot::Percepts from_image = robot::perceive(formed, image_in.joints, s.robot, s.field, robot::testing::committed_robot_distance());
+  const robot::Percepts from_blobs = robot::perceive(blob_in.blobs, blob_in.joints, s.robot, s.field, robot::testing::committed_robot_distance());
   ASSERT_TRUE(from_blobs.ball.seen);
   ASSERT_TRUE(from_image.ball.seen);
   EXPECT_NEAR(from_image.ball.distance_m, from_blobs.ball.distance_m, 0.1 * from_blobs.ball.distance_m);
@@ -172,7 +173,7 @@ TEST(CameraImage, BrainFormsBlobsFromTheImageOnlyWithATable) {
   const sim::SimCamera camera(s.field, s.robot, worldsim::CameraMode::kImage);
   const robot::RobotInputs in = sim::robot_inputs(*world, camera, worldsim::scene_of(*world), 0, GameState{});
   const TeamConfig team;
-  robot::RobotBrain brain(RobotId{TeamColour::kRed, 1}, team, s.robot, s.field, 1);
+  robot::RobotBrain brain(RobotId{TeamColour::kRed, 1}, team, s.robot, s.field, robot::testing::committed_robot_distance(), 1);
 
   EXPECT_TRUE(brain.step(in).trace.blobs.empty()) << "no table: the image is not looked at";
   EXPECT_EQ(brain.last_labels().data, nullptr);

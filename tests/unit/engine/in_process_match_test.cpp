@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/config/config_paths.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::engine {
 namespace {
@@ -21,6 +22,7 @@ MatchDef short_match(uint64_t seed, worldsim::CameraMode camera = worldsim::Came
   MatchDef d;
   d.field = *FieldModel::load(dir + "/field.yaml");
   d.robot = *RobotModel::load(dir + "/robot.yaml");
+  d.robot_distance = robot::testing::committed_robot_distance();
   d.rules = *referee::RulesDef::load(dir + "/rules/robocup2000.yaml");
   d.rules.half_s = 10.0;
   d.teams = {*TeamConfig::load(*team_config_path(dir, "unsw")), *TeamConfig::load(*team_config_path(dir, "cmu"))};

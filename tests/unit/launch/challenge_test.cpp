@@ -7,6 +7,7 @@
 #include "launch/eval/challenge_command.h"
 #include "launch/eval/challenge_eval.h"
 #include "launch/eval/challenge_setup.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::launch::eval {
 namespace {
@@ -116,6 +117,7 @@ TEST(ChallengeEval, APassIsTheShootersTouchOfABallThatCameAcrossTheHalfwayLine) 
 
 TEST(ChallengeEval, TheSameSeedGivesTheSameTrial) {
   ChallengeSetup setup;
+  setup.robot_distance = robot::testing::committed_robot_distance();
   setup.team.behaviour.kind = BehaviourKind::kSeed;
   setup.seed = 42;
   setup.time_limit_s = 8.0;

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "common/config/config_paths.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::launch::eval {
 namespace {
@@ -16,6 +17,7 @@ MatchEvalSetup short_match(const std::string& home, const std::string& away, uin
   MatchEvalSetup s;
   s.field = *FieldModel::load(dir + "/field.yaml");
   s.robot = *RobotModel::load(dir + "/robot.yaml");
+  s.robot_distance = robot::testing::committed_robot_distance();
   s.rules = *referee::RulesDef::load(dir + "/rules/robocup2000.yaml");
   s.rules.half_s = 20.0;
   s.home = *TeamConfig::load(*team_config_path(dir, home));

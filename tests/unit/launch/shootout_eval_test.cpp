@@ -7,6 +7,7 @@
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
 #include "launch/eval/shootout_eval_command.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::launch::eval {
 namespace {
@@ -18,6 +19,7 @@ ShootoutEvalSetup small_setup() {
   ShootoutEvalSetup s;
   s.field = *FieldModel::load(dir + "/field.yaml");
   s.robot = *RobotModel::load(dir + "/robot.yaml");
+  s.robot_distance = robot::testing::committed_robot_distance();
   s.strikers = {team("unsw")};
   s.goalies = {{"cmu", team("cmu"), true}, {"held cmu", team("cmu"), false}, {"empty goal", std::nullopt, true}};
   s.kicks = 3;
@@ -36,6 +38,7 @@ TEST(ShootoutEval, ACellCountsWhatTheTournamentsShootoutScores) {
     ShootoutSetup match;
     match.field = base.field;
     match.robot = base.robot;
+    match.robot_distance = base.robot_distance;
     match.home = team("unsw");
     match.away = team(away);
     match.match_seed = 7;

@@ -7,6 +7,7 @@
 #include "common/config/config_paths.h"
 #include "launch/eval/vision_eval.h"
 #include "robot/vision/default_colour_table.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::eval {
 namespace {
@@ -23,8 +24,8 @@ TEST(VisionEval, DefaultTableScoresWellAndDeterministically) {
   VisionEvalParams p;
   p.frames_per_level = 30;
   p.lighting = {1.0};
-  const auto a = run_vision_eval(m.field, m.robot, *table, p);
-  const auto b = run_vision_eval(m.field, m.robot, *table, p);
+  const auto a = run_vision_eval(m.field, m.robot, *table, robot::testing::committed_robot_distance(), p);
+  const auto b = run_vision_eval(m.field, m.robot, *table, robot::testing::committed_robot_distance(), p);
   ASSERT_EQ(a.size(), 1u);
   EXPECT_EQ(a[0].frames, 30);
   EXPECT_EQ(a[0].pixels, 30 * m.robot.camera.width_px * m.robot.camera.height_px);
@@ -40,7 +41,7 @@ TEST(VisionEval, EmptyTableFindsNothing) {
   VisionEvalParams p;
   p.frames_per_level = 10;
   p.lighting = {1.0};
-  const auto r = run_vision_eval(m.field, m.robot, std::make_shared<robot::vision::ColourTable>(), p);
+  const auto r = run_vision_eval(m.field, m.robot, std::make_shared<robot::vision::ColourTable>(), robot::testing::committed_robot_distance(), p);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].ball_detections, 0);
   EXPECT_EQ(r[0].class_accuracy(ColourClass::kFieldGreen), 0.0);

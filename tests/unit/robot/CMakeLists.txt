@@ -20,4 +20,6 @@ legged_add_unit_test(robot_recognition_test SOURCES perception/robot_recognition
 legged_add_unit_test(robot_recognition_image_test SOURCES perception/robot_recognition_image_test.cpp
   LIBS legged_robot_core legged_worldsim_core)
 add_dependencies(robot_recognition_image_test default_colour_table)
+# The robot distance curve's file and the committed curve (configs/vision/).
+legged_add_unit_test(robot_distance_file_test SOURCES perception/robot_distance_file_test.cpp LIBS legged_robot_rra)
 legged_add_unit_test(robot_goal_side_beacons_test SOURCES perception/goal_side_beacons_test.cpp LIBS legged_robot_core)

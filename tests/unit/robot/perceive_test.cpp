@@ -8,6 +8,7 @@
 #include "common/core/rng.h"
 
 #include "tests/unit/robot/synthetic_camera.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::robot {
 namespace {
@@ -54,7 +55,7 @@ TEST(RobotPerceive, BallDistanceWithinFivePercentAndBearingWithinTwoDegreesWithH
       const JointAngles head = aim_at(s.model, ball, rng.uniform(-0.15, 0.15), rng.uniform(-0.3, 0.3));
       SyntheticCamera cam(s.model, head.head_tilt_rad, head.head_pan_rad);
       cam.add_sphere(ball, r, ColourClass::kOrange);
-      const Percepts p = perceive(cam.render(), head, s.model, s.field);
+      const Percepts p = perceive(cam.render(), head, s.model, s.field, testing::committed_robot_distance());
       SCOPED_TRACE(::testing::Message() << "range " << range << " bearing " << bearing << " tilt "
                                         << head.head_tilt_rad << " pan " << head.head_pan_rad);
       ASSERT_TRUE(p.ball.seen);
@@ -87,7 +88,7 @@ TEST(RobotPerceive, BallCutByTheImageBottomStillMeasuredFromItsUncutEdge) {
   const BlobList blobs = cam.render();
   ASSERT_EQ(blobs.size(), 1u);
   ASSERT_EQ(blobs[0].y_max_px, s.model.camera.height_px - 1);
-  const Percepts p = perceive(blobs, head, s.model, s.field);
+  const Percepts p = perceive(blobs, head, s.model, s.field, testing::committed_robot_distance());
   ASSERT_TRUE(p.ball.seen);
   EXPECT_NEAR(p.ball.distance_m, 0.3, 0.05 * 0.3);
   EXPECT_NEAR(p.ball.bearing_rad, 0.1, deg_to_rad(2.0));
@@ -103,7 +104,7 @@ TEST(RobotPerceive, OrangeBlobHigherThanTwentyDegreesIsNotTheBall) {
   cam.add_sphere(high, r, ColourClass::kOrange);
   const BlobList blobs = cam.render();
   ASSERT_EQ(blobs.size(), 1u);  // it is in view...
-  EXPECT_FALSE(perceive(blobs, head, s.model, s.field).ball.seen);  // ...but rejected
+  EXPECT_FALSE(perceive(blobs, head, s.model, s.field, testing::committed_robot_distance()).ball.seen);  // ...but rejected
 
   // With a real (smaller) ball in the image too, the real one is chosen.
   SyntheticCamera both(s.model, head.head_tilt_rad, head.head_pan_rad);
@@ -113,7 +114,7 @@ TEST(RobotPerceive, OrangeBlobHigherThanTwentyDegreesIsNotTheBall) {
   const BlobList two = both.render();
   ASSERT_EQ(two.size(), 2u);
   ASSERT_GT(two[0].pixel_count, two[1].pixel_count);
-  const Percepts p = perceive(two, head, s.model, s.field);
+  const Percepts p = perceive(two, head, s.model, s.field, testing::committed_robot_distance());
   ASSERT_TRUE(p.ball.seen);
   EXPECT_EQ(p.ball.blob_index, 1);
   EXPECT_NEAR(p.ball.distance_m, 1.2, 0.06);
@@ -127,12 +128,12 @@ TEST(RobotPerceive, OrangeBlobAboveABeaconIsNotTheBall) {
   const Vec3 background{3.0, 0.25, 0.85};  // below 20 degrees, but higher than the beacon
   SyntheticCamera alone(s.model, head.head_tilt_rad, head.head_pan_rad);
   alone.add_sphere(background, 0.06, ColourClass::kOrange);
-  ASSERT_TRUE(perceive(alone.render(), head, s.model, s.field).ball.seen);
+  ASSERT_TRUE(perceive(alone.render(), head, s.model, s.field, testing::committed_robot_distance()).ball.seen);
 
   SyntheticCamera with_beacon(s.model, head.head_tilt_rad, head.head_pan_rad);
   with_beacon.add_sphere(background, 0.06, ColourClass::kOrange);
   with_beacon.add_beacon({1.0, -0.2}, ColourClass::kPink, ColourClass::kGreen, def);
-  const Percepts p = perceive(with_beacon.render(), head, s.model, s.field);
+  const Percepts p = perceive(with_beacon.render(), head, s.model, s.field, testing::committed_robot_distance());
   ASSERT_EQ(p.beacons.size(), 1u);
   EXPECT_FALSE(p.ball.seen);
 }
@@ -150,7 +151,7 @@ TEST(RobotPerceive, PinkOverYellowIsThePinkYellowBeaconAndSwappedIsTheOther) {
     SyntheticCamera cam(s.model, head.head_tilt_rad, head.head_pan_rad);
     cam.add_beacon(axis, pink_top ? ColourClass::kPink : ColourClass::kYellow,
                    pink_top ? ColourClass::kYellow : ColourClass::kPink, def);
-    const Percepts p = perceive(cam.render(), head, s.model, s.field);
+    const Percepts p = perceive(cam.render(), head, s.model, s.field, testing::committed_robot_distance());
     ASSERT_EQ(p.beacons.size(), 1u);
     const Beacon& b = beacons[p.beacons[0].beacon_index];
     EXPECT_EQ(b.top, pink_top ? ColourClass::kPink : ColourClass::kYellow);
@@ -171,7 +172,7 @@ TEST(RobotPerceive, PinkBandBesideAGoalBlobOfOtherWidthIsNoBeacon) {
   Blob goal{ColourClass::kBlue, 20, 14, 70, 38, 1200, 45.0, 26.0};
   Blob carpet{ColourClass::kFieldGreen, 0, 39, 87, 59, 1700, 44.0, 49.0};
   JointAngles head;
-  const Percepts p = perceive({pink, goal, carpet}, head, s.model, s.field);
+  const Percepts p = perceive({pink, goal, carpet}, head, s.model, s.field, testing::committed_robot_distance());
   EXPECT_TRUE(p.beacons.empty());
   EXPECT_TRUE(p.blue_goal.seen);
 }
@@ -182,7 +183,7 @@ TEST(RobotPerceive, OnlyTheBiggerGoalIsKeptWhenBothColoursAreSeen) {
   Blob blue{ColourClass::kBlue, 40, 18, 80, 35, 600, 60.0, 26.5};
   Blob carpet{ColourClass::kFieldGreen, 0, 31, 87, 59, 2300, 44.0, 45.0};
   JointAngles head;
-  const Percepts p = perceive({yellow, blue, carpet}, head, s.model, s.field);
+  const Percepts p = perceive({yellow, blue, carpet}, head, s.model, s.field, testing::committed_robot_distance());
   EXPECT_TRUE(p.blue_goal.seen);
   EXPECT_FALSE(p.yellow_goal.seen);
   EXPECT_EQ(p.blue_goal.blob_index, 1);
@@ -203,7 +204,7 @@ TEST(RobotPerceive, GoalDistanceFromTheBottomEdgeOnTheGround) {
   Blob yellow{ColourClass::kYellow, 30, bottom_row - 12, 58, bottom_row, 300, 44.0, bottom_row - 6.0};
   Blob carpet{ColourClass::kFieldGreen, 0, bottom_row + 1, 87, 59, 1000, 44.0, 55.0};
   JointAngles head;
-  const Percepts p = perceive({yellow, carpet}, head, s.model, s.field);
+  const Percepts p = perceive({yellow, carpet}, head, s.model, s.field, testing::committed_robot_distance());
   ASSERT_TRUE(p.yellow_goal.seen);
   EXPECT_NEAR(p.yellow_goal.distance_m, 1.0, 0.1);
   EXPECT_NEAR(p.yellow_goal.bearing_rad, 0.0, deg_to_rad(2.0));

@@ -10,6 +10,7 @@
 #include "robot/perception/perceive.h"
 #include "robot/perception/sanity_checks.h"
 #include "tests/unit/robot/box_blob.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::robot {
 namespace {
@@ -78,10 +79,10 @@ TEST(PerceptionSanity, GoalWithoutCarpetOrOfTheWrongShapeIsNotSeen) {
   JointAngles head;
   const Blob goal = box(ColourClass::kBlue, 20, 22, 60, 36, 560);
   const Blob carpet = box(ColourClass::kFieldGreen, 0, 37, 87, 59, 1900);
-  EXPECT_TRUE(perceive({goal, carpet}, head, m.model, m.field).blue_goal.seen);
-  EXPECT_FALSE(perceive({goal}, head, m.model, m.field).blue_goal.seen);
+  EXPECT_TRUE(perceive({goal, carpet}, head, m.model, m.field, testing::committed_robot_distance()).blue_goal.seen);
+  EXPECT_FALSE(perceive({goal}, head, m.model, m.field, testing::committed_robot_distance()).blue_goal.seen);
   const Blob thin = box(ColourClass::kBlue, 40, 10, 44, 36, 130);
-  EXPECT_FALSE(perceive({thin, carpet}, head, m.model, m.field).blue_goal.seen);
+  EXPECT_FALSE(perceive({thin, carpet}, head, m.model, m.field, testing::committed_robot_distance()).blue_goal.seen);
 }
 
 TEST(PerceptionSanity, RedOrangeAndOffCarpetOrangeByTheYellowGoalAreNoBall) {
@@ -89,18 +90,18 @@ TEST(PerceptionSanity, RedOrangeAndOffCarpetOrangeByTheYellowGoalAreNoBall) {
   JointAngles head;
   const Blob ball = box(ColourClass::kOrange, 40, 40, 45, 45, 28);
   const Blob carpet = box(ColourClass::kFieldGreen, 0, 30, 87, 59, 2000);
-  ASSERT_TRUE(perceive({ball, carpet}, head, m.model, m.field).ball.seen);
+  ASSERT_TRUE(perceive({ball, carpet}, head, m.model, m.field, testing::committed_robot_distance()).ball.seen);
   // A sparse orange fringe on a dense red uniform is no ball; the whole
   // ball in front of the same uniform is.
   const Blob fringe = box(ColourClass::kOrange, 40, 40, 45, 45, 12);
-  ASSERT_TRUE(perceive({fringe, carpet}, head, m.model, m.field).ball.seen);
+  ASSERT_TRUE(perceive({fringe, carpet}, head, m.model, m.field, testing::committed_robot_distance()).ball.seen);
   const Blob uniform = box(ColourClass::kRobotRed, 36, 36, 50, 50, 200);
-  EXPECT_FALSE(perceive({fringe, carpet, uniform}, head, m.model, m.field).ball.seen);
-  EXPECT_TRUE(perceive({ball, carpet, uniform}, head, m.model, m.field).ball.seen);
+  EXPECT_FALSE(perceive({fringe, carpet, uniform}, head, m.model, m.field, testing::committed_robot_distance()).ball.seen);
+  EXPECT_TRUE(perceive({ball, carpet, uniform}, head, m.model, m.field, testing::committed_robot_distance()).ball.seen);
   // Beside the yellow goal: with the carpet under it still a ball, without not.
   const Blob yellow = box(ColourClass::kYellow, 46, 34, 80, 44, 300);
-  EXPECT_TRUE(perceive({ball, carpet, yellow}, head, m.model, m.field).ball.seen);
-  EXPECT_FALSE(perceive({ball, yellow}, head, m.model, m.field).ball.seen);
+  EXPECT_TRUE(perceive({ball, carpet, yellow}, head, m.model, m.field, testing::committed_robot_distance()).ball.seen);
+  EXPECT_FALSE(perceive({ball, yellow}, head, m.model, m.field, testing::committed_robot_distance()).ball.seen);
 }
 
 }  // namespace

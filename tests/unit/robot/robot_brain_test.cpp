@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tests/unit/robot/synthetic_camera.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::robot {
 namespace {
@@ -65,8 +66,8 @@ TEST(RobotBrain, TwoBrainsFedTheSame200InputsGiveIdenticalOutputs) {
   TeamConfig team;
   team.walk.motion = WalkMotion::kThin;  // the PWalk stage has its own test below
   const std::vector<RobotInputs> inputs = scripted_inputs(model, field, 200);
-  RobotBrain a({TeamColour::kBlue, 2}, team, model, field, 42);
-  RobotBrain b({TeamColour::kBlue, 2}, team, model, field, 42);
+  RobotBrain a({TeamColour::kBlue, 2}, team, model, field, testing::committed_robot_distance(), 42);
+  RobotBrain b({TeamColour::kBlue, 2}, team, model, field, testing::committed_robot_distance(), 42);
   int differing = 0, moving = 0;
   std::vector<std::string> skills;
   for (const RobotInputs& in : inputs) {
@@ -87,8 +88,8 @@ TEST(RobotBrain, PWalkStageWalksOnItsLegsAndIsDeterministic) {
   const TeamConfig team;
   ASSERT_EQ(team.walk.motion, WalkMotion::kPWalk);  // the default stage
   const std::vector<RobotInputs> inputs = scripted_inputs(model, field, 200);
-  RobotBrain a({TeamColour::kBlue, 2}, team, model, field, 42);
-  RobotBrain b({TeamColour::kBlue, 2}, team, model, field, 42);
+  RobotBrain a({TeamColour::kBlue, 2}, team, model, field, testing::committed_robot_distance(), 42);
+  RobotBrain b({TeamColour::kBlue, 2}, team, model, field, testing::committed_robot_distance(), 42);
   int differing = 0, moving = 0, legs_moving = 0;
   std::array<double, 12> last_legs{};
   for (const RobotInputs& in : inputs) {
@@ -108,7 +109,7 @@ TEST(RobotBrain, BallAheadWhilePlayingWalksAtItAndReportsItsOdometry) {
   const FieldModel field;
   TeamConfig team;  // red attacks yellow; kick-off pose faces +x
   team.walk.motion = WalkMotion::kThin;  // its odometry is the commanded speed, checked below
-  RobotBrain brain({TeamColour::kRed, 2}, team, model, field, 1);
+  RobotBrain brain({TeamColour::kRed, 2}, team, model, field, testing::committed_robot_distance(), 1);
   const double r = field.def().ball_diameter_m / 2;
   RobotInputs in;
   in.game.state = PlayState::kPlaying;
@@ -133,7 +134,7 @@ TEST(RobotBrain, ReactionTicksDelayWhatTheRobotActsOn) {
   const FieldModel field;
   TeamConfig team;
   team.simple.reaction_ticks = 3;
-  RobotBrain brain({TeamColour::kRed, 3}, team, model, field, 7);
+  RobotBrain brain({TeamColour::kRed, 3}, team, model, field, testing::committed_robot_distance(), 7);
   const double r = field.def().ball_diameter_m / 2;
   RobotInputs in;
   in.game.state = PlayState::kPlaying;

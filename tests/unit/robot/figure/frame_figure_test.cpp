@@ -14,6 +14,7 @@
 #include "robot/perception/figure/frame_dumper.h"
 #include "robot/perception/figure/frame_figure.h"
 #include "robot/perception/figure/png_writer.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::robot::figure {
 namespace {
@@ -146,7 +147,7 @@ TEST(FrameDumper, WritesEveryNthFrame) {
   FrameDumper dumper(dir, 3, "red-2");
   ASSERT_TRUE(dumper.open().ok());
   const TeamConfig team;
-  RobotBrain brain(RobotId{TeamColour::kRed, 2}, team, RobotModel(), FieldModel(), 1);
+  RobotBrain brain(RobotId{TeamColour::kRed, 2}, team, RobotModel(), FieldModel(), testing::committed_robot_distance(), 1);
   RobotInputs in;
   for (int64_t t = 0; t < 7; ++t) {
     in.tick = t;

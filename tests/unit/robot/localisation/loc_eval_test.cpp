@@ -5,9 +5,17 @@
 #include <gtest/gtest.h>
 
 #include "robot/vision/default_colour_table.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::eval {
 namespace {
+
+// Default field, robot and team walk; the robot's distance curve.
+LocEvalSetup default_setup() {
+  LocEvalSetup s;
+  s.robot_distance = robot::testing::committed_robot_distance();
+  return s;
+}
 
 ScenarioSpec short_spec(ScenarioKind kind, double duration_s) {
   ScenarioSpec s = default_spec(kind);
@@ -16,7 +24,7 @@ ScenarioSpec short_spec(ScenarioKind kind, double duration_s) {
 }
 
 TEST(LocEval, WhileTheWallHoldsTheRobotMclStaysCloseAndDeadReckoningDrifts) {
-  LocEvalSetup setup;  // default field and robot; the default team walk
+  LocEvalSetup setup = default_setup();  // default field and robot; the default team walk
   // 16 s: the robot turns, reaches the side wall after ~4.4 s of walking,
   // pushes against it for ~3.6 s while odometry keeps counting, turns round
   // and walks back across the field.
@@ -34,7 +42,7 @@ TEST(LocEval, WhileTheWallHoldsTheRobotMclStaysCloseAndDeadReckoningDrifts) {
 }
 
 TEST(LocEval, MclRecoversFromAKidnapThatDeadReckoningNeverNotices) {
-  LocEvalSetup setup;
+  LocEvalSetup setup = default_setup();
   ScenarioSpec spec = short_spec(ScenarioKind::kKidnap, 12.0);
   spec.kidnap_at_s = 4.0;
   const ScenarioResult dr = run_scenario(setup, LocalisationMethod::kDeadReckoning, spec);
@@ -45,7 +53,7 @@ TEST(LocEval, MclRecoversFromAKidnapThatDeadReckoningNeverNotices) {
 }
 
 TEST(LocEval, TheSameSeedGivesTheSameFigures) {
-  LocEvalSetup setup;
+  LocEvalSetup setup = default_setup();
   setup.seed = 7;
   const ScenarioSpec spec = short_spec(ScenarioKind::kChase, 3.0);
   const ScenarioResult a = run_scenario(setup, LocalisationMethod::kMcl, spec);
@@ -62,7 +70,7 @@ double fraction_seeing_beacons(const ScenarioResult& r) {
 }
 
 TEST(LocEval, TheTraceHasARowPerRobotAndTickAndNamesTheSeedMethodsUpdate) {
-  LocEvalSetup setup;
+  LocEvalSetup setup = default_setup();
   ScenarioSpec spec = short_spec(ScenarioKind::kFigureEight, 4.0);
   spec.trace = true;
   const ScenarioResult seed = run_scenario(setup, LocalisationMethod::kSeed, spec);
@@ -76,7 +84,7 @@ TEST(LocEval, TheTraceHasARowPerRobotAndTickAndNamesTheSeedMethodsUpdate) {
 }
 
 TEST(LocEval, TheScriptedGlanceShowsTheChasingRobotsMoreBeacons) {
-  LocEvalSetup setup;
+  LocEvalSetup setup = default_setup();
   ScenarioSpec spec = short_spec(ScenarioKind::kChase, 8.0);
   spec.trace = true;
   const double with = fraction_seeing_beacons(run_scenario(setup, LocalisationMethod::kSeed, spec));
@@ -88,7 +96,7 @@ TEST(LocEval, TheScriptedGlanceShowsTheChasingRobotsMoreBeacons) {
 TEST(LocEval, ImageModeRunsTheOnboardVisionAndLocalises) {
   auto table = robot::vision::load_colour_table(robot::vision::default_colour_table_path());
   ASSERT_TRUE(table) << table.status().message();
-  LocEvalSetup setup;
+  LocEvalSetup setup = default_setup();
   setup.camera = CameraMode::kImage;
   setup.colour_table = *table;
   ScenarioSpec spec = short_spec(ScenarioKind::kBlocked, 16.0);

@@ -7,6 +7,7 @@
 #include "robot/perception/perceive.h"
 #include "robot/perception/sanity_checks.h"
 #include "tests/unit/robot/box_blob.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::robot {
 namespace {
@@ -58,13 +59,13 @@ TEST(GoalSideBeacons, PerceiveRefusesAGoalOutsideABeacon) {
   const Blob carpet = blob(ColourClass::kFieldGreen, 0, 31, 87, 59);
   const Blob goal_right = blob(ColourClass::kYellow, 50, 24, 65, 31);
   const Blob goal_left = blob(ColourClass::kYellow, 4, 24, 19, 31);
-  const Percepts refused = perceive({top, bottom, goal_right, carpet}, head, f.model, f.field);
+  const Percepts refused = perceive({top, bottom, goal_right, carpet}, head, f.model, f.field, testing::committed_robot_distance());
   ASSERT_EQ(refused.beacons.size(), 1u);
   EXPECT_EQ(refused.beacons[0].beacon_index, right);
   EXPECT_FALSE(refused.yellow_goal.seen);
   // Without the beacon the same blob is a goal; left of the beacon too.
-  EXPECT_TRUE(perceive({goal_right, carpet}, head, f.model, f.field).yellow_goal.seen);
-  EXPECT_TRUE(perceive({top, bottom, goal_left, carpet}, head, f.model, f.field).yellow_goal.seen);
+  EXPECT_TRUE(perceive({goal_right, carpet}, head, f.model, f.field, testing::committed_robot_distance()).yellow_goal.seen);
+  EXPECT_TRUE(perceive({top, bottom, goal_left, carpet}, head, f.model, f.field, testing::committed_robot_distance()).yellow_goal.seen);
 }
 
 }  // namespace

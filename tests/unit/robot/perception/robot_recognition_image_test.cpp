@@ -11,6 +11,7 @@
 #include "robot/perception/perceive.h"
 #include "robot/vision/default_colour_table.h"
 #include "robot/vision/frame_vision.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 #include "worldsim/camera/image_camera.h"
 #include "worldsim/camera/scene_geometry.h"
 
@@ -42,7 +43,7 @@ struct Rig {
     head.head_tilt_rad = s.robots[0].head_tilt_rad;
     head.head_pan_rad = s.robots[0].head_pan_rad;
     head.head_roll_rad = assumed_roll_rad;
-    return robot::perceive(blobs, head, ir_range_m, model, field);
+    return robot::perceive(blobs, head, ir_range_m, model, field, robot::testing::committed_robot_distance());
   }
 };
 

@@ -13,6 +13,7 @@
 #include "robot/perception/robots/robot_sanity_checks.h"
 #include "robot/perception/robots/uniform_patches.h"
 #include "tests/unit/robot/box_blob.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::robot {
 namespace {
@@ -176,7 +177,7 @@ TEST(Perceive, ReportsRobotsOfBothTeamsWithTheIr) {
   blue.x_min_px += 30;
   blue.x_max_px += 30;
   blue.centroid_x_px += 30;
-  const Percepts p = perceive({red, blue}, head, 0.16, f.model, f.field);
+  const Percepts p = perceive({red, blue}, head, 0.16, f.model, f.field, testing::committed_robot_distance());
   ASSERT_EQ(p.robots.size(), 2u);
   EXPECT_EQ(p.robots[0].team, TeamColour::kRed);
   EXPECT_TRUE(p.robots[0].from_ir);  // straight ahead and close

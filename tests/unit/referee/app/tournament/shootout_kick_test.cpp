@@ -6,6 +6,7 @@
 #include <set>
 
 #include "common/config/config_paths.h"
+#include "tests/unit/robot/committed_robot_distance.h"
 
 namespace legged::referee {
 namespace {
@@ -15,6 +16,7 @@ KickSetup setup_for(const std::string& striker, const std::optional<std::string>
   KickSetup s;
   s.field = *FieldModel::load(dir + "/field.yaml");
   s.robot = *RobotModel::load(dir + "/robot.yaml");
+  s.robot_distance = robot::testing::committed_robot_distance();
   s.striker = *TeamConfig::load(*team_config_path(dir, striker));
   if (goalie) s.goalie = *TeamConfig::load(*team_config_path(dir, *goalie));
   s.seed = seed;
@@ -81,7 +83,7 @@ TEST(ShootoutKick, KickSeedsDifferBySideAndNumber) {
 
 TEST(ShootoutKick, ShootoutIsDeterministicAndValid) {
   const KickSetup k = setup_for("unsw", "cmu", 1);
-  const ShootoutSetup s{k.field, k.robot, k.striker, *k.goalie, 99, kKickDurationS, 50};
+  const ShootoutSetup s{k.field, k.robot, k.robot_distance, k.striker, *k.goalie, 99, kKickDurationS, 50};
   auto a = simulate_shootout(s);
   auto b = simulate_shootout(s);
   ASSERT_TRUE(a) << a.status().message();
