@@ -64,7 +64,8 @@ struct MatchDef {
   bool legs = true;                  // PhysicsDef::legs_move_bodies (worldsim --legs)
   std::shared_ptr<const robot::vision::ColourTable> colour_table;  // every robot's, as the robot process loads it
   // Every robot's distance curve, as the robot process loads it
-  // (robot/perception/robots/robot_distance_file.h); the default is none of theirs.
+  // (load_robot_distance, robot/perception/robots/robot_distance_file.h).
+  // Required: the default is a placeholder, not the robots' curve.
   robot::RobotDistanceFit robot_distance;
   std::string result_path;           // the referee's result JSON (match_record.h); empty: none
   std::string log_path;              // the referee's match log (.jsonl or .mcap: match_record.h); empty: none

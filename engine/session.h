@@ -56,8 +56,9 @@ struct SessionDef {
   worldsim::CameraMode camera = worldsim::CameraMode::kBlobs;
   worldsim::ImageCameraDef image_camera;
   std::shared_ptr<const robot::vision::ColourTable> colour_table;  // image mode
-  // The robots' distance curve (robot/perception/robots/robot_distance_file.h:
-  // the loaded one; the default is none of theirs).
+  // The robots' distance curve, as the robot process loads it
+  // (load_robot_distance, robot/perception/robots/robot_distance_file.h).
+  // Required: the default is a placeholder, not the robots' curve.
   robot::RobotDistanceFit robot_distance;
   std::vector<SessionRobotDef> robots;  // distinct ids
   std::vector<StandingBodyDef> standing;  // ids distinct from each other and the robots'
