@@ -263,10 +263,15 @@ int ImageCamera::elevation_bin(double elevation_rad) {
   return std::clamp(e, 0, kHallElevationBins - 1);
 }
 
-size_t ImageCamera::hall_index(double azimuth_rad, double elevation_rad) const {
-  int a = static_cast<int>(std::floor((azimuth_rad + kPiD) * (kHallAzimuthBins / (2 * kPiD))));
-  a %= kHallAzimuthBins;
-  if (a < 0) a += kHallAzimuthBins;
+inline size_t ImageCamera::hall_index(double azimuth_rad, double elevation_rad) const {
+  // floor() and the wrap to 0..kHallAzimuthBins-1 by compares: the unwrapped
+  // azimuth stays within a few turns, and int truncation is exact floor
+  // once corrected downwards for negative non-integers.
+  const double x = (azimuth_rad + kPiD) * (kHallAzimuthBins / (2 * kPiD));
+  int a = static_cast<int>(x);
+  a -= static_cast<double>(a) > x;
+  while (a >= kHallAzimuthBins) a -= kHallAzimuthBins;
+  while (a < 0) a += kHallAzimuthBins;
   // elevation_bin() without its two divisions: a guess by multiplication,
   // then moved to the bin whose thresholds bracket the elevation.
   int e = static_cast<int>((elevation_rad * (180.0 / kPiD) + 30.0) * (1.0 / 6.0));
@@ -397,6 +402,14 @@ YuvFrame ImageCamera::render(const Scene& scene, int viewer_wire_id, uint64_t se
       } else {
         const Yuv c = key_colour_[key];
         const F4 v = {c.y, c.u, c.v, 0.0f};
+        if (stride == 3) {  // four packed pixels as three stores
+          const F4 v0 = {c.y, c.u, c.v, c.y}, v1 = {c.u, c.v, c.y, c.u}, v2 = {c.v, c.y, c.u, c.v};
+          for (; i + 4 <= end; i += 4) {
+            store4(paint + 3 * i, v0);
+            store4(paint + 3 * i + 4, v1);
+            store4(paint + 3 * i + 8, v2);
+          }
+        }
         for (; i < end; ++i) store4(paint + stride * i, v);
       }
     }
