@@ -69,17 +69,15 @@ inline uint8_t to_byte(float x) {
   return static_cast<uint8_t>(static_cast<int>(x + 0.5f));
 }
 
-// out[m] = to_byte(col[m] + noise[m]) for m < count (noise null: no noise).
-// The SSE2 path does the same float operations four lanes at a time
-// (maxps/minps are the selects of to_byte), so the bytes are the same.
-void quantize(const float* col, const float* noise, int count, uint8_t* out) {
+// out[m] = to_byte(col[m]) for m < count. The SSE2 path does the same
+// float operations four lanes at a time (maxps/minps are the selects of
+// to_byte), so the bytes are the same.
+void quantize(const float* col, int count, uint8_t* out) {
   int m = 0;
 #if defined(__SSE2__)
   const __m128 zero = _mm_setzero_ps(), top = _mm_set1_ps(255.0f), half = _mm_set1_ps(0.5f);
   auto four = [&](int at) {
-    __m128 x = _mm_loadu_ps(col + at);
-    if (noise != nullptr) x = _mm_add_ps(x, _mm_loadu_ps(noise + at));
-    x = _mm_min_ps(_mm_max_ps(x, zero), top);
+    const __m128 x = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(col + at), zero), top);
     return _mm_cvttps_epi32(_mm_add_ps(x, half));
   };
   for (; m + 16 <= count; m += 16) {
@@ -87,7 +85,40 @@ void quantize(const float* col, const float* noise, int count, uint8_t* out) {
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out + m), _mm_packus_epi16(lo, hi));
   }
 #endif
-  for (; m < count; ++m) out[m] = to_byte(noise != nullptr ? col[m] + noise[m] : col[m]);
+  for (; m < count; ++m) out[m] = to_byte(col[m]);
+}
+
+// One row of `w` pixels with sensor noise: out[3i + c] = to_byte(col[3i + c]
+// + noise[index]), the Y, U and V indices being bits 0, 12 and 24 of the
+// RNG's next number for pixel i (masked: noise has 4096 entries), drawn in
+// pixel order. SSE2: four pixels
+// (twelve floats) per step, the same float operations as to_byte.
+void quantize_noisy(const float* col, int w, const float* noise, RngStream* rng, uint8_t* out) {
+  constexpr uint64_t kMask = 4095;
+  int i = 0;
+#if defined(__SSE2__)
+  const __m128 zero = _mm_setzero_ps(), top = _mm_set1_ps(255.0f), half = _mm_set1_ps(0.5f);
+  auto q = [&](int at, __m128 n) {
+    const __m128 x = _mm_min_ps(_mm_max_ps(_mm_add_ps(_mm_loadu_ps(col + at), n), zero), top);
+    return _mm_cvttps_epi32(_mm_add_ps(x, half));
+  };
+  // The 16-byte store of pixels i..i+3 spills four bytes: two more pixels
+  // of the row must follow.
+  for (; i + 6 <= w; i += 4) {
+    const uint64_t b0 = rng->next_u64(), b1 = rng->next_u64(), b2 = rng->next_u64(), b3 = rng->next_u64();
+    auto n = [&](uint64_t b, int shift) { return noise[(b >> shift) & kMask]; };
+    const __m128 n0 = _mm_setr_ps(n(b0, 0), n(b0, 12), n(b0, 24), n(b1, 0));
+    const __m128 n1 = _mm_setr_ps(n(b1, 12), n(b1, 24), n(b2, 0), n(b2, 12));
+    const __m128 n2 = _mm_setr_ps(n(b2, 24), n(b3, 0), n(b3, 12), n(b3, 24));
+    const __m128i y = q(3 * i + 8, n2);
+    const __m128i bytes = _mm_packus_epi16(_mm_packs_epi32(q(3 * i, n0), q(3 * i + 4, n1)), _mm_packs_epi32(y, y));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 3 * i), bytes);
+  }
+#endif
+  for (; i < w; ++i) {
+    const uint64_t bits = rng->next_u64();
+    for (int c = 0; c < 3; ++c) out[3 * i + c] = to_byte(col[3 * i + c] + noise[(bits >> (12 * c)) & kMask]);
+  }
 }
 
 // The end of the run of equal keys starting at row[i], eight keys at a time.
@@ -314,15 +345,14 @@ YuvFrame ImageCamera::render(const Scene& scene, int viewer_wire_id, uint64_t se
   constexpr int kHallStep = 4;
   const int samples = (w - 1) / kHallStep + 2;
   // Scratch, in floats: the painted row as F4 pixels with the blur's pads,
-  // the blur's prefix sums, the row as packed Y, U, V floats, its noise.
+  // the blur's prefix sums, the row as packed Y, U, V floats.
   const size_t px_floats = 4 * static_cast<size_t>(w + 2 * pad) + 4;
   const size_t prefix_floats = blurred ? 4 * static_cast<size_t>(blur.n + 1) : 0;
   const size_t row_floats = 3 * static_cast<size_t>(w) + 4;
-  std::vector<float> scratch(px_floats + prefix_floats + 2 * row_floats);
+  std::vector<float> scratch(px_floats + prefix_floats + row_floats);
   float* px = scratch.data();
   float* prefix = px + px_floats;
   float* col = prefix + prefix_floats;
-  float* noise = col + row_floats;
   std::vector<double> az(static_cast<size_t>(samples)), el(static_cast<size_t>(samples));
   // Painted pixels go to `paint` every `stride` floats: F4 pixels for the
   // blur, else packed straight into `col` (each store's fourth float is
@@ -340,7 +370,6 @@ YuvFrame ImageCamera::render(const Scene& scene, int viewer_wire_id, uint64_t se
   id.add(static_cast<uint64_t>(viewer_wire_id));
   id.add(tick);
   RngStream rng(seed, id.value());
-  constexpr uint64_t kMask = kNoiseTableSize - 1;
 
   for (int j = 0; j < h; ++j) {
     const uint8_t* row_keys = keys.data() + static_cast<size_t>(j) * w;
@@ -414,15 +443,13 @@ YuvFrame ImageCamera::render(const Scene& scene, int viewer_wire_id, uint64_t se
       }
     }
     if (blurred) blur.apply(px, prefix, col);
+    uint8_t* const out = frame.yuv.data() + 3 * static_cast<size_t>(j) * w;
     if (noisy) {
-      for (int i = 0; i < w; ++i) {
-        const uint64_t bits = rng.next_u64();  // three 12-bit table indices
-        noise[3 * i] = noise_[bits & kMask];
-        noise[3 * i + 1] = noise_[(bits >> 12) & kMask];
-        noise[3 * i + 2] = noise_[(bits >> 24) & kMask];
-      }
+      static_assert(kNoiseTableSize == 4096, "quantize_noisy draws 12-bit indices");
+      quantize_noisy(col, w, noise_.data(), &rng, out);
+    } else {
+      quantize(col, 3 * w, out);
     }
-    quantize(col, noisy ? noise : nullptr, 3 * w, frame.yuv.data() + 3 * static_cast<size_t>(j) * w);
   }
 
   if (truth != nullptr) {
