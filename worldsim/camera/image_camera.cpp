@@ -294,7 +294,7 @@ int ImageCamera::elevation_bin(double elevation_rad) {
   return std::clamp(e, 0, kHallElevationBins - 1);
 }
 
-inline size_t ImageCamera::hall_index(double azimuth_rad, double elevation_rad) const {
+inline int ImageCamera::azimuth_block(double azimuth_rad) {
   // floor() and the wrap to 0..kHallAzimuthBins-1 by compares: the unwrapped
   // azimuth stays within a few turns, and int truncation is exact floor
   // once corrected downwards for negative non-integers.
@@ -303,13 +303,17 @@ inline size_t ImageCamera::hall_index(double azimuth_rad, double elevation_rad) 
   a -= static_cast<double>(a) > x;
   while (a >= kHallAzimuthBins) a -= kHallAzimuthBins;
   while (a < 0) a += kHallAzimuthBins;
+  return a;
+}
+
+inline int ImageCamera::elevation_block(double elevation_rad) const {
   // elevation_bin() without its two divisions: a guess by multiplication,
   // then moved to the bin whose thresholds bracket the elevation.
   int e = static_cast<int>((elevation_rad * (180.0 / kPiD) + 30.0) * (1.0 / 6.0));
   e = std::clamp(e, 0, kHallElevationBins - 1);
   while (e > 0 && elevation_rad < elevation_threshold_[e]) --e;
   while (e < kHallElevationBins - 1 && elevation_rad >= elevation_threshold_[e + 1]) ++e;
-  return static_cast<size_t>(a) * kHallElevationBins + e;
+  return e;
 }
 
 YuvFrame ImageCamera::render(const Scene& scene, int viewer_wire_id, uint64_t seed, int64_t tick,
@@ -397,27 +401,30 @@ YuvFrame ImageCamera::render(const Scene& scene, int viewer_wire_id, uint64_t se
       const uint8_t object = key_object(key);
       if (object == object_id::kNone) {
         if (!sampled) sample_row();
-        auto hall_at = [&](int x) {
+        auto az_at = [&](int x) {
           const int q = x / kHallStep;
           const double t = static_cast<double>(x % kHallStep) / kHallStep;
-          return hall_index(az[q] + t * (az[q + 1] - az[q]), el[q] + t * (el[q + 1] - el[q]));
+          return azimuth_block(az[q] + t * (az[q + 1] - az[q]));
+        };
+        auto el_at = [&](int x) {
+          const int q = x / kHallStep;
+          const double t = static_cast<double>(x % kHallStep) / kHallStep;
+          return elevation_block(el[q] + t * (el[q + 1] - el[q]));
         };
         // Within one sample interval the interpolated azimuth and elevation
-        // are monotonic in the column, and so is hall_index()'s block of
-        // each: if the interval's first and last pixels of the run share a
-        // block, so do the pixels between.
+        // are monotonic in the column, and so are their blocks: where the
+        // interval's first and last pixels of the run share a block, so do
+        // the pixels between.
         while (i < end) {
-          const int stop = std::min(end, (i / kHallStep + 1) * kHallStep);
-          const size_t first = hall_at(i);
-          store4(paint + stride * i, load4(hall_[first].data()));
-          if (stop - i > 1) {
-            const size_t last = hall_at(stop - 1);
-            for (int x = i + 1; x < stop - 1; ++x) {
-              store4(paint + stride * x, load4(hall_[last == first ? first : hall_at(x)].data()));
-            }
-            store4(paint + stride * (stop - 1), load4(hall_[last].data()));
+          const int last = std::min(end, (i / kHallStep + 1) * kHallStep) - 1;
+          const int a0 = az_at(i), a1 = az_at(last), e0 = el_at(i), e1 = el_at(last);
+          for (int x = i; x <= last; ++x) {
+            const bool inner = x != i && x != last;
+            const int a = inner ? (a0 == a1 ? a0 : az_at(x)) : (x == i ? a0 : a1);
+            const int e = inner ? (e0 == e1 ? e0 : el_at(x)) : (x == i ? e0 : e1);
+            store4(paint + stride * x, load4(hall_[static_cast<size_t>(a) * kHallElevationBins + e].data()));
           }
-          i = stop;
+          i = last + 1;
         }
       } else if (shade_ball && object == object_id::kBall) {
         const Yuv c = key_colour_[key];

@@ -97,9 +97,12 @@ class ImageCamera {
   static constexpr int kNoiseTableSize = 4096;
 
   Yuv lit(Yuv c) const;
-  // The hall_ block of a ray's azimuth and elevation (radians).
-  size_t hall_index(double azimuth_rad, double elevation_rad) const;
-  // The elevation block 0..kHallElevationBins-1 of an elevation (radians).
+  // The hall's block of an (unwrapped) azimuth, 0..kHallAzimuthBins-1, and
+  // of an elevation, 0..kHallElevationBins-1 (radians); hall_ is indexed by
+  // azimuth block * kHallElevationBins + elevation block. elevation_block()
+  // is elevation_bin() by the thresholds.
+  static int azimuth_block(double azimuth_rad);
+  int elevation_block(double elevation_rad) const;
   static int elevation_bin(double elevation_rad);
 
   const FieldModel& field_;
