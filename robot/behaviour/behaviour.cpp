@@ -13,8 +13,7 @@ class SimpleAdapter : public Behaviour {
       : simple_(id, team, model, ball_radius_m) {}
   BehaviourOutput decide(const WorldState& world, const RobotInputs& in) override {
     BehaviourOutput out = simple_.decide(world, in.game, in.tick);
-    out.intention = out.skill == "push" || out.skill == "approach" ? teamcomm::Intention::kGoingForBall
-                                                                   : teamcomm::Intention::kNone;
+    out.intention = goes_for_ball(out.skill) ? teamcomm::Intention::kGoingForBall : teamcomm::Intention::kNone;
     return out;
   }
 

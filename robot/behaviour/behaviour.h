@@ -5,9 +5,9 @@
 //           and the tick's RobotInputs (GameState, the non-camera sensors:
 //           IR, chin switch, mouth load, joints; the teammates' reports).
 //           Never ground truth.
-// PROVIDES: BehaviourOutput: the WalkCommand for PWalk, the skill's name for
-//           monitors, and the role and intention this robot tells its
-//           teammates.
+// PROVIDES: BehaviourOutput: the WalkCommand for PWalk, the Skill (skill.h)
+//           and its label for monitors, and the role and intention this
+//           robot tells its teammates.
 // make_behaviour picks TeamConfig::behaviour.kind: "seed" (SeedBehaviour:
 // player 1 Goalie, players 2-3 Forwards, seed chapter 8) or "simple" (the
 // SimpleBehaviour, the baseline). Deterministic: no wall clock,

@@ -55,14 +55,14 @@ BehaviourOutput SimpleBehaviour::decide(const WorldState& world, const GameState
   const TeamGameState& team = game.team(id_.team);
   const bool penalized = id_.player >= 1 && id_.player <= kPlayersPerTeam && team.penalized[id_.player - 1];
   if (game.state != PlayState::kPlaying || game.paused || penalized) {
-    out.skill = "stand";
+    out.skill = Skill::kStand;
     return out;
   }
 
   WalkCommand& cmd = out.walk;
   const BallBelief& ball = world.ball;
   if (!ball.known || ball.age_s >= simple_.ball_memory_s) {
-    out.skill = "search";
+    out.skill = Skill::kSearch;
     const double side = ball.known && ball.last_sighting.bearing_rad < 0.0 ? -1.0 : 1.0;
     cmd.turn_ccw_rad_per_step = side * simple_.search_turn_fraction * walk_.max_turn_rad_per_step;
     const int64_t phase_ticks = ((tick % kSearchSweepTicks) + kSearchSweepTicks) % kSearchSweepTicks;
@@ -81,13 +81,13 @@ BehaviourOutput SimpleBehaviour::decide(const WorldState& world, const GameState
   cmd.turn_ccw_rad_per_step = ball_bearing;
 
   if (std::abs(normalize_angle_rad(goal_bearing - ball_bearing)) < simple_.aligned_rad) {
-    out.skill = "push";
+    out.skill = Skill::kPush;
     cmd.forward_m_per_step = walk_.max_forward_m_per_step * std::clamp(std::cos(ball_bearing), 0.0, 1.0);
     out.walk = clamp_to_walk_limits(cmd, walk_);
     return out;
   }
 
-  out.skill = "approach";
+  out.skill = Skill::kApproach;
   Vec2 goal_dir = world.target_goal.relative_m - ball_rel;
   goal_dir = goal_dir.norm() > 1e-6 ? goal_dir * (1.0 / goal_dir.norm()) : Vec2{1.0, 0.0};
   const Vec2 behind = ball_rel - goal_dir * simple_.behind_ball_m;

@@ -102,7 +102,7 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
   out.walk = decision.walk;
   out.odometry = motion.odometry;
   out.belief = s.world->belief();
-  out.skill = decision.skill;
+  out.skill = decision.skill_label();
   out.team_report =
       team::make_team_report(s.id, in.tick, s.world->state(), out.belief, decision.role, decision.intention, s.field);
   return out;

@@ -133,7 +133,8 @@ BehaviourOutput ChallengeBehaviour::decide(const WorldState& world, const RobotI
 
   BehaviourOutput out;
   out.walk = guard_half(step.walk, world);
-  out.skill = std::string("challenge.") + challenge_skill_name(ran);
+  out.skill = Skill::kChallenge;
+  out.skill_step = challenge_skill_name(ran);
   if (params_.avoid_obstacles) avoid_obstacles(ran, world, in, si, field_, ctx_, &out);
   out.role = teamcomm::Role::kForward;
   out.intention = teamcomm::Intention::kGoingForBall;

@@ -60,7 +60,12 @@ void avoid_obstacles(ChallengeSkill ran, const WorldState& world, const RobotInp
   out->walk.head_pan_rad = head.head_pan_rad;
   out->walk.mouth_rad = head.mouth_rad;
   out->walk = ctx.limit(out->walk);
-  out->skill = step.active ? "challenge.irstepaway" : out->skill + ".planned";
+  if (step.active) {
+    out->skill = Skill::kChallengeIrStepAway;
+    out->skill_step.clear();
+  } else {
+    out->planned = true;
+  }
 }
 
 }  // namespace legged::robot::challenge

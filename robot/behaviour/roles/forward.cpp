@@ -96,7 +96,7 @@ BehaviourOutput Forward::find_ball(const WorldState& world, const RobotInputs& i
                                   shared, ctx_));
     skills::add_track_ball(shared, sensors_of(in), ctx_, &out.walk);
     out.walk = ctx_.limit(out.walk);
-    out.skill = "forward.find.shared";
+    out.skill = Skill::kForwardFindShared;
     return out;
   }
   const double goal_bearing = world.target_goal.bearing_rad();
@@ -124,10 +124,10 @@ BehaviourOutput Forward::find_ball(const WorldState& world, const RobotInputs& i
       cmd.forward_m_per_step = w.forward_m_per_step;
       cmd.left_m_per_step = w.left_m_per_step;
       cmd.turn_ccw_rad_per_step = w.turn_ccw_rad_per_step;
-      out.skill = "forward.find.defence";
+      out.skill = Skill::kForwardFindDefence;
     } else {
       cmd.turn_ccw_rad_per_step = find_dir_ * ctx_.walk.max_turn_rad_per_step;
-      out.skill = "forward.find.spin";
+      out.skill = Skill::kForwardFindSpin;
     }
     out.walk = ctx_.limit(cmd);
     return out;
@@ -143,9 +143,9 @@ BehaviourOutput Forward::find_ball(const WorldState& world, const RobotInputs& i
   if (turn_ticks_left_ > 0) {
     cmd.turn_ccw_rad_per_step = find_dir_ * turn_rad / turn_steps;
     if (--turn_ticks_left_ == 0) ++turns_done_;
-    out.skill = "forward.find.turn";
+    out.skill = Skill::kForwardFindTurn;
   } else {
-    out.skill = "forward.find.scan";
+    out.skill = Skill::kForwardFindScan;
   }
   out.walk = ctx_.limit(cmd);
   return out;
@@ -174,11 +174,12 @@ BehaviourOutput Forward::charge_or_behind(const WorldState& world, const RobotIn
         std::abs(ball.angle_rad()) < deg_to_rad(ctx_.params.dribble_heading_deg)) {
       dribble_.start();
       out.walk = dribble_.step(world, sensors, ctx_);
-      out.skill = std::string("forward.dribble.") + skills::dribble_phase_name(dribble_.phase());
+      out.skill = Skill::kForwardDribble;
+      out.skill_step = skills::dribble_phase_name(dribble_.phase());
       return out;
     }
     out.walk = skills::bunt_ball(ball, aim, sensors, ctx_);
-    out.skill = "forward.bunt";
+    out.skill = Skill::kForwardBunt;
     return out;
   }
 
@@ -189,20 +190,20 @@ BehaviourOutput Forward::charge_or_behind(const WorldState& world, const RobotIn
   out.walk = skills::get_behind_ball(ball, aim, ctx_.params.behind_ball_m, ctx_.params.circle_radius_m, dir, ctx_);
   skills::add_track_ball(ball, sensors, ctx_, &out.walk);
   out.walk = ctx_.limit(out.walk);
-  out.skill = "forward.getbehind";
+  out.skill = Skill::kForwardGetBehind;
   return out;
 }
 
 BehaviourOutput Forward::decide(const WorldState& world, const RobotInputs& in, const team::BallCall& call) {
   BehaviourOutput out = choose(world, in, call);
-  if (out.skill != "stand" && ctx_.params.penalty_fence &&
+  if (out.skill != Skill::kStand && ctx_.params.penalty_fence &&
       teammate_holds_own_penalty_region(id_, in, field_, world.attacks_yellow)) {
     const WalkCommand fenced =
         fence_walk(world.pose_team, own_penalty_fence_box(field_, ctx_.params.penalty_fence_margin_m), out.walk, ctx_);
     if (fenced.forward_m_per_step != out.walk.forward_m_per_step ||
         fenced.left_m_per_step != out.walk.left_m_per_step) {
       out.walk = fenced;
-      out.skill += "+fenced";
+      out.fenced = true;
     }
   }
   return out;
@@ -225,14 +226,16 @@ BehaviourOutput Forward::choose(const WorldState& world, const RobotInputs& in, 
   if (kick_.running()) {
     out.walk = kick_.step(world, sensors, aim, ctx_);
     if (kick_.phase() != skills::KickPhase::kAborted) {
-      out.skill = std::string("forward.kick.") + skills::kick_phase_name(kick_.phase());
+      out.skill = Skill::kForwardKick;
+      out.skill_step = skills::kick_phase_name(kick_.phase());
       return out;
     }
   }
   if (dribble_.running()) {
     out.walk = dribble_.step(world, sensors, ctx_);
     if (dribble_.phase() != skills::DribblePhase::kAborted) {
-      out.skill = std::string("forward.dribble.") + skills::dribble_phase_name(dribble_.phase());
+      out.skill = Skill::kForwardDribble;
+      out.skill_step = skills::dribble_phase_name(dribble_.phase());
       return out;
     }
   }
@@ -241,7 +244,7 @@ BehaviourOutput Forward::choose(const WorldState& world, const RobotInputs& in, 
   if (backup(world, in, &out.walk)) {
     if (ball_usable(world)) skills::add_track_ball(world.ball.relative_m, sensors, ctx_, &out.walk);
     out.walk = ctx_.limit(out.walk);
-    out.skill = "forward.backup";
+    out.skill = Skill::kForwardBackup;
     out.intention = Intention::kSupporting;
     return out;
   }
@@ -258,7 +261,7 @@ BehaviourOutput Forward::choose(const WorldState& world, const RobotInputs& in, 
     out.walk = walk_to(point_body.norm() > 0.05 ? point_body : Vec2{}, world.ball.relative_m, ctx_);
     skills::add_track_ball(world.ball.relative_m, sensors, ctx_, &out.walk);
     out.walk = ctx_.limit(out.walk);
-    out.skill = "forward.support";
+    out.skill = Skill::kForwardSupport;
     out.intention = Intention::kSupporting;
     return out;
   }
@@ -272,7 +275,8 @@ BehaviourOutput Forward::choose(const WorldState& world, const RobotInputs& in, 
     kick_.start();
     out.walk = kick_.step(world, sensors, aim, ctx_);
     if (kick_.phase() != skills::KickPhase::kAborted) {
-      out.skill = std::string("forward.kick.") + skills::kick_phase_name(kick_.phase());
+      out.skill = Skill::kForwardKick;
+      out.skill_step = skills::kick_phase_name(kick_.phase());
       return out;
     }
   }

@@ -73,7 +73,8 @@ BehaviourOutput Goalie::clear(const WorldState& world, const RobotInputs& in) {
     out.walk = kick_.step(world, sensors, aim, ctx_);
     if (kick_.phase() == skills::KickPhase::kDone) clearing_ = false;  // kicked: the mode ends
     if (kick_.phase() != skills::KickPhase::kAborted) {
-      out.skill = std::string("goalie.clear.kick.") + skills::kick_phase_name(kick_.phase());
+      out.skill = Skill::kGoalieClearKick;
+      out.skill_step = skills::kick_phase_name(kick_.phase());
       return out;
     }
   }
@@ -88,13 +89,14 @@ BehaviourOutput Goalie::clear(const WorldState& world, const RobotInputs& in) {
       kick_.start();
       out.walk = kick_.step(world, sensors, aim, ctx_);
       if (kick_.phase() != skills::KickPhase::kAborted) {
-        out.skill = std::string("goalie.clear.kick.") + skills::kick_phase_name(kick_.phase());
+        out.skill = Skill::kGoalieClearKick;
+        out.skill_step = skills::kick_phase_name(kick_.phase());
         return out;
       }
     }
     kick_ = skills::KickBall();
     out.walk = skills::bunt_ball(ball, aim, sensors, ctx_);
-    out.skill = "goalie.clear.bunt";
+    out.skill = Skill::kGoalieClearBunt;
     return out;
   }
   // Reposition behind the ball, going round on the side away from the goal.
@@ -105,7 +107,7 @@ BehaviourOutput Goalie::clear(const WorldState& world, const RobotInputs& in) {
   out.walk = skills::get_behind_ball(ball, aim, ctx_.params.behind_ball_m, ctx_.params.circle_radius_m, dir, ctx_);
   skills::add_track_ball(ball, sensors, ctx_, &out.walk);
   out.walk = ctx_.limit(out.walk);
-  out.skill = "goalie.clear.reposition";
+  out.skill = Skill::kGoalieClearReposition;
   return out;
 }
 
@@ -132,7 +134,7 @@ BehaviourOutput Goalie::defend(const WorldState& world, const RobotInputs& in) {
   cmd.head_tilt_rad = head.tilt_rad;
   cmd.head_pan_rad = head.pan_rad + kHeadSweepRad * triangle(in.tick, kHeadSweepTicks);
   out.walk = ctx_.limit(cmd);
-  out.skill = "goalie.defend";
+  out.skill = Skill::kGoalieDefend;
   return out;
 }
 
@@ -160,7 +162,7 @@ BehaviourOutput Goalie::find(const WorldState& world, const RobotInputs& in) {
       cmd.turn_ccw_rad_per_step = rotate_dir_ * ctx_.walk.max_turn_rad_per_step;
       cmd.head_tilt_rad = (in.tick / kHeadBobTicks) % 2 == 0 ? -0.1 : -0.7;  // short and long range
       out.walk = ctx_.limit(cmd);
-      out.skill = "goalie.find.rotate";
+      out.skill = Skill::kGoalieFindRotate;
       return out;
     }
   }
@@ -178,7 +180,7 @@ BehaviourOutput Goalie::find(const WorldState& world, const RobotInputs& in) {
       cmd.left_m_per_step = home_body.y / home_body.norm() * speed;
       cmd.turn_ccw_rad_per_step = normalize_angle_rad(0.0 - heading);  // face the target goal
       out.walk = ctx_.limit(cmd);
-      out.skill = "goalie.find.retreat";
+      out.skill = Skill::kGoalieFindRetreat;
       return out;
     }
   }
@@ -192,7 +194,7 @@ BehaviourOutput Goalie::find(const WorldState& world, const RobotInputs& in) {
     cmd.left_m_per_step = home_body.y * 0.5;
   }
   out.walk = ctx_.limit(cmd);
-  out.skill = "goalie.find.oscillate";
+  out.skill = Skill::kGoalieFindOscillate;
   return out;
 }
 

@@ -24,7 +24,7 @@ Vec2 team_to_body(const WorldState& world, const Vec2& team_m) { return world.po
 BehaviourOutput stand(const skills::SkillContext& ctx, teamcomm::Role role) {
   BehaviourOutput out;
   out.walk = ctx.base_command();
-  out.skill = "stand";
+  out.skill = Skill::kStand;
   out.role = role;
   return out;
 }

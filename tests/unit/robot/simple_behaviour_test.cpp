@@ -39,7 +39,7 @@ bool is_zero_walk(const WalkCommand& c) {
 TEST(RobotSimpleBehaviour, BallAheadWithTargetGoalBehindItPushesForwardAtFullSpeed) {
   Fixture f;
   const BehaviourOutput out = f.behaviour().decide(world_with({0.5, 0.0}, {1.5, 0.05}), f.game, 10);
-  EXPECT_EQ(out.skill, "push");
+  EXPECT_EQ(out.skill, Skill::kPush);
   EXPECT_NEAR(out.walk.forward_m_per_step, f.team.walk.max_forward_m_per_step, 1e-9);
   EXPECT_NEAR(out.walk.left_m_per_step, 0.0, 1e-9);
   EXPECT_NEAR(out.walk.head_pan_rad, 0.0, 1e-9);
@@ -62,7 +62,7 @@ TEST(RobotSimpleBehaviour, BallBetweenRobotAndOwnGoalIsNotPushedStraightButWalke
   // Facing our own goal with the ball in front: the target goal is behind us.
   const WorldState w = world_with({0.5, 0.0}, {-2.0, 0.0}, {1.0, 0.0});
   const BehaviourOutput out = f.behaviour().decide(w, f.game, 10);
-  EXPECT_EQ(out.skill, "approach");
+  EXPECT_EQ(out.skill, Skill::kApproach);
   // It steps sideways around the ball instead of walking straight through it.
   const double heading = std::atan2(out.walk.left_m_per_step, out.walk.forward_m_per_step);
   EXPECT_GT(std::abs(heading), deg_to_rad(15.0));
@@ -74,7 +74,7 @@ TEST(RobotSimpleBehaviour, ApproachHeadsForThePointBehindTheBall) {
   // Ball ahead-left, target goal to the right of it: behind-the-ball point is further left.
   const WorldState w = world_with({0.6, 0.3}, {0.8, -1.5});
   const BehaviourOutput out = f.behaviour().decide(w, f.game, 10);
-  EXPECT_EQ(out.skill, "approach");
+  EXPECT_EQ(out.skill, Skill::kApproach);
   EXPECT_GT(out.walk.left_m_per_step, 0.0);
   EXPECT_GT(out.walk.turn_ccw_rad_per_step, 0.0);  // body turns toward the ball
   const TeamWalkDef& lim = f.team.walk;
@@ -88,7 +88,7 @@ TEST(RobotSimpleBehaviour, NotPlayingMeansZeroWalkAndHeadLevel) {
   for (PlayState s : {PlayState::kInitial, PlayState::kReady, PlayState::kSet, PlayState::kFinished}) {
     f.game.state = s;
     const BehaviourOutput out = f.behaviour().decide(world_with({0.5, 0.2}, {1.5, 0.0}), f.game, 10);
-    EXPECT_EQ(out.skill, "stand");
+    EXPECT_EQ(out.skill, Skill::kStand);
     EXPECT_TRUE(is_zero_walk(out.walk));
     EXPECT_DOUBLE_EQ(out.walk.head_tilt_rad, 0.0);
     EXPECT_DOUBLE_EQ(out.walk.head_pan_rad, 0.0);
@@ -102,10 +102,10 @@ TEST(RobotSimpleBehaviour, PenalizedRobotStandsWhileTeammatesPlay) {
   Fixture f;
   f.game.team(TeamColour::kRed).penalized[1] = true;  // player 2
   const BehaviourOutput out = f.behaviour().decide(world_with({0.5, 0.0}, {1.5, 0.0}), f.game, 10);
-  EXPECT_EQ(out.skill, "stand");
+  EXPECT_EQ(out.skill, Skill::kStand);
   EXPECT_TRUE(is_zero_walk(out.walk));
   f.id.player = 3;  // player 3 of the same team is not penalized
-  EXPECT_EQ(f.behaviour().decide(world_with({0.5, 0.0}, {1.5, 0.0}), f.game, 10).skill, "push");
+  EXPECT_EQ(f.behaviour().decide(world_with({0.5, 0.0}, {1.5, 0.0}), f.game, 10).skill, Skill::kPush);
 }
 
 TEST(RobotSimpleBehaviour, NoBallTurnsOnTheSpotWhileTheHeadSweeps) {
@@ -113,7 +113,7 @@ TEST(RobotSimpleBehaviour, NoBallTurnsOnTheSpotWhileTheHeadSweeps) {
   WorldState w;
   const SimpleBehaviour b = f.behaviour();
   const BehaviourOutput a = b.decide(w, f.game, 0);
-  EXPECT_EQ(a.skill, "search");
+  EXPECT_EQ(a.skill, Skill::kSearch);
   EXPECT_DOUBLE_EQ(a.walk.forward_m_per_step, 0.0);
   EXPECT_DOUBLE_EQ(a.walk.left_m_per_step, 0.0);
   EXPECT_NEAR(a.walk.turn_ccw_rad_per_step,
@@ -133,10 +133,10 @@ TEST(RobotSimpleBehaviour, BallRememberedTooLongIsSearchedForTowardItsLastSide) 
   WorldState w = world_with({0.4, -0.4}, {1.5, 0.0});
   w.ball.seen_now = false;
   w.ball.age_s = f.team.simple.ball_memory_s - 0.1;
-  EXPECT_NE(f.behaviour().decide(w, f.game, 3).skill, "search");
+  EXPECT_NE(f.behaviour().decide(w, f.game, 3).skill, Skill::kSearch);
   w.ball.age_s = f.team.simple.ball_memory_s + 0.1;
   const BehaviourOutput out = f.behaviour().decide(w, f.game, 3);
-  EXPECT_EQ(out.skill, "search");
+  EXPECT_EQ(out.skill, Skill::kSearch);
   EXPECT_LT(out.walk.turn_ccw_rad_per_step, 0.0);  // last seen on the right
 }
 

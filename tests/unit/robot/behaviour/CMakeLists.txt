@@ -1,5 +1,5 @@
 # Unit tests of the seed's behaviour (robot/behaviour/): skills, roles, the ball call.
-legged_add_unit_test(robot_behaviour_skills_test SOURCES skills_test.cpp LIBS legged_robot_core)
+legged_add_unit_test(robot_behaviour_skills_test SOURCES skills_test.cpp skill_test.cpp LIBS legged_robot_core)
 legged_add_unit_test(robot_behaviour_roles_test SOURCES roles_test.cpp penalty_fence_test.cpp team_report_fill_test.cpp
   LIBS legged_robot_core legged_teamcomm)
 legged_add_unit_test(robot_behaviour_config_test SOURCES behaviour_config_test.cpp LIBS legged_robot_core)

@@ -72,8 +72,8 @@ TEST(BehaviourConfig, TheBrainsBehaviourFollowsTheKind) {
   // No ball anywhere: the seed's goalie searches by rotating, the simple behaviour "search"es.
   auto goalie = robot::make_behaviour({TeamColour::kRed, 1}, seed, RobotModel{}, FieldModel{});
   auto chaser = robot::make_behaviour({TeamColour::kRed, 1}, simple, RobotModel{}, FieldModel{});
-  EXPECT_EQ(goalie->decide(w, in).skill, "goalie.find.rotate");
-  EXPECT_EQ(chaser->decide(w, in).skill, "search");
+  EXPECT_EQ(goalie->decide(w, in).skill, robot::Skill::kGoalieFindRotate);
+  EXPECT_EQ(chaser->decide(w, in).skill, robot::Skill::kSearch);
 }
 
 }  // namespace

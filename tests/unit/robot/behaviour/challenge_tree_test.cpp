@@ -93,13 +93,13 @@ class ChallengeBehaviourTest : public ::testing::Test {
 
 TEST_F(ChallengeBehaviourTest, BehindTheBallFarAwayGoesBehind) {
   const WorldState w = testing::world_at({-1.0, 0.0, 0.0}, {0.3, 0.1});
-  EXPECT_EQ(behaviour_.decide(w, testing::playing_inputs()).skill, "challenge.gobehind");
+  EXPECT_EQ(behaviour_.decide(w, testing::playing_inputs()).skill_label(), "challenge.gobehind");
 }
 
 TEST_F(ChallengeBehaviourTest, BetweenBallAndGoalGoesToTheSide) {
   const WorldState w = testing::world_at({0.9, 0.0, kPi}, {0.3, 0.0});
   const BehaviourOutput out = behaviour_.decide(w, testing::playing_inputs());
-  EXPECT_EQ(out.skill, "challenge.goside");
+  EXPECT_EQ(out.skill_label(), "challenge.goside");
   // Round the ball, not through it: the step has a sideways part.
   EXPECT_GT(std::abs(out.walk.left_m_per_step), 0.005);
 }
@@ -107,27 +107,27 @@ TEST_F(ChallengeBehaviourTest, BetweenBallAndGoalGoesToTheSide) {
 TEST_F(ChallengeBehaviourTest, LinedUpCloseBallStartsReachOutAndTheRunContinuesBlind) {
   // Robot at -0.2 facing +x, ball 0.2 ahead on the line to the goal.
   WorldState w = testing::world_at({-0.2, 0.0, 0.0}, {0.0, 0.0});
-  EXPECT_EQ(behaviour_.decide(w, testing::playing_inputs()).skill, "challenge.reachout");
+  EXPECT_EQ(behaviour_.decide(w, testing::playing_inputs()).skill_label(), "challenge.reachout");
   // The run goes on although the ball is now out of sight (the tree would
   // say "ball lost" soon): reach out completes, then touch chest.
   w.ball.seen_now = false;
   w.ball.age_s = 3.0;
   std::string skill;
-  for (int i = 0; i < kReachOutTicks; ++i) skill = behaviour_.decide(w, testing::playing_inputs(101 + i)).skill;
+  for (int i = 0; i < kReachOutTicks; ++i) skill = behaviour_.decide(w, testing::playing_inputs(101 + i)).skill_label();
   EXPECT_EQ(skill, "challenge.touchchest");
 }
 
 TEST_F(ChallengeBehaviourTest, CloseButOffLineAligns) {
   // Ball 0.2 ahead, but the goal is behind the robot's left: not lined up.
   const WorldState w = testing::world_at({1.0, -0.6, kPi / 2.0}, {1.0, -0.4});
-  EXPECT_EQ(behaviour_.decide(w, testing::playing_inputs()).skill, "challenge.align");
+  EXPECT_EQ(behaviour_.decide(w, testing::playing_inputs()).skill_label(), "challenge.align");
 }
 
 TEST_F(ChallengeBehaviourTest, LowConfidenceStandsStillToLocalise) {
   WorldState w = testing::world_at({-1.0, 0.0, 0.0}, {0.3, 0.1});
   w.pose_confidence = 50;
   const BehaviourOutput out = behaviour_.decide(w, testing::playing_inputs());
-  EXPECT_EQ(out.skill, "challenge.gainconfidence");
+  EXPECT_EQ(out.skill_label(), "challenge.gainconfidence");
   EXPECT_EQ(out.walk.forward_m_per_step, 0.0);
   EXPECT_EQ(out.walk.left_m_per_step, 0.0);
   EXPECT_EQ(out.walk.turn_ccw_rad_per_step, 0.0);
@@ -137,7 +137,7 @@ TEST_F(ChallengeBehaviourTest, NotPlayingStands) {
   const WorldState w = testing::world_at({-1.0, 0.0, 0.0}, {0.3, 0.1});
   RobotInputs in = testing::playing_inputs();
   in.game.state = PlayState::kSet;
-  EXPECT_EQ(behaviour_.decide(w, in).skill, "stand");
+  EXPECT_EQ(behaviour_.decide(w, in).skill, Skill::kStand);
 }
 
 TEST(ChallengeBehaviourPasser, AimsAtTheNearerBeaconBesideTheGoal) {

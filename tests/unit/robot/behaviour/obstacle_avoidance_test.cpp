@@ -48,7 +48,8 @@ struct Scene {
     out.walk = ctx.base_command();
     out.walk.forward_m_per_step = ctx.walk.max_forward_m_per_step;
     out.walk.head_tilt_rad = -0.3;
-    out.skill = std::string("challenge.") + challenge_skill_name(skill);
+    out.skill = Skill::kChallenge;
+    out.skill_step = challenge_skill_name(skill);
     avoid_obstacles(skill, world, in, si, field, ctx, &out);
     return out;
   }
@@ -57,7 +58,7 @@ struct Scene {
 TEST(ObstacleAvoidance, WithoutKnownObstaclesTheSkillsOutputStands) {
   Scene s({});
   const BehaviourOutput out = s.run(ChallengeSkill::kGoBehind);
-  EXPECT_EQ(out.skill, "challenge.gobehind");
+  EXPECT_EQ(out.skill_label(), "challenge.gobehind");
   EXPECT_EQ(out.walk.forward_m_per_step, s.ctx.walk.max_forward_m_per_step);
   EXPECT_EQ(out.walk.left_m_per_step, 0.0);
 }
@@ -65,7 +66,7 @@ TEST(ObstacleAvoidance, WithoutKnownObstaclesTheSkillsOutputStands) {
 TEST(ObstacleAvoidance, GoBehindFollowsThePlannerRoundAnObstacleOnTheWayAndKeepsTheHead) {
   Scene s({{0.0, 0.05}});  // on the line to the ball, a little left of it
   const BehaviourOutput out = s.run(ChallengeSkill::kGoBehind);
-  EXPECT_EQ(out.skill, "challenge.gobehind.planned");
+  EXPECT_EQ(out.skill_label(), "challenge.gobehind.planned");
   EXPECT_LT(out.walk.left_m_per_step, 0.0) << "the shorter way round is to the right";
   EXPECT_EQ(out.walk.head_tilt_rad, -0.3);
 }
@@ -82,9 +83,9 @@ TEST(ObstacleAvoidance, TheCircleIsTheBiggestThatLeavesTheDestinationRoom) {
 TEST(ObstacleAvoidance, ThePathIsPlannedOnlyWhenTheStraightOneCrossesTheCircle) {
   // Far from the destination (the point behind the ball, about x = 0.4): the biggest circle.
   Scene outside({{-0.2, kMaxObstacleClearanceM + 0.01}});
-  EXPECT_EQ(outside.run(ChallengeSkill::kGoBehind).skill, "challenge.gobehind");
+  EXPECT_EQ(outside.run(ChallengeSkill::kGoBehind).skill_label(), "challenge.gobehind");
   Scene inside({{-0.2, kMaxObstacleClearanceM - 0.01}});
-  EXPECT_EQ(inside.run(ChallengeSkill::kGoBehind).skill, "challenge.gobehind.planned");
+  EXPECT_EQ(inside.run(ChallengeSkill::kGoBehind).skill_label(), "challenge.gobehind.planned");
 }
 
 TEST(ObstacleAvoidance, CloseRangeSkillsAreNotPlanned) {
@@ -101,7 +102,7 @@ TEST(ObstacleAvoidance, TheIrStepAwayOverridesAnySkill) {
     Scene s({{-0.35, 0.05}});
     s.in.ir_range_m = 0.15;
     const BehaviourOutput out = s.run(skill);
-    EXPECT_EQ(out.skill, "challenge.irstepaway");
+    EXPECT_EQ(out.skill, Skill::kChallengeIrStepAway);
     EXPECT_NEAR(out.walk.left_m_per_step, -s.ctx.walk.max_left_m_per_step, 1e-9);
     EXPECT_EQ(out.walk.forward_m_per_step, 0.0);
     EXPECT_EQ(out.walk.head_tilt_rad, -0.3);

@@ -122,12 +122,13 @@ TEST(PenaltyFence, TheForwardChasingABallIntoItsOwnRegionStopsAtTheFenceWhileThe
   // Facing the own goal just outside the fence, the ball in the region ahead.
   const WorldState w = world_at({-0.66, 0.0, kPi}, {-1.1, 0.0});
   const BehaviourOutput free_run = f.decide(w, in, team::BallCall{});
-  EXPECT_EQ(free_run.skill.find("+fenced"), std::string::npos) << "no reports: the seed's Forward";
+  EXPECT_FALSE(free_run.fenced) << "no reports: the seed's Forward";
 
   in.teammates = {report_of(1, teamcomm::Role::kGoalie, {-1.3, 0.0, 0.0}, in.tick - 1)};
   Forward g(kForward2, FieldModel{}, test_context());
   const BehaviourOutput fenced = g.decide(w, in, team::BallCall{});
-  EXPECT_NE(fenced.skill.find("+fenced"), std::string::npos) << fenced.skill;
+  EXPECT_TRUE(fenced.fenced) << fenced.skill_label();
+  EXPECT_NE(fenced.skill_label().find("+fenced"), std::string::npos) << fenced.skill_label();
   const Vec2 team = Vec2{fenced.walk.forward_m_per_step, fenced.walk.left_m_per_step}.rotated(kPi);
   EXPECT_GE(team.x, -0.04 - 1e-9) << "no further toward the own goal than the fence";
 }

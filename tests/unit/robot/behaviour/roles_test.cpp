@@ -69,7 +69,7 @@ TEST(Forward, NotPlayingStands) {
   RobotInputs in = playing_inputs();
   in.game.state = PlayState::kSet;
   const BehaviourOutput out = f.decide(world_at({0, 0, 0}, {0.3, 0}), in, mine());
-  EXPECT_EQ(out.skill, "stand");
+  EXPECT_EQ(out.skill, Skill::kStand);
   EXPECT_EQ(out.walk.forward_m_per_step, 0.0);
 }
 
@@ -79,11 +79,11 @@ TEST(Forward, BacksAwayFromATeammateTooCloseUnlessTheBallIsNear) {
   // Teammate 0.3 m to the right (gap 0.06 m), ball 0.8 m ahead.
   in.teammates.push_back(report(3, {0.0, -0.3, 0.0}, in.tick - 1));
   const BehaviourOutput out = f.decide(world_at({0, 0, 0}, {0.8, 0.0}), in, mine());
-  EXPECT_EQ(out.skill, "forward.backup");
+  EXPECT_EQ(out.skill, Skill::kForwardBackup);
   EXPECT_GT(out.walk.left_m_per_step, 0.0);  // away from it: to the left
   Forward g(kForward2, FieldModel{}, test_context());
   const BehaviourOutput near = g.decide(world_at({0, 0, 0}, {0.15, 0.0}), in, mine());
-  EXPECT_NE(near.skill, "forward.backup");
+  EXPECT_NE(near.skill, Skill::kForwardBackup);
 }
 
 TEST(Forward, ATeammateFarAwayOrAStaleReportCausesNoBackup) {
@@ -91,7 +91,7 @@ TEST(Forward, ATeammateFarAwayOrAStaleReportCausesNoBackup) {
   RobotInputs in = playing_inputs();
   in.teammates.push_back(report(3, {0.0, -0.6, 0.0}, in.tick - 1));
   in.teammates.push_back(report(1, {0.0, -0.2, 0.0}, in.tick - 200));
-  EXPECT_NE(f.decide(world_at({0, 0, 0}, {0.8, 0.0}), in, mine()).skill, "forward.backup");
+  EXPECT_NE(f.decide(world_at({0, 0, 0}, {0.8, 0.0}), in, mine()).skill, Skill::kForwardBackup);
 }
 
 TEST(Forward, NoBallScansThenTurnsClockwiseWhenTheTargetGoalIsToTheLeft) {
@@ -99,12 +99,12 @@ TEST(Forward, NoBallScansThenTurnsClockwiseWhenTheTargetGoalIsToTheLeft) {
   // Facing -y: the target goal (+x) is on the left.
   const WorldState w = world_without_ball({0.0, 0.0, -kPi / 2});
   BehaviourOutput out = f.decide(w, playing_inputs(), mine());
-  EXPECT_EQ(out.skill, "forward.find.scan");
+  EXPECT_EQ(out.skill, Skill::kForwardFindScan);
   EXPECT_EQ(out.walk.turn_ccw_rad_per_step, 0.0);
   bool turned = false;
   for (int i = 0; i < 200 && !turned; ++i) {
     out = f.decide(w, playing_inputs(101 + i), mine());
-    if (out.skill == "forward.find.turn") {
+    if (out.skill == Skill::kForwardFindTurn) {
       turned = true;
       EXPECT_LT(out.walk.turn_ccw_rad_per_step, 0.0);
     }
@@ -116,15 +116,15 @@ TEST(Forward, AfterSixTurnsWithoutTheBallGoesToTheDefensivePosition) {
   Forward f(kForward2, FieldModel{}, test_context());
   const WorldState w = world_without_ball({0.5, -0.5, 0.0});
   int turns = 0;
-  std::string last, prev;
+  Skill last = Skill::kStand, prev = Skill::kStand;
   for (int i = 0; i < 3000; ++i) {
     last = f.decide(w, playing_inputs(100 + i), mine()).skill;
-    if (last == "forward.find.turn" && prev != last) ++turns;
-    if (last == "forward.find.defence") break;
+    if (last == Skill::kForwardFindTurn && prev != last) ++turns;
+    if (last == Skill::kForwardFindDefence) break;
     prev = last;
   }
   EXPECT_EQ(turns, 6);
-  EXPECT_EQ(last, "forward.find.defence");
+  EXPECT_EQ(last, Skill::kForwardFindDefence);
   // The defensive point (-0.5, 0.5) is behind-left of a robot at (0.5, -0.5) facing +x.
   const BehaviourOutput out = f.decide(w, playing_inputs(5000), mine());
   EXPECT_LT(out.walk.forward_m_per_step, 0.0);
@@ -136,14 +136,14 @@ TEST(Forward, ATeammatesFreshBallIsWalkedToWhenItsOwnIsLost) {
   RobotInputs in = playing_inputs();
   in.teammates.push_back(report(3, {1.0, 0.5, 0.0}, in.tick - 1, true, {1.0, 0.0}));
   const BehaviourOutput out = f.decide(world_without_ball({0.0, 0.0, 0.0}), in, mine());
-  EXPECT_EQ(out.skill, "forward.find.shared");
+  EXPECT_EQ(out.skill, Skill::kForwardFindShared);
   EXPECT_GT(out.walk.forward_m_per_step, 0.05);
 }
 
 TEST(Forward, BallCloseAheadWithTheGoalBehindItIsKicked) {
   Forward f(kForward2, FieldModel{}, test_context());
   const BehaviourOutput out = f.decide(world_at({0.5, 0.0, 0.0}, {0.8, 0.0}), playing_inputs(), mine());
-  EXPECT_TRUE(starts_with(out.skill, "forward.kick.")) << out.skill;
+  EXPECT_EQ(out.skill, Skill::kForwardKick) << out.skill_label();
   EXPECT_EQ(out.intention, teamcomm::Intention::kGoingForBall);
 }
 
@@ -152,7 +152,7 @@ TEST(Forward, TeamWithoutAKickDribblesABallCloseAndOnTarget) {
   ctx.params.kick_enabled = false;
   Forward f(kForward2, FieldModel{}, ctx);
   const BehaviourOutput out = f.decide(world_at({0.5, 0.0, 0.0}, {0.75, 0.0}), playing_inputs(), mine());
-  EXPECT_TRUE(starts_with(out.skill, "forward.dribble.")) << out.skill;
+  EXPECT_EQ(out.skill, Skill::kForwardDribble) << out.skill_label();
 }
 
 TEST(Forward, BallOffTargetButBehindItInTheMiddleIsBunted) {
@@ -161,14 +161,14 @@ TEST(Forward, BallOffTargetButBehindItInTheMiddleIsBunted) {
   Forward f(kForward2, FieldModel{}, ctx);
   // Ball 0.4 m ahead-left, robot in the middle third: no line-up needed.
   const BehaviourOutput out = f.decide(world_at({-0.3, -0.3, 0.6}, {-0.0, -0.1}), playing_inputs(), mine());
-  EXPECT_EQ(out.skill, "forward.bunt");
+  EXPECT_EQ(out.skill, Skill::kForwardBunt);
 }
 
 TEST(Forward, RobotInFrontOfTheBallGetsBehindIt) {
   Forward f(kForward2, FieldModel{}, test_context());
   // Facing the own goal with the ball between the robot and it.
   const BehaviourOutput out = f.decide(world_at({0.0, 0.0, kPi}, {-0.4, 0.0}), playing_inputs(), mine());
-  EXPECT_EQ(out.skill, "forward.getbehind");
+  EXPECT_EQ(out.skill, Skill::kForwardGetBehind);
   EXPECT_GT(std::abs(out.walk.left_m_per_step), 0.005);
 }
 
@@ -192,7 +192,7 @@ TEST(Forward, WhenATeammateTakesTheBallItSupportsBehindTheBall) {
   theirs.mine = false;
   theirs.taker_player = 3;
   const BehaviourOutput out = f.decide(world_at({0.5, 0.3, 0.0}, {0.6, -0.3}), playing_inputs(), theirs);
-  EXPECT_EQ(out.skill, "forward.support");
+  EXPECT_EQ(out.skill, Skill::kForwardSupport);
   EXPECT_EQ(out.intention, teamcomm::Intention::kSupporting);
   EXPECT_LT(out.walk.forward_m_per_step, 0.0);  // the support point is behind the ball, behind this robot
 }
@@ -205,7 +205,7 @@ TEST(Goalie, DefendsOnTheBallGoalLineFortyFiveCentimetresOut) {
   const Pose2D pose{-1.35, 0.0, 0.0};
   const Vec2 ball{0.5, 1.0};
   const BehaviourOutput out = g.decide(world_at(pose, ball), playing_inputs());
-  EXPECT_EQ(out.skill, "goalie.defend");
+  EXPECT_EQ(out.skill, Skill::kGoalieDefend);
   EXPECT_EQ(out.role, teamcomm::Role::kGoalie);
   const Vec2 goal{-1.5, 0.0};
   const Vec2 spot = goal + (ball - goal) * (0.45 / (ball - goal).norm());
@@ -218,14 +218,14 @@ TEST(Goalie, ClearsABallInsideEightyCentimetresAndStopsPastOneTwenty) {
   Goalie g(kGoalie1, FieldModel{}, test_context());
   const Pose2D pose{-1.3, 0.0, 0.0};
   BehaviourOutput out = g.decide(world_at(pose, {-0.85, 0.1}), playing_inputs());
-  EXPECT_TRUE(starts_with(out.skill, "goalie.clear.")) << out.skill;
+  EXPECT_TRUE(starts_with(out.skill_label(), "goalie.clear.")) << out.skill_label();
   // Between 0.8 and 1.2 m: still clearing (hysteresis).
   out = g.decide(world_at(pose, {-0.45, 0.3}), playing_inputs(101));
-  EXPECT_TRUE(starts_with(out.skill, "goalie.clear.")) << out.skill;
+  EXPECT_TRUE(starts_with(out.skill_label(), "goalie.clear.")) << out.skill_label();
   out = g.decide(world_at(pose, {0.0, 0.3}), playing_inputs(102));
-  EXPECT_EQ(out.skill, "goalie.defend");
+  EXPECT_EQ(out.skill, Skill::kGoalieDefend);
   Goalie h(kGoalie1, FieldModel{}, test_context());
-  EXPECT_EQ(h.decide(world_at(pose, {-0.45, 0.3}), playing_inputs()).skill, "goalie.defend");
+  EXPECT_EQ(h.decide(world_at(pose, {-0.45, 0.3}), playing_inputs()).skill, Skill::kGoalieDefend);
 }
 
 TEST(Goalie, AttackRegionsAreTheTwoWedges) {
@@ -243,7 +243,7 @@ TEST(Goalie, AttackRegionsAreTheTwoWedges) {
 TEST(Goalie, WithoutTheBallRotatesClockwiseOnTheLeftAnticlockwiseOnTheRight) {
   Goalie left(kGoalie1, FieldModel{}, test_context());
   BehaviourOutput out = left.decide(world_without_ball({-1.2, 0.3, 0.0}), playing_inputs());
-  EXPECT_EQ(out.skill, "goalie.find.rotate");
+  EXPECT_EQ(out.skill, Skill::kGoalieFindRotate);
   EXPECT_LT(out.walk.turn_ccw_rad_per_step, 0.0);
   Goalie right(kGoalie1, FieldModel{}, test_context());
   out = right.decide(world_without_ball({-1.2, -0.3, 0.0}), playing_inputs());
@@ -256,16 +256,16 @@ TEST(Goalie, AfterAFullTurnWalksBackwardsToTheGoalFacingUpfield) {
   BehaviourOutput out;
   for (int i = 0; i < 400; ++i) {
     out = g.decide(world_without_ball(pose), playing_inputs(100 + i));
-    if (out.skill != "goalie.find.rotate") break;
+    if (out.skill != Skill::kGoalieFindRotate) break;
     pose.heading_rad = normalize_angle_rad(pose.heading_rad - 0.05);
   }
   pose.heading_rad = 0.0;
   out = g.decide(world_without_ball(pose), playing_inputs(600));
-  EXPECT_EQ(out.skill, "goalie.find.retreat");
+  EXPECT_EQ(out.skill, Skill::kGoalieFindRetreat);
   EXPECT_LT(out.walk.forward_m_per_step, 0.0);  // backwards
   // At home it oscillates its heading.
   out = g.decide(world_without_ball({-1.25, 0.0, 0.0}), playing_inputs(601));
-  EXPECT_EQ(out.skill, "goalie.find.oscillate");
+  EXPECT_EQ(out.skill, Skill::kGoalieFindOscillate);
   EXPECT_NE(out.walk.turn_ccw_rad_per_step, 0.0);
 }
 
