@@ -92,7 +92,7 @@ TEST(ObstacleAvoidance, CloseRangeSkillsAreNotPlanned) {
   for (const ChallengeSkill skill : {ChallengeSkill::kAlign, ChallengeSkill::kReachOut, ChallengeSkill::kTouchChest,
                                      ChallengeSkill::kChinWalk, ChallengeSkill::kShoot}) {
     Scene s({{0.0, 0.05}});
-    EXPECT_EQ(s.run(skill).skill, std::string("challenge.") + challenge_skill_name(skill));
+    EXPECT_EQ(s.run(skill).skill_label(), std::string("challenge.") + challenge_skill_name(skill));
   }
 }
 
