@@ -108,13 +108,17 @@ Expected<std::unique_ptr<DdsContext>> DdsContext::create(int domain_id, const st
   ctx->domain_id_ = domain_id;
   ctx->listener_ = std::make_unique<Listener>();
 
+  const SecuritySettings& security = process_security();
   fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile("legged_participant", qos) != ReturnCode_t::RETCODE_OK) {
-    return Status::Error(profile_path + ": has no participant profile 'legged_participant'");
+  // A secure participant takes the profile's secure variant where it has one.
+  if (!security.enabled ||
+      factory->get_participant_qos_from_profile(kSecureParticipantProfile, qos) != ReturnCode_t::RETCODE_OK) {
+    if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) != ReturnCode_t::RETCODE_OK) {
+      return Status::Error(profile_path + ": has no participant profile '" + kParticipantProfile + "'");
+    }
   }
   qos.name(participant_name);
   if (participant_id >= 0) qos.wire_protocol().participant_id = participant_id;
-  const SecuritySettings& security = process_security();
   if (security.enabled) add_security_properties(qos, security);
   ctx->secure_ = security.enabled;
   fdds::StatusMask mask = fdds::StatusMask::none();

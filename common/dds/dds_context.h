@@ -5,8 +5,11 @@
 // - DdsContext::create loads the profile file with
 //   DomainParticipantFactory::load_XML_profiles_file *before* any QoS is
 //   read (otherwise the profile is silently ignored), checks the domain id
-//   (0..232), and creates the participant from profile "legged_participant".
-//   The default profile keeps all traffic on shared memory and 127.0.0.1.
+//   (0..232), and creates the participant from profile "legged_participant"
+//   (kParticipantProfile), or with DDS-Security from
+//   "legged_participant_secure" (kSecureParticipantProfile) where the file
+//   has it. The default profile keeps all traffic on shared memory; its
+//   secure variant adds UDP on 127.0.0.1.
 // - Every DDS return code is checked; failures come back as Status.
 // - Peers: the participant's name is announced in discovery, and
 //   participant_names_seen() lists the names of the peers discovered so far
@@ -49,6 +52,9 @@
 #include "common/dds/security_identity.h"
 
 namespace legged::dds {
+
+inline constexpr const char* kParticipantProfile = "legged_participant";
+inline constexpr const char* kSecureParticipantProfile = "legged_participant_secure";
 
 constexpr int kMaxDomainId = 232;
 

@@ -55,6 +55,27 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
           <transport_id>legged_shm</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>10</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+            <initialAnnouncements><count>10</count><period><nanosec>50000000</nanosec></period></initialAnnouncements>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+    <!-- With DDS-Security (the secure switch) a participant also has UDPv4 on
+         127.0.0.1, discovering its peers by unicast there: over shared
+         memory alone the builtin authentication handshakes of a match's
+         participants, all at once, were lost often enough that some pairs
+         never authenticated (Fast DDS 2.9 gives up after a few tries), and
+         the copy of each message over UDP makes them arrive. -->
+    <participant profile_name="legged_participant_secure">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>legged_shm</transport_id>
           <transport_id>legged_udp_loopback</transport_id>
         </userTransports>
         <builtin>

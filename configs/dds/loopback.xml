@@ -3,11 +3,14 @@
   legged-league default DDS profile: all traffic stays on this machine.
 
   Fast DDS by default joins the multicast group 239.255.0.1 on every
-  interface. This profile replaces the builtin transports with shared memory
-  plus UDPv4 restricted to 127.0.0.1, discovers peers by unicast to
-  127.0.0.1 only (no multicast locator at all), and so never sends a packet
-  beyond loopback (DESIGN section 7). User data between processes goes over
-  the shared-memory transport.
+  interface. This profile replaces the builtin transports with the
+  shared-memory transport alone: discovery and user data both go through
+  shared memory, so no process sends a single packet, not even on loopback
+  (DESIGN section 7). A UDPv4 transport beside it, even one restricted to
+  127.0.0.1, would not be a fallback: Fast DDS 2.9 sends every user sample
+  over both transports, each datagram a system call and a wake-up (about 21
+  a tick in a match; docs/performance.md). The processes of a match must
+  share /dev/shm (one host, or network namespaces of one host).
 
   The topic QoS of DESIGN section 6 lives here too, one data_writer and one
   data_reader profile per topic; common/dds names them.
@@ -61,6 +64,27 @@
     </transport_descriptors>
 
     <participant profile_name="legged_participant" is_default_profile="true">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>legged_shm</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>10</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+            <initialAnnouncements><count>10</count><period><nanosec>50000000</nanosec></period></initialAnnouncements>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+    <!-- With DDS-Security (the secure switch) a participant also has UDPv4 on
+         127.0.0.1, discovering its peers by unicast there: over shared
+         memory alone the builtin authentication handshakes of a match's
+         participants, all at once, were lost often enough that some pairs
+         never authenticated (Fast DDS 2.9 gives up after a few tries), and
+         the copy of each message over UDP makes them arrive. -->
+    <participant profile_name="legged_participant_secure">
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>

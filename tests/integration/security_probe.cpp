@@ -39,6 +39,7 @@
 
 #include "actuatorPubSubTypes.h"
 #include "common/core/robot_id.h"
+#include "common/dds/dds_context.h"
 #include "common/dds/security_identity.h"
 #include "common/dds/security_settings.h"
 #include "gamePubSubTypes.h"
@@ -127,8 +128,13 @@ int main(int argc, char** argv) {
   if (factory->load_XML_profiles_file(a.profile) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
     return usage("--dds-profile: cannot load " + a.profile);
   }
+  // The transports of the secure match it probes: the profile's secure
+  // variant where it has one (a real intruder picks what reaches its target).
   fdds::DomainParticipantQos qos;
-  factory->get_participant_qos_from_profile("legged_participant", qos);
+  if (factory->get_participant_qos_from_profile(legged::dds::kSecureParticipantProfile, qos) !=
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    factory->get_participant_qos_from_profile(legged::dds::kParticipantProfile, qos);
+  }
   qos.name("security probe");
   if (!a.identity.empty()) {
     auto id = legged::dds::parse_identity(a.identity);
