@@ -77,6 +77,8 @@ Canvas BlobCamera::draw(const Scene& scene, int viewer_wire_id) const {
   constexpr int kBeaconItem = 0, kGoalItem = 1, kBallItem = 2, kRobotItem = 3;
   std::vector<DrawItem> far_items, near_items;
   std::array<std::array<Face, 3>, 6> beacons;
+  far_items.reserve(beacons.size() + static_scene_.goal_faces.size());
+  near_items.reserve(static_scene_.goal_faces.size() + 1 + kMaxRobots);
   for (int b = 0; b < static_cast<int>(beacons.size()); ++b) {
     beacons[b] = beacon_faces(field_, b, cam);
     far_items.push_back({horizontal_distance(cam, beacons[b][0].centre_m), kBeaconItem, b});
@@ -114,6 +116,7 @@ Canvas BlobCamera::draw(const Scene& scene, int viewer_wire_id) const {
   }
   sort_far_to_near(&near_items);
   std::vector<Face> faces;
+  faces.reserve(9);  // a box shows at most four sides (two faces each) and its top
   for (const DrawItem& it : near_items) {
     if (it.kind == kBallItem) {
       proj.draw_sphere(ball, ball_r, ColourClass::kOrange, object_id::kBall, &canvas);

@@ -20,6 +20,19 @@ Face vertical_face(const Vec2& a, const Vec2& b, double z0, double z1, ColourCla
   return make_face({at(a, z0), at(b, z0), at(b, z1), at(a, z1)}, colour, object);
 }
 
+// A face that is only drawn: corners, colour and object; no centre or normal.
+Face drawn_face(const std::array<Vec3, 4>& corners, ColourClass colour, uint8_t object) {
+  Face f;
+  f.corners_m = corners;
+  f.colour = colour;
+  f.object = object;
+  return f;
+}
+
+Face drawn_vertical_face(const Vec2& a, const Vec2& b, double z0, double z1, ColourClass colour, uint8_t object) {
+  return drawn_face({at(a, z0), at(b, z0), at(b, z1), at(a, z1)}, colour, object);
+}
+
 }  // namespace
 
 Face make_face(const std::array<Vec3, 4>& corners, ColourClass colour, uint8_t object) {
@@ -68,8 +81,8 @@ std::array<Face, 3> beacon_faces(const FieldModel& field, int index, const Vec3&
   const Vec2 l = b.position_m + across, r = b.position_m - across;
   const uint8_t obj = static_cast<uint8_t>(object_id::kFirstBeacon + index);
   const double z1 = d.beacon_base_m, z2 = z1 + d.beacon_band_m, z3 = z2 + d.beacon_band_m;
-  return {vertical_face(l, r, 0.0, z1, ColourClass::kWhite, obj), vertical_face(l, r, z1, z2, b.bottom, obj),
-          vertical_face(l, r, z2, z3, b.top, obj)};
+  return {vertical_face(l, r, 0.0, z1, ColourClass::kWhite, obj), drawn_vertical_face(l, r, z1, z2, b.bottom, obj),
+          drawn_vertical_face(l, r, z2, z3, b.top, obj)};
 }
 
 int robot_faces(const BodyDef& body, RobotId id, const Pose2D& pose, const Vec3& camera_m, std::vector<Face>* out) {
@@ -88,13 +101,13 @@ int robot_faces(const BodyDef& body, RobotId id, const Pose2D& pose, const Vec3&
     const Vec2 mid = (a + b) * 0.5;
     const Vec2 outward = mid - centre;
     if (outward.dot(cam - mid) <= 0.0) continue;  // back face of a convex box
-    out->push_back(vertical_face(a, b, 0.0, z_band, ColourClass::kUnclassified, obj));
-    out->push_back(vertical_face(a, b, z_band, z_top, team, obj));
+    out->push_back(drawn_vertical_face(a, b, 0.0, z_band, ColourClass::kUnclassified, obj));
+    out->push_back(drawn_vertical_face(a, b, z_band, z_top, team, obj));
     added += 2;
   }
   if (camera_m.z > z_top) {
-    out->push_back(make_face({at(c[0], z_top), at(c[1], z_top), at(c[2], z_top), at(c[3], z_top)},
-                             ColourClass::kUnclassified, obj));
+    out->push_back(drawn_face({at(c[0], z_top), at(c[1], z_top), at(c[2], z_top), at(c[3], z_top)},
+                              ColourClass::kUnclassified, obj));
     ++added;
   }
   return added;

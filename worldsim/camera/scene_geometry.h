@@ -38,6 +38,8 @@ struct Face {
   std::array<Vec3, 4> corners_m;
   ColourClass colour = ColourClass::kUnclassified;
   uint8_t object = object_id::kNone;
+  // Set by make_face() (static faces, beacon bases); zero on faces that are
+  // only drawn (beacon bands, robot faces).
   Vec3 centre_m;
   Vec3 normal;  // unit; sign arbitrary for two-sided faces
 };
@@ -54,12 +56,14 @@ struct StaticScene {
 StaticScene build_static_scene(const FieldModel& field);
 
 // The three stacked rectangles of beacon `index`, facing the camera at
-// camera_m (order: base, bottom band, top band).
+// camera_m (order: base, bottom band, top band); the base has its centre
+// (the beacon's depth key) and normal, the bands neither.
 std::array<Face, 3> beacon_faces(const FieldModel& field, int index, const Vec3& camera_m);
 
 // The visible faces of a robot body seen from camera_m: for each side that
 // faces the camera a dark lower part and the uniform band, plus the top if
-// the camera is above it. Appends to out; returns the number appended.
+// the camera is above it, without centres or normals. Appends to out;
+// returns the number appended.
 int robot_faces(const BodyDef& body, RobotId id, const Pose2D& pose, const Vec3& camera_m, std::vector<Face>* out);
 
 // Distance from camera_m (horizontally) to the nearest point of a robot's
