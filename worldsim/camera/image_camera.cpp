@@ -295,14 +295,15 @@ int ImageCamera::elevation_bin(double elevation_rad) {
 }
 
 inline int ImageCamera::azimuth_block(double azimuth_rad) {
-  // floor() and the wrap to 0..kHallAzimuthBins-1 by compares: the unwrapped
-  // azimuth stays within a few turns, and int truncation is exact floor
-  // once corrected downwards for negative non-integers.
+  // floor() by int truncation, corrected downwards for negative
+  // non-integers; the wrap to 0..kHallAzimuthBins-1 only off the first turn.
   const double x = (azimuth_rad + kPiD) * (kHallAzimuthBins / (2 * kPiD));
   int a = static_cast<int>(x);
   a -= static_cast<double>(a) > x;
-  while (a >= kHallAzimuthBins) a -= kHallAzimuthBins;
-  while (a < 0) a += kHallAzimuthBins;
+  if (a < 0 || a >= kHallAzimuthBins) {
+    a %= kHallAzimuthBins;
+    if (a < 0) a += kHallAzimuthBins;
+  }
   return a;
 }
 
