@@ -80,6 +80,11 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
   sub.add_option("--max-restarts", o.max_restarts,
                  "restarts per process per match; one more failure aborts the match")
       ->capture_default_str();
+  sub.add_option("--fresh-starts", o.fresh_starts,
+                 "a start that fails before tick 0 (not every process answered its handshake in time) stops\n"
+                 "every process and starts the match again from nothing, at most this often (docs/reliability.md)")
+      ->check(CLI::Range(0, 10))
+      ->capture_default_str();
   sub.add_option("--restart-backoff-ms", o.restart_backoff_ms,
                  "wait before a restart, doubled for each further restart of the same process")
       ->capture_default_str();
@@ -311,6 +316,7 @@ int run_match(MatchOptions o) {
   // Every process gives a silent peer peer_timeout_s; twice that and more
   // without a tick means no restart is going to help.
   so.stall_limit = std::chrono::seconds(2 * o.peer_timeout_s + 30);
+  so.max_fresh_starts = o.fresh_starts;
   Supervisor sup(procs, monitor, so, match_processes(o, referee_result, logs_dir), faults, wall_start);
 
   bool interrupted = false;
@@ -368,6 +374,7 @@ int run_match(MatchOptions o) {
   f.events = monitor.events();
   f.processes = sup.processes();
   f.restarts = sup.restarts();
+  f.fresh_starts = sup.fresh_starts();
   f.faults = sup.faults();
   f.timing = collect_timing(logs_dir);
   const bool referee_finished = !referee.is_discarded() && referee.value("status", "") == "finished";

@@ -57,6 +57,7 @@ struct MatchOptions {
   // Supervision (restart_policy.h) and faults (fault_schedule.h).
   std::string restart = "on-failure";   // on-failure | never
   int max_restarts = 3;                 // per process per match
+  int fresh_starts = 2;                 // a start failed before tick 0 is done again at most this often
   int restart_backoff_ms = 100;         // doubled per restart of the same process
   int peer_timeout_s = 30;              // every process's --peer-timeout-s
   std::string bin_dir;                  // worldsim, referee, robot; default: beside `legged`

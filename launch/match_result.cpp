@@ -118,6 +118,11 @@ json assemble_result(const json& referee_result, const MatchFacts& f) {
   json faults = json::array();
   for (const FaultRecord& x : f.faults) faults.push_back(fault_json(x));
   r["faults"] = faults;
+  if (!f.fresh_starts.empty()) {
+    json fresh = json::array();
+    for (const FreshStartRecord& x : f.fresh_starts) fresh.push_back({{"process", x.process}, {"how", x.how}, {"wall_s", x.wall_s}});
+    r["fresh_starts"] = fresh;
+  }
   r["supervisor"] = {{"restart", restart_mode_name(f.policy.mode)},
                      {"max_restarts", f.policy.max_restarts},
                      {"restart_backoff_ms", f.policy.backoff_ms}};

@@ -31,6 +31,10 @@
 //                     (--kill|--freeze|--chaos), "at_tick_seen" (null: it never
 //                     fired), "wall_s", and for a freeze "freeze_ms",
 //                     "continued_wall_s"}
+//   "fresh_starts"    (only when there were any) [{"process", "how", "wall_s"}]:
+//                     starts that failed before tick 0 (the world's or the
+//                     referee's start handshake) after which every process
+//                     was stopped and the match started again from nothing
 //   "supervisor"      {"restart","max_restarts","restart_backoff_ms"}
 //   "timing", "wall_s", "domain"
 #pragma once
@@ -100,6 +104,13 @@ struct ProcessRecord {
   int restarts = 0;
 };
 
+// A start that failed before tick 0, and was done again from nothing.
+struct FreshStartRecord {
+  std::string process;  // the process whose failure ended the start, as ProcessRecord names it
+  std::string how;      // describe_exit(): "exited with code 1", ...
+  double wall_s = 0.0;  // noticed, wall seconds since the match started
+};
+
 struct MatchFacts {
   std::string home, away, camera;
   uint64_t seed = 0;
@@ -114,6 +125,7 @@ struct MatchFacts {
   std::vector<ProcessRecord> processes;
   std::vector<RestartRecord> restarts;
   std::vector<FaultRecord> faults;
+  std::vector<FreshStartRecord> fresh_starts;
   RestartPolicy policy;
   nlohmann::json timing = nlohmann::json::object();
 };

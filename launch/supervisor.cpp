@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/cli/cli_support.h"
+
 namespace legged::launch {
 
 using std::chrono::milliseconds;
@@ -82,6 +84,10 @@ Supervisor::State Supervisor::step() {
       continue;
     }
     if (clean) continue;  // ended by itself
+    if (failed_start(c)) {
+      start_afresh(*s, c, now);
+      break;  // every child was stopped and started again: the rest of this poll is of the old ones
+    }
     on_death(*s, c, now);
   }
   if (state_ != State::kPlaying) return state_;
@@ -92,6 +98,47 @@ Supervisor::State Supervisor::step() {
   continue_frozen(now, false);
   watch_progress(now);
   return state_;
+}
+
+bool Supervisor::failed_start(const ChildProcess& c) const {
+  // Bad input (exit 2) fails the same way every time; --restart never restarts nothing.
+  const bool bad_input = c.term_signal == 0 && c.exit_code == cli::kExitBadInput;
+  return state_ == State::kPlaying && monitor_.latest().tick < 0 && !bad_input &&
+         o_.policy.mode != RestartMode::kNever && static_cast<int>(fresh_starts_.size()) < o_.max_fresh_starts;
+}
+
+void Supervisor::start_afresh(const Slot& s, const ChildProcess& c, Clock::time_point now) {
+  FreshStartRecord r;
+  r.process = s.spec.label;
+  r.how = describe_exit(c.exit_code, c.term_signal);
+  r.wall_s = wall_s(now);
+  fresh_starts_.push_back(r);
+  monitor_.note("match: " + r.process + " " + r.how + " before tick 0: the start failed; stopping every process " +
+                "and starting the match again from nothing (fresh start " + std::to_string(fresh_starts_.size()) +
+                " of at most " + std::to_string(o_.max_fresh_starts) + ")");
+  procs_.stop_all();
+  for (Slot& x : slots_) {
+    x.restarts = 0;
+    x.restart_at.reset();
+    x.pending_record.reset();
+    x.lost_at_end = false;
+    x.open_loss.reset();
+    if (!x.spec.log_path.empty()) {
+      std::ofstream log(x.spec.log_path, std::ios::app);
+      log << "=== legged match: fresh start " << fresh_starts_.size() << " (" << r.process << " " << r.how
+          << " before tick 0) ===\n";
+    }
+  }
+  restarts_.clear();
+  lost_.clear();
+  progress_tick_ = -2;
+  progress_at_ = now;
+  for (const Slot& x : slots_) {
+    if (Status st = procs_.spawn(x.spec.label, x.spec.argv, x.spec.log_path, true); !st.ok()) {
+      abort(x.spec.label + ": fresh start failed: " + st.message(), x.spec.label);
+      return;
+    }
+  }
 }
 
 void Supervisor::on_death(Slot& s, const ChildProcess& c, Clock::time_point now) {

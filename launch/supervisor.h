@@ -27,6 +27,16 @@
 //   after its milliseconds.
 // - watchdog: no new GameState tick for `stall_limit` (while nothing is
 //   frozen or waiting to restart) aborts the match: never a silent hang.
+// - a start that fails: a process failing before any GameState of tick 0
+//   or later was seen (the world gives up when not every process answered
+//   its start handshake in time; a robot or the referee when the world
+//   never came) is not restarted as a reboot. Nothing has been decided
+//   before tick 0, so every process is stopped and the whole match is
+//   started again from nothing, as the first time (FreshStartRecord), at
+//   most `max_fresh_starts` times; the match is then the seed's, as if the
+//   first start had worked. Not for bad input (exit 2: it fails the same
+//   way again) nor with --restart never. Other failures, and those after,
+//   are losses as above.
 //
 // After kRefereeDone or kAborted, step() does nothing more; finish() or
 // ChildProcesses::stop_all() ends the rest.
@@ -60,6 +70,7 @@ struct SupervisorOptions {
   RestartPolicy policy;
   std::chrono::milliseconds lost_resend{500};
   std::chrono::milliseconds stall_limit{90'000};
+  int max_fresh_starts = 2;
 };
 
 class Supervisor {
@@ -90,6 +101,7 @@ class Supervisor {
   const std::string& failed_log_tail() const { return failed_log_tail_; }
   const std::vector<RestartRecord>& restarts() const { return restarts_; }
   const std::vector<FaultRecord>& faults() const { return faults_; }
+  const std::vector<FreshStartRecord>& fresh_starts() const { return fresh_starts_; }
   // One per process, its last incarnation.
   std::vector<ProcessRecord> processes() const;
   // True when every process that ran at the final whistle exited 0 (a
@@ -116,6 +128,9 @@ class Supervisor {
   Slot* slot_of_label(const std::string& label);
   double wall_s(Clock::time_point t) const;
   void on_death(Slot& s, const ChildProcess& c, Clock::time_point now);
+  // A failure before tick 0 that a fresh start answers.
+  bool failed_start(const ChildProcess& c) const;
+  void start_afresh(const Slot& s, const ChildProcess& c, Clock::time_point now);
   void restart_due(Clock::time_point now);
   void report_losses(Clock::time_point now);
   void scan_events(Clock::time_point now);
@@ -130,6 +145,7 @@ class Supervisor {
   std::vector<FaultRecord> faults_;
   std::vector<std::optional<Clock::time_point>> continue_at_;  // per fault: a freeze to continue then
   std::vector<RestartRecord> restarts_;
+  std::vector<FreshStartRecord> fresh_starts_;
   std::vector<LostReport> lost_;
   size_t events_seen_ = 0;
   Clock::time_point start_;

@@ -1,9 +1,14 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   legged-league OPT-IN profile for running processes on several hosts of a
-  LAN (one robot per host, say). It uses Fast DDS's builtin transports and
-  multicast discovery, so traffic leaves this machine: never use it in tests.
-  Select it with --dds-profile configs/dds/lan.xml or LEGGED_DDS_PROFILE.
+  LAN (one robot per host, say). It uses UDPv4 alone, with Fast DDS's
+  default multicast discovery, so traffic leaves this machine: use it in
+  tests only inside network namespaces of the test's own (the multi-host
+  test). Select it with --dds-profile configs/dds/lan.xml or
+  LEGGED_DDS_PROFILE. No shared-memory transport: it carries nothing
+  between hosts, and with it the processes of a multi-host test, whose
+  namespaces share one /dev/shm, talked through shared memory beside UDP,
+  and secure handshakes were lost there (docs/security.md).
   The topic QoS profiles are those of loopback.xml, except that the
   per-tick topics (SensorFrame, ActuatorCommand, WorldTruth) stay RELIABLE
   and without data sharing: between hosts samples go over the network,
@@ -25,9 +30,18 @@
     <intraprocess_delivery>OFF</intraprocess_delivery>
   </library_settings>
   <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>legged_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
     <participant profile_name="legged_participant" is_default_profile="true">
       <rtps>
-        <useBuiltinTransports>true</useBuiltinTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>legged_udp</transport_id>
+        </userTransports>
       </rtps>
     </participant>
     <data_writer profile_name="sensor_frame_writer">

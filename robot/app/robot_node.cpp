@@ -132,6 +132,13 @@ class RobotLoop {
                                cli::kExitFailed);
         break;
       }
+      if (team_start_failed_) {
+        exit_code_ = cli::fail("robot " + o_.id.name() + ": the whole team's message endpoints did not match within " +
+                                   std::to_string(std::chrono::duration_cast<std::chrono::seconds>(kTeamMatchHold).count()) +
+                                   " s: this start failed",
+                               cli::kExitFailed);
+        break;
+      }
       if (o_.incarnation > 0 && last_tick_ < 0 && !frame_pending_ && Clock::now() - last_hello_ > milliseconds(100) &&
           team_may_start()) {
         // A rebooted robot mid-match: the world sends no start probe any
@@ -279,16 +286,23 @@ class RobotLoop {
   // Before the first frame: the hello is said once the whole
   // team's message endpoints have matched (with DDS-Security, once every
   // teammate is authenticated), so that no teammate's report of the first
-  // ticks is lost to a handshake still under way. After kTeamMatchHold the
-  // robot answers anyway: a teammate that never comes is counted silent
-  // by the team channel, as in any match. Under mu_ (the frame callback's
-  // start probes, or a rebooted robot's loop); it takes only the team
-  // channel's own lock besides.
+  // ticks is lost to a handshake still under way. After kTeamMatchHold a
+  // first start has failed: the robot never says hello and the main loop
+  // exits with an error, so that the supervisor starts the whole match
+  // again (nothing is decided before tick 0; launch/supervisor.h). A
+  // rebooted robot answers anyway: its match is under way, and a teammate
+  // that never comes is counted silent by the team channel, as in any
+  // match. Under mu_ (the frame callback's start probes, or a rebooted
+  // robot's loop); it takes only the team channel's own lock besides.
   bool team_may_start() {
     if (!team_ || team_->whole_team_matched()) return true;
     const auto now = Clock::now();
     if (!team_hold_since_) team_hold_since_ = now;
     if (now - *team_hold_since_ < kTeamMatchHold) return false;
+    if (o_.incarnation == 0) {
+      team_start_failed_ = true;
+      return false;
+    }
     if (!team_hold_given_up_) {
       team_hold_given_up_ = true;
       std::fprintf(stderr, "robot %s: the whole team's message endpoints did not match within %lld s; starting anyway\n",
@@ -329,6 +343,7 @@ class RobotLoop {
   static constexpr std::chrono::seconds kTeamMatchHold{20};
   std::optional<Clock::time_point> team_hold_since_;  // the first probe that found the team unmatched
   bool team_hold_given_up_ = false;
+  bool team_start_failed_ = false;  // a first start whose team never matched: the main loop exits
   const Clock::time_point started_;
   const Clock::time_point looping_at_ = Clock::now();
   std::optional<Clock::time_point> first_frame_at_;  // of a pending frame: mu_

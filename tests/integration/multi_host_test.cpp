@@ -3,9 +3,10 @@
 // second, the blue robots on a third, over UDP with configs/dds/lan.xml
 // (multicast discovery inside the namespaces), and an intruder on a
 // fourth. The lockstep makes the match independent of the transport, so
-// it must equal the same seed on one host's loopback. Plain, the intruder
-// reads the blue team's messages (the threat); with --secure it matches
-// nothing and its RefereeCommands never reach the referee. Nothing is sent
+// it must equal the same seed on one host's loopback, plain and with
+// --secure. Plain, the intruder reads the blue team's messages (the
+// threat); with --secure it matches nothing and its RefereeCommands never
+// reach the referee. Nothing is sent
 // on the machine's own interfaces, and the namespaces are gone afterwards.
 // Skipped, saying why, when this process may not create namespaces.
 #include <gtest/gtest.h>
@@ -59,7 +60,8 @@ LanRun play_on_lan(const NetnsLan& lan, const std::string& dir, const std::strin
   const std::string bin = LEGGED_BIN_DIR, lan_xml = std::string(LEGGED_SOURCE_DIR) + "/configs/dds/lan.xml";
   std::string secure = keys.empty() ? "" : " --secure --keys-dir " + keys;
   const std::string match = "timeout 300 ip netns exec " + lan.ns("world") + " " + bin +
-                            "/legged match --half 10 --seed 3 --camera blobs --domain " + std::to_string(domain) +
+                            "/legged match --half 10 --seed 3 --camera blobs --tick-timeout-ms 10000 --fresh-starts 5 --domain " +
+                            std::to_string(domain) +
                             " --bin-dir " + dir + "/wrappers --dds-profile " + lan_xml + " --quiet --result " + dir +
                             "/" + name + ".json" + secure + " > " + dir + "/" + name + ".log 2>&1";
   auto intruder = [&](const std::string& what, const std::string& log) {
@@ -121,22 +123,29 @@ TEST(MultiHost, MatchAcrossThreeNamespacesEqualsLoopbackAndKeepsTheIntruderOutWh
     EXPECT_GT(lan.tx_packets("blue"), 1000);
     EXPECT_GT(plain.intruder_read.value("samples", 0), 0) << plain.intruder_read;
 
-    // Secure: what is asserted is that the intruder gets nothing and
-    // commands nothing. Whether the secure match itself ends cleanly and is
-    // the seed's is reported, not asserted: across the namespaces it is not
-    // yet reliable (a team endpoint still authenticating at tick 0, a
-    // participant matching late; docs/security.md, "Several hosts").
+    // Secure: the intruder gets nothing and commands nothing, and the match
+    // is still the seed's. A start whose handshakes did not all complete
+    // in time is done again from nothing (--fresh-starts, launch/supervisor.h):
+    // that keeps the match the seed's; a restart would not.
     const LanRun secure = play_on_lan(lan, dir, "lan-secure", test_domain(2), dir + "/keys");
+    EXPECT_EQ(secure.exit_code, 0) << read_text(dir + "/lan-secure.log");
+    EXPECT_EQ(secure.result["status"], "finished");
+    EXPECT_EQ(secure.result["truth_hash"], reference["truth_hash"]);
+    EXPECT_EQ(secure.result["events"], reference["events"]);
+    EXPECT_TRUE(secure.result["restarts"].empty()) << secure.result["restarts"];
     EXPECT_EQ(secure.intruder_read["matched"], 0) << secure.intruder_read;
     EXPECT_EQ(secure.intruder_read["samples"], 0);
     EXPECT_EQ(secure.intruder_write["matched"], 0) << secure.intruder_write;
     for (const auto& c : secure.result["commands"]) {
       EXPECT_EQ(c.value("command_id", "").rfind("probe/", 0), std::string::npos) << c;
     }
-    std::printf("multi-host: secure LAN exit %d, status %s, truth_hash %s, loopback %s, restarts %zu\n",
+    const auto count = [&](const char* key) {
+      return secure.result.is_object() && secure.result.contains(key) ? secure.result[key].size() : 0;
+    };
+    std::printf("multi-host: secure LAN exit %d, status %s, truth_hash %s, loopback %s, restarts %zu, fresh starts %zu\n",
                 secure.exit_code, secure.result.value("status", "none").c_str(),
                 secure.result.value("truth_hash", "none").c_str(), reference.value("truth_hash", "none").c_str(),
-                secure.result.is_object() && secure.result.contains("restarts") ? secure.result["restarts"].size() : 0);
+                count("restarts"), count("fresh_starts"));
     const std::vector<std::string> left = lan.existing();
     EXPECT_EQ(left.size(), 5u);
   }

@@ -1,7 +1,8 @@
 // The supervisor over stand-in processes (small shell scripts, no match):
 // who is restarted with which arguments, after which back-off, and when the
 // match is aborted. The monitor joins an otherwise idle DDS domain, so no
-// GameState arrives and no fault fires.
+// GameState arrives and no fault fires: every failure is before tick 0, so
+// the tests of losses turn fresh starts off (max_fresh_starts = 0).
 #include "launch/supervisor.h"
 
 #include <gtest/gtest.h>
@@ -72,6 +73,7 @@ class SupervisorTest : public ::testing::Test {
 
 TEST_F(SupervisorTest, TheRefereeEndingCleanlyEndsTheMatchAndCleanExitsAreLeftAlone) {
   SupervisorOptions o;
+  o.max_fresh_starts = 0;
   Supervisor s(procs_, *monitor_, o,
                {process("worldsim", "worldsim", "exit 0"), process("referee", "referee", "sleep 0.3; exit 0")}, {},
                std::chrono::steady_clock::now());
@@ -90,6 +92,7 @@ TEST_F(SupervisorTest, TheRefereeEndingCleanlyEndsTheMatchAndCleanExitsAreLeftAl
 
 TEST_F(SupervisorTest, AFailingProcessIsRestartedWithResumeUntilTheLimitThenTheMatchAborts) {
   SupervisorOptions o;
+  o.max_fresh_starts = 0;
   o.policy = {RestartMode::kOnFailure, 2, 20};
   const auto start = std::chrono::steady_clock::now();
   Supervisor s(procs_, *monitor_, o,
@@ -129,6 +132,7 @@ TEST_F(SupervisorTest, AFailingProcessIsRestartedWithResumeUntilTheLimitThenTheM
 
 TEST_F(SupervisorTest, ARestartedRobotGetsItsIncarnationAndItsLossIsKept) {
   SupervisorOptions o;
+  o.max_fresh_starts = 0;
   o.policy = {RestartMode::kOnFailure, 3, 0};
   // Killed by a signal the first time, then it runs.
   const std::string body = "[ -e " + dir_ + "/once ] && exec sleep 30\ntouch " + dir_ + "/once\nkill -9 $$";
@@ -159,6 +163,7 @@ TEST_F(SupervisorTest, ARestartedRobotGetsItsIncarnationAndItsLossIsKept) {
 
 TEST_F(SupervisorTest, RestartNeverAbortsAtTheFirstFailure) {
   SupervisorOptions o;
+  o.max_fresh_starts = 0;
   o.policy = {RestartMode::kNever, 3, 0};
   Supervisor s(procs_, *monitor_, o,
                {process("referee", "referee", "sleep 30"), process("red-1", "robot red-1", "exit 1", true)}, {},
@@ -173,6 +178,7 @@ TEST_F(SupervisorTest, RestartNeverAbortsAtTheFirstFailure) {
 
 TEST_F(SupervisorTest, NoTickForTheStallLimitAbortsTheMatch) {
   SupervisorOptions o;
+  o.max_fresh_starts = 0;
   o.stall_limit = milliseconds(300);
   Supervisor s(procs_, *monitor_, o, {process("referee", "referee", "sleep 30")}, {},
                std::chrono::steady_clock::now());
@@ -181,6 +187,70 @@ TEST_F(SupervisorTest, NoTickForTheStallLimitAbortsTheMatch) {
   procs_.stop_all(milliseconds(2000));
   EXPECT_NE(s.aborted_reason().find("no progress"), std::string::npos) << s.aborted_reason();
   EXPECT_EQ(s.failed_process(), "");
+}
+
+TEST_F(SupervisorTest, AStartThatFailsBeforeTickZeroStartsEveryProcessAgainFromNothing) {
+  SupervisorOptions o;
+  o.policy = {RestartMode::kOnFailure, 3, 0};
+  o.max_fresh_starts = 2;
+  // The world fails its first start (as when not every process answered its
+  // handshake in time), then runs.
+  const std::string world = "[ -e " + dir_ + "/once ] && exec sleep 30\ntouch " + dir_ + "/once\nexit 1";
+  Supervisor s(procs_, *monitor_, o,
+               {process("worldsim", "worldsim", world), process("referee", "referee", "sleep 30"),
+                process("blue-2", "robot blue-2", "sleep 30", true)},
+               {}, std::chrono::steady_clock::now());
+  ASSERT_TRUE(s.start_all().ok());
+  const auto end = std::chrono::steady_clock::now() + milliseconds(8000);
+  while ((args_of("referee").size() < 2 || args_of("blue-2").size() < 2) && std::chrono::steady_clock::now() < end) {
+    ASSERT_EQ(s.step(), Supervisor::State::kPlaying);
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  // Every process started twice with its first arguments: no --resume, no incarnation.
+  for (const char* name : {"worldsim", "referee", "blue-2"}) {
+    const auto args = args_of(name);
+    ASSERT_EQ(args.size(), 2u) << name;
+    EXPECT_EQ(args[0], "--first") << name;
+    EXPECT_EQ(args[1], "--first") << name;
+  }
+  ASSERT_EQ(s.fresh_starts().size(), 1u);
+  EXPECT_EQ(s.fresh_starts()[0].process, "worldsim");
+  EXPECT_EQ(s.fresh_starts()[0].how, "exited with code 1");
+  EXPECT_TRUE(s.restarts().empty());  // a fresh start is no loss
+  std::ifstream log(dir_ + "/referee.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("=== legged match: fresh start 1 (worldsim exited with code 1 before tick 0) ==="),
+            std::string::npos) << text;
+  s.abort("interrupted", "");
+  procs_.stop_all(milliseconds(2000));
+}
+
+TEST_F(SupervisorTest, FreshStartsAreBoundedAndNotForBadInputThenFailuresAreLosses) {
+  SupervisorOptions o;
+  o.policy = {RestartMode::kOnFailure, 1, 0};
+  o.max_fresh_starts = 1;
+  {
+    Supervisor s(procs_, *monitor_, o, {process("worldsim", "worldsim", "exit 1"), process("referee", "referee", "sleep 30")},
+                 {}, std::chrono::steady_clock::now());
+    ASSERT_TRUE(s.start_all().ok());
+    EXPECT_EQ(run(s, milliseconds(8000)), Supervisor::State::kAborted);
+    procs_.stop_all(milliseconds(2000));
+    EXPECT_EQ(s.fresh_starts().size(), 1u);
+    // After the fresh start: one restart with --resume, then the limit.
+    const auto args = args_of("worldsim");
+    ASSERT_EQ(args.size(), 3u);
+    EXPECT_EQ(args[1], "--first");
+    EXPECT_EQ(args[2], "--first --resume --incarnation 1");
+  }
+  std::filesystem::remove(dir_ + "/worldsim.args");
+  Supervisor bad(procs_, *monitor_, o, {process("worldsim", "worldsim", "exit 2"), process("referee", "referee", "sleep 30")},
+                 {}, std::chrono::steady_clock::now());
+  ASSERT_TRUE(bad.start_all().ok());
+  EXPECT_EQ(run(bad, milliseconds(8000)), Supervisor::State::kAborted);
+  procs_.stop_all(milliseconds(2000));
+  EXPECT_TRUE(bad.fresh_starts().empty());
+  EXPECT_EQ(args_of("worldsim").front(), "--first");
+  EXPECT_EQ(args_of("worldsim").size(), 2u);  // the first start and one restart: no fresh start
 }
 
 }  // namespace
