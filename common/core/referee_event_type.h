@@ -25,6 +25,8 @@
 #include <optional>
 #include <string_view>
 
+#include "common/core/enum_names.h"
+
 namespace legged {
 
 enum class RefereeEventType : uint8_t {
@@ -91,10 +93,7 @@ inline constexpr const char* referee_event_type_name(RefereeEventType t) {
 // The kind a name stands for (exact, case-sensitive); nullopt for any other
 // string.
 inline constexpr std::optional<RefereeEventType> referee_event_type_from_name(std::string_view name) {
-  for (RefereeEventType t : kRefereeEventTypes) {
-    if (name == referee_event_type_name(t)) return t;
-  }
-  return std::nullopt;
+  return enum_from_name(kRefereeEventTypes, referee_event_type_name, name);
 }
 
 // The answer to a command: kApplied or kRejected.

@@ -28,6 +28,8 @@
 #include <optional>
 #include <string_view>
 
+#include "common/core/enum_names.h"
+
 namespace legged::robot {
 
 enum class Skill : uint8_t {
@@ -100,10 +102,7 @@ inline constexpr const char* skill_name(Skill s) {
 
 // The skill a name stands for (exact); nullopt for any other string.
 inline constexpr std::optional<Skill> skill_from_name(std::string_view name) {
-  for (Skill s : kSkills) {
-    if (name == skill_name(s)) return s;
-  }
-  return std::nullopt;
+  return enum_from_name(kSkills, skill_name, name);
 }
 
 // SimpleBehaviour's skills that go for the ball (teamcomm::Intention::kGoingForBall).
