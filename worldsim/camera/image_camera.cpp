@@ -262,6 +262,12 @@ ImageCamera::ImageCamera(const FieldModel& field, const RobotModel& model, const
     }
   }
 
+  const int w = def_.width_px;
+  hall_ray_x_.resize(static_cast<size_t>((w - 1) / kHallStep + 2));
+  for (size_t q = 0; q < hall_ray_x_.size(); ++q) {
+    hall_ray_x_[q] = (static_cast<int>(q) * kHallStep + 0.5 - w / 2.0) / pinhole_.fx;
+  }
+
   // elevation_bin() is non-decreasing (each floating operation in it is),
   // so a bin starts at one double: hall_index() compares with those.
   for (int b = 1; b < kHallElevationBins; ++b) {
@@ -344,11 +350,7 @@ YuvFrame ImageCamera::render(const Scene& scene, int viewer_wire_id, uint64_t se
   const RowBlur blur(w, blurred ? blur_px : 1.0);
   const int pad = blurred ? blur.pad : 0;
 
-  // The hall's azimuth and elevation are sampled every kHallStep columns of
-  // a row and interpolated between: exact enough for blocks of 3 x 6
-  // degrees, and a quarter of the trigonometry.
-  constexpr int kHallStep = 4;
-  const int samples = (w - 1) / kHallStep + 2;
+  const int samples = static_cast<int>(hall_ray_x_.size());
   // Scratch, in floats: the painted row as F4 pixels with the blur's pads,
   // the blur's prefix sums, the row as packed Y, U, V floats.
   const size_t px_floats = 4 * static_cast<size_t>(w + 2 * pad) + 4;
@@ -382,7 +384,7 @@ YuvFrame ImageCamera::render(const Scene& scene, int viewer_wire_id, uint64_t se
     bool sampled = false;  // the row's hall samples, made at its first hall pixel
     auto sample_row = [&] {
       for (int q = 0; q < samples; ++q) {
-        const double ray_x = (q * kHallStep + 0.5 - w / 2.0) / pinhole_.fx;
+        const double ray_x = hall_ray_x_[static_cast<size_t>(q)];
         const Vec3 d{r.m[0] * ray_x + r.m[1] * ray_y + r.m[2], r.m[3] * ray_x + r.m[4] * ray_y + r.m[5],
                      r.m[6] * ray_x + r.m[7] * ray_y + r.m[8]};
         double a = fast_atan2(d.y, d.x);

@@ -95,6 +95,10 @@ class ImageCamera {
   static constexpr int kHallAzimuthBins = 120;  // 3 degrees each
   static constexpr int kHallElevationBins = 16;  // 6 degrees each, from -30 degrees up
   static constexpr int kNoiseTableSize = 4096;
+  // The hall's azimuth and elevation are sampled every kHallStep columns of
+  // a row and interpolated between: exact enough for blocks of 3 x 6
+  // degrees, and a quarter of the trigonometry.
+  static constexpr int kHallStep = 4;
 
   Yuv lit(Yuv c) const;
   // The hall's block of an (unwrapped) azimuth, 0..kHallAzimuthBins-1, and
@@ -115,7 +119,8 @@ class ImageCamera {
   std::array<std::array<float, 4>, kHallAzimuthBins * kHallElevationBins> hall_{};
   // The smallest elevation (radians) of each elevation block ([0]: -inf).
   std::array<double, kHallElevationBins> elevation_threshold_{};
-  std::array<float, kNoiseTableSize> noise_{};  // noise_sigma * a unit normal deviate, Y/U/V units
+  std::array<float, kNoiseTableSize> noise_{};
+  std::vector<double> hall_ray_x_;  // per hall sample: the ray's x at z = 1, column q * kHallStep + 0.5  // noise_sigma * a unit normal deviate, Y/U/V units
 };
 
 }  // namespace legged::worldsim
