@@ -88,6 +88,9 @@ identities:
       - topics: [legged/GameState, legged/WorldControl, legged/RefereeEvent, legged/TournamentState]
     subscribe:
       - topics: [legged/WorldTruth, legged/RefereeCommand]
+      # The match log (--log) records each robot's belief.
+      - topics: [legged/RobotStatus]
+        partitions: *robots
   # One identity per robot, robot-${robot}: ${robot} is its partition
   # (red-1), ${team} its team (red).
   robot:

@@ -135,6 +135,13 @@ int run_keys(KeysOptions o) {
     fs::remove_all(fresh, ec);
     return cli::fail(s, cli::kExitFailed);
   }
+  // The policy the documents were made from, byte for byte: ./run makes the
+  // keys again when configs/security/policy.yaml no longer equals it.
+  fs::copy_file(o.policy, fresh / "policy.yaml", ec);
+  if (ec) {
+    fs::remove_all(fresh, ec);
+    return cli::fail("--policy: cannot copy " + o.policy + " into the keys: " + ec.message(), cli::kExitFailed);
+  }
   if (fs::exists(dir)) fs::rename(dir, old, ec);
   if (!ec) fs::rename(fresh, dir, ec);
   if (ec) return cli::fail("--dir: cannot put the new keys in place at " + dir.string() + ": " + ec.message(),
