@@ -269,7 +269,7 @@ ImageCamera::ImageCamera(const FieldModel& field, const RobotModel& model, const
   }
 
   // elevation_bin() is non-decreasing (each floating operation in it is),
-  // so a bin starts at one double: hall_index() compares with those.
+  // so a bin starts at one double: elevation_block() compares with those.
   for (int b = 1; b < kHallElevationBins; ++b) {
     elevation_threshold_[b] = first_at_least(elevation_bin, b, -kPiD, kPiD);
   }

@@ -119,8 +119,10 @@ class ImageCamera {
   std::array<std::array<float, 4>, kHallAzimuthBins * kHallElevationBins> hall_{};
   // The smallest elevation (radians) of each elevation block ([0]: -inf).
   std::array<double, kHallElevationBins> elevation_threshold_{};
-  std::array<float, kNoiseTableSize> noise_{};
-  std::vector<double> hall_ray_x_;  // per hall sample: the ray's x at z = 1, column q * kHallStep + 0.5  // noise_sigma * a unit normal deviate, Y/U/V units
+  std::array<float, kNoiseTableSize> noise_{};  // noise_sigma * a unit normal deviate, Y/U/V units
+  // Per hall sample q: the camera ray's x at z = 1 through column
+  // q * kHallStep + 0.5 (pixels; the row's last sample is past the edge).
+  std::vector<double> hall_ray_x_;
 };
 
 }  // namespace legged::worldsim
