@@ -20,7 +20,9 @@
 #include <memory>
 #include <thread>
 
+#include "common/config/config_paths.h"
 #include "common/dds/dds_context.h"
+#include "common/dds/security_settings.h"
 #include "common/dds/topics.h"
 #include "tests/integration/process_runner.h"
 #include "tournamentPubSubTypes.h"
@@ -38,6 +40,9 @@ constexpr const char* kProfile = "configs/dds/loopback.xml";
 class StateReader {
  public:
   explicit StateReader(int domain) {
+    // A viewer: under LEGGED_DDS_SECURE=1 it reads as the monitor identity.
+    const Status secure = dds::configure_security(dds::SecureOptions{}, config_dir(), dds::SecurityIdentity::monitor());
+    EXPECT_TRUE(secure.ok()) << secure.message();
     auto ctx = dds::DdsContext::create(domain, kProfile, "legged tournament test reader");
     EXPECT_TRUE(ctx.ok()) << ctx.status().message();
     if (!ctx.ok()) return;

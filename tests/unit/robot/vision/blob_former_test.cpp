@@ -14,6 +14,11 @@
 
 // Counts global allocations so a test can assert a call made none. Every
 // non-aligned form is replaced, so new and delete always pair malloc/free.
+// GCC, inlining these into gtest's `new Test` at -O2 with sanitizers, takes
+// the free() for a mismatch with the new-expression (-Wmismatched-new-delete):
+// a false alarm, since both sides are these functions.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
@@ -35,6 +40,7 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace legged::robot::vision {
 namespace {
