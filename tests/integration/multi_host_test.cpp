@@ -60,7 +60,7 @@ LanRun play_on_lan(const NetnsLan& lan, const std::string& dir, const std::strin
   const std::string bin = LEGGED_BIN_DIR, lan_xml = std::string(LEGGED_SOURCE_DIR) + "/configs/dds/lan.xml";
   std::string secure = keys.empty() ? "" : " --secure --keys-dir " + keys;
   const std::string match = "timeout 300 ip netns exec " + lan.ns("world") + " " + bin +
-                            "/legged match --half 10 --seed 3 --camera blobs --tick-timeout-ms 10000 --fresh-starts 5 --domain " +
+                            "/legged match --half 10 --seed 3 --camera blobs --tick-timeout-ms 10000 --fresh-starts 2 --domain " +
                             std::to_string(domain) +
                             " --bin-dir " + dir + "/wrappers --dds-profile " + lan_xml + " --quiet --result " + dir +
                             "/" + name + ".json" + secure + " > " + dir + "/" + name + ".log 2>&1";
