@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "common/core/hash.h"
+
 namespace legged::teamcomm {
 
 void DeliveryDigest::mix(uint64_t v) {
@@ -35,11 +37,7 @@ void DeliveryDigest::add(int64_t tick, const std::vector<TeamReport>& delivered)
   if (tick >= 0 && tick % kCheckpointTicks == 0) checkpoints_[tick] = hash_;
 }
 
-std::string DeliveryDigest::hex(uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
+std::string DeliveryDigest::hex(uint64_t v) { return hex64(v); }
 
 std::string DeliveryDigest::hex() const { return hex(hash_); }
 

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <string_view>
 
 namespace legged {
@@ -31,5 +33,12 @@ class Fnv1a64 {
  private:
   uint64_t h_ = 0xCBF29CE484222325ULL;
 };
+
+// A 64-bit hash as the result files write it: 16 lowercase hex digits.
+inline std::string hex64(uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
 
 }  // namespace legged

@@ -92,6 +92,14 @@ Status check_domain_id(int domain_id) {
   return Status::Ok();
 }
 
+bool participant_qos_from_profile(bool secure, fdds::DomainParticipantQos* qos) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (secure && factory->get_participant_qos_from_profile(kSecureParticipantProfile, *qos) == ReturnCode_t::RETCODE_OK) {
+    return true;
+  }
+  return factory->get_participant_qos_from_profile(kParticipantProfile, *qos) == ReturnCode_t::RETCODE_OK;
+}
+
 Expected<std::unique_ptr<DdsContext>> DdsContext::create(int domain_id, const std::string& profile_path,
                                                          const std::string& participant_name, int participant_id) {
   if (Status s = check_domain_id(domain_id); !s.ok()) return s;
@@ -110,12 +118,8 @@ Expected<std::unique_ptr<DdsContext>> DdsContext::create(int domain_id, const st
 
   const SecuritySettings& security = process_security();
   fdds::DomainParticipantQos qos;
-  // A secure participant takes the profile's secure variant where it has one.
-  if (!security.enabled ||
-      factory->get_participant_qos_from_profile(kSecureParticipantProfile, qos) != ReturnCode_t::RETCODE_OK) {
-    if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) != ReturnCode_t::RETCODE_OK) {
-      return Status::Error(profile_path + ": has no participant profile '" + kParticipantProfile + "'");
-    }
+  if (!participant_qos_from_profile(security.enabled, &qos)) {
+    return Status::Error(profile_path + ": has no participant profile '" + kParticipantProfile + "'");
   }
   qos.name(participant_name);
   if (participant_id >= 0) qos.wire_protocol().participant_id = participant_id;

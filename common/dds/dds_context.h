@@ -56,6 +56,11 @@ namespace legged::dds {
 inline constexpr const char* kParticipantProfile = "legged_participant";
 inline constexpr const char* kSecureParticipantProfile = "legged_participant_secure";
 
+// The participant QoS of the loaded profiles: kSecureParticipantProfile when
+// `secure` and the profiles have it, else kParticipantProfile. False when
+// neither is there. The profile file must be loaded first.
+bool participant_qos_from_profile(bool secure, eprosima::fastdds::dds::DomainParticipantQos* qos);
+
 constexpr int kMaxDomainId = 232;
 
 // The default profile file: $LEGGED_DDS_PROFILE, else configs/dds/loopback.xml.

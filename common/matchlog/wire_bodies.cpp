@@ -7,19 +7,11 @@
 #include <cstdlib>
 #include <string>
 
+#include "common/core/hash.h"
+
 namespace legged::matchlog {
 
 using nlohmann::json;
-
-namespace {
-
-std::string hex64(uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
-
-}  // namespace
 
 double log_number(double v) {
   const auto f = static_cast<float>(v);

@@ -16,9 +16,10 @@
 // or before; if the truths stop before the referee's last samples (the
 // world ended and its last truth was lost), it can show those too.
 //
-// Threading: every on_*() is O(log n) under one mutex (a sample copy;
-// events are deduplicated against a set of the few hundred a match has),
-// so a DDS receive thread never waits for more than another's copy.
+// Threading: every on_*() works under one mutex: a sample copy, an insert
+// into the waiting samples (linear in them: a few ticks' worth, at most
+// kMaxWaiting), and events deduplicated against a set of the few hundred a
+// match has; so a DDS receive thread never waits for long.
 // frame_if_newer() copies the samples out under the mutex and builds the
 // frame text (frame_shape.h) outside it.
 #pragma once

@@ -19,12 +19,6 @@ namespace {
 // The bodies of the log's records (common/matchlog/log_record.h gives
 // their shapes).
 
-std::string hex64(uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
-
 json meta_body(const MatchRecordDef& def, const RulesDef& rules) {
   return {{"home", def.home}, {"away", def.away}, {"seed", def.seed}, {"half_s", rules.half_s},
           {"camera", def.camera_mode}};

@@ -131,10 +131,7 @@ int main(int argc, char** argv) {
   // The transports of the secure match it probes: the profile's secure
   // variant where it has one (a real intruder picks what reaches its target).
   fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(legged::dds::kSecureParticipantProfile, qos) !=
-      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-    factory->get_participant_qos_from_profile(legged::dds::kParticipantProfile, qos);
-  }
+  legged::dds::participant_qos_from_profile(true, &qos);
   qos.name("security probe");
   if (!a.identity.empty()) {
     auto id = legged::dds::parse_identity(a.identity);

@@ -89,6 +89,17 @@ TEST(MatchResult, AFinishedMatchIsTheRefereesResultPlusTheSupervisorsRecord) {
   EXPECT_EQ(r["wall_s"], 12.5);
 }
 
+TEST(MatchResult, FreshStartsAreListedOnlyWhenThereWereAny) {
+  MatchFacts f = facts();
+  f.finished = true;
+  EXPECT_FALSE(assemble_result(referee_file("finished"), f).contains("fresh_starts"));
+  f.fresh_starts = {{"worldsim", "exited with code 1", 61.5}, {"robot blue-3", "exited with code 1", 83.0}};
+  const json r = assemble_result(referee_file("finished"), f);
+  ASSERT_EQ(r["fresh_starts"].size(), 2u);
+  EXPECT_EQ(r["fresh_starts"][0], json({{"process", "worldsim"}, {"how", "exited with code 1"}, {"wall_s", 61.5}}));
+  EXPECT_EQ(r["fresh_starts"][1]["process"], "robot blue-3");
+}
+
 TEST(MatchResult, AnAbortedMatchKeepsTheRefereesStoppedRecord) {
   MatchFacts f = facts();
   f.aborted_reason = "robot blue-2 exited with code 3 at tick 40; not restarted: restart limit 3 reached";
