@@ -135,17 +135,23 @@ TEST(FaultTolerance, AKilledWorldResumesAndTheMatchIsTheUndisturbedOne) {
 
 TEST(FaultTolerance, TheWorldKeepsTickingWhileARobotIsStopped) {
   const std::string dir = fresh_dir("robot_freeze");
-  // Stopped for 4 s of wall time, in 60 s halves (3,000 ticks): at the
-  // blob camera's pace the world plays far more than the 25 missed ticks
-  // that make it inactive, and the match is still on when it goes on.
-  const json r = play(dir, "r", 5, 3, {"--freeze", "blue-3@200:4000"}, "60");
+  // Stopped for 2.5 s of wall time, in 120 s halves (6,300 ticks). The
+  // world gives up on it after --tick-timeout-ms (300 ms), its teammates
+  // after their 1 s wait for its report; for the rest of the stop the world
+  // plays on at the blob camera's pace, far more than the 25 missed ticks
+  // that make it inactive, and the match is still on when it goes on
+  // (at most ~1,500 ticks/s: docs/performance.md). A stop much longer than
+  // the DDS shared-memory watchdog tolerates is another case
+  // (docs/reliability.md, "A robot stopped for seconds").
+  const json r = play(dir, "r", 5, 3, {"--freeze", "blue-3@200:2500", "--tick-timeout-ms", "300", "--teamcomm-away", "off"}, "120");
   ASSERT_FALSE(r.is_discarded());
   EXPECT_EQ(r["status"], "finished");
   const auto inactive = events_of(r, "robot_inactive");
   const auto active = events_of(r, "robot_active");
-  ASSERT_EQ(inactive.size(), 1u) << r["events"].dump();
-  ASSERT_EQ(active.size(), 1u) << r["events"].dump();
+  ASSERT_EQ(inactive.size(), 1u) << r["events"].dump() << "\n" << logs_of(dir, "r", {"worldsim.log", "robot-blue-3.log"});
+  ASSERT_EQ(active.size(), 1u) << r["events"].dump() << "\n" << logs_of(dir, "r", {"worldsim.log", "robot-blue-3.log"});
   EXPECT_EQ(inactive[0]["robots"], json::array({kBlue3}));
+  EXPECT_EQ(active[0]["robots"], json::array({kBlue3}));
   // It missed many ticks while stopped, not just the one bounded wait.
   EXPECT_GT(r["missed_answers"][kBlue3].get<int>(), 100) << r["missed_answers"].dump();
   EXPECT_GT(active[0]["tick"].get<int>() - inactive[0]["tick"].get<int>(), 100);
