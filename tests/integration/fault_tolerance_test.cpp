@@ -136,13 +136,13 @@ TEST(FaultTolerance, AKilledWorldResumesAndTheMatchIsTheUndisturbedOne) {
 TEST(FaultTolerance, TheWorldKeepsTickingWhileARobotIsStopped) {
   const std::string dir = fresh_dir("robot_freeze");
   // Stopped for 2.5 s of wall time, in 120 s halves (6,300 ticks). The
-  // world gives up on it after --tick-timeout-ms (300 ms), its teammates
-  // after their 1 s wait for its report; for the rest of the stop the world
-  // plays on at the blob camera's pace, far more than the 25 missed ticks
-  // that make it inactive, and the match is still on when it goes on
-  // (at most ~1,500 ticks/s: docs/performance.md). A stop much longer than
-  // the DDS shared-memory watchdog tolerates is another case
-  // (docs/reliability.md, "A robot stopped for seconds").
+  // world gives up on it after --tick-timeout-ms (300 ms); its team's
+  // messages are off, so its teammates do not wait for its report (1 s,
+  // longer than the tick timeout: they would miss ticks too). For the rest
+  // of the stop the world plays on at the blob camera's pace, far more than
+  // the 25 missed ticks that make it inactive, and the match is still on
+  // when it goes on. Longer stops: docs/reliability.md, "A robot stopped
+  // for seconds".
   const json r = play(dir, "r", 5, 3, {"--freeze", "blue-3@200:2500", "--tick-timeout-ms", "300", "--teamcomm-away", "off"}, "120");
   ASSERT_FALSE(r.is_discarded());
   EXPECT_EQ(r["status"], "finished");
