@@ -12,6 +12,7 @@ std::string SecurityIdentity::name() const {
     case SecurityRole::kOperator: return "operator";
     case SecurityRole::kTournament: return "tournament";
     case SecurityRole::kMonitor: return "monitor";
+    case SecurityRole::kScenario: return "scenario";
   }
   return "?";
 }
@@ -22,6 +23,7 @@ std::vector<SecurityIdentity> all_identities() {
   out.push_back(SecurityIdentity::operator_());
   out.push_back(SecurityIdentity::tournament());
   out.push_back(SecurityIdentity::monitor());
+  out.push_back(SecurityIdentity::scenario());
   return out;
 }
 

@@ -3,7 +3,8 @@
 // "CN=<name>,O=legged-league" and a permissions grant for that subject.
 //
 // - name() is the file-system and certificate name: "world", "referee",
-//   "robot-red-1" .. "robot-blue-3", "operator", "tournament", "monitor".
+//   "robot-red-1" .. "robot-blue-3", "operator", "tournament", "monitor",
+//   "scenario".
 // - A robot's identity carries its RobotId; the others carry none.
 // - The topics robots write (ActuatorCommand, RobotStatus, TeamMessage) are
 //   split by partition, one per robot ("red-1"): access control lets each
@@ -21,7 +22,7 @@
 
 namespace legged::dds {
 
-enum class SecurityRole { kWorld, kReferee, kRobot, kOperator, kTournament, kMonitor };
+enum class SecurityRole { kWorld, kReferee, kRobot, kOperator, kTournament, kMonitor, kScenario };
 
 struct SecurityIdentity {
   SecurityRole role = SecurityRole::kMonitor;
@@ -33,6 +34,9 @@ struct SecurityIdentity {
   static SecurityIdentity operator_() { return {SecurityRole::kOperator, std::nullopt}; }
   static SecurityIdentity tournament() { return {SecurityRole::kTournament, std::nullopt}; }
   static SecurityIdentity monitor() { return {SecurityRole::kMonitor, std::nullopt}; }
+  // `legged scenario`'s launcher: gives the referee commands and gates, and
+  // reads what a scenario checks (the world's truth and orders, beliefs).
+  static SecurityIdentity scenario() { return {SecurityRole::kScenario, std::nullopt}; }
 
   std::string name() const;
   // The certificate subject in RFC 2253 order, as the permissions grant names it.

@@ -61,7 +61,7 @@ topics:
   - topic: legged/RefereeCommand
     data: none
     metadata: sign
-    why: an operator's command is public, but only the operator and the tournament runner may give one
+    why: an operator's command is public, but only the operator, the tournament runner and a scenario's launcher may give one
   - topic: legged/RefereeEvent
     data: none
     metadata: sign
@@ -114,5 +114,15 @@ identities:
   monitor:
     subscribe:
       - topics: [legged/GameState, legged/RefereeEvent, legged/WorldTruth, legged/TournamentState]
+      - topics: [legged/RobotStatus]
+        partitions: *robots
+  # legged scenario's launcher: it gates the referee and gives its commands,
+  # and checks the world's truth, the referee's orders to the world and the
+  # robots' beliefs.
+  scenario:
+    publish:
+      - topics: [legged/RefereeCommand]
+    subscribe:
+      - topics: [legged/RefereeEvent, legged/GameState, legged/WorldTruth, legged/WorldControl]
       - topics: [legged/RobotStatus]
         partitions: *robots

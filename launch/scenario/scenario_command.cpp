@@ -12,6 +12,7 @@
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
 #include "common/dds/dds_context.h"
+#include "common/dds/security_identity.h"
 #include "common/dds/shutdown.h"
 #include "launch/match_command.h"
 #include "launch/scenario/scenario_driver.h"
@@ -42,6 +43,7 @@ CLI::App* add_scenario_command(CLI::App& app, ScenarioOptions& o) {
   sub->add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub->add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
   sub->add_option("--bin-dir", o.bin_dir, "run worldsim, referee and robot from here (default: beside legged)");
+  dds::add_secure_options(*sub, o.security);
   return sub;
 }
 
@@ -132,6 +134,8 @@ ScenarioOutcome run_one(const Scenario& sc, const ScenarioOptions& o, int index)
   m.config_dir = o.config_dir;
   m.dds_profile = o.dds_profile;
   m.bin_dir = o.bin_dir;
+  m.security = o.security;
+  m.identity = dds::SecurityIdentity::scenario().name();
   m.result_path = o.out_dir + "/" + stem + ".result.json";
   m.log_path = o.out_dir + "/" + stem + ".log.jsonl";
   m.domain_id = o.domain_id != -1 ? o.domain_id : 1 + static_cast<int>((getpid() + 7 * index) % 200);
@@ -168,6 +172,16 @@ int run_scenarios(ScenarioOptions o) {
   if (o.dds_profile.empty()) o.dds_profile = dds::default_profile_path(o.config_dir);
   if (o.domain_id != -1) {
     if (Status s = dds::check_domain_id(o.domain_id); !s.ok()) return cli::fail(s);
+  }
+  o.security.secure = o.security.secure || dds::secure_from_env();
+  if (o.security.secure) {
+    // Before any scenario's probe joins the domain: its participant is
+    // created before the match configures the launcher, with these keys.
+    if (o.security.keys_dir.empty()) o.security.keys_dir = dds::default_keys_dir(o.config_dir);
+    o.security.keys_dir = std::filesystem::absolute(o.security.keys_dir).string();
+    if (Status s = dds::configure_security(o.security, o.config_dir, dds::SecurityIdentity::scenario()); !s.ok()) {
+      return cli::fail(s);
+    }
   }
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "common/dds/security_settings.h"
+
 namespace CLI {
 class App;
 }
@@ -35,6 +37,9 @@ struct ScenarioOptions {
   std::string config_dir;
   std::string dds_profile;
   std::string bin_dir;
+  // --secure, --keys-dir: every match and the scenario's own participant run
+  // with DDS-Security, the launcher as identity "scenario".
+  dds::SecureOptions security;
 };
 
 CLI::App* add_scenario_command(CLI::App& app, ScenarioOptions& o);

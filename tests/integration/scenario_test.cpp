@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tests/integration/process_runner.h"
+#include "tests/integration/security_support.h"
 
 namespace legged::itest {
 namespace {
@@ -125,9 +126,7 @@ TEST(Scenario, AScenarioPastItsWallTimeoutFailsAndAbortsTheMatch) {
   EXPECT_EQ(read_json(dir + "/out/stuck.result.json")["status"], "aborted");
 }
 
-TEST(Scenario, TheSameFileGivesTheSameMatch) {
-  const std::string dir = fresh_dir("scenario_twice");
-  const std::string file = write(dir, "twice.yaml", R"(name: placed, penalised, waited for
+const char* kPlacedPenalisedWaitedFor = R"(name: placed, penalised, waited for
 match: {half_s: 30, seed: 4, camera: blobs}
 steps:
   - when: [{state: playing}]
@@ -139,7 +138,11 @@ steps:
     do:
       - ref: goal blue
   - after_s: 2
-)");
+)";
+
+TEST(Scenario, TheSameFileGivesTheSameMatch) {
+  const std::string dir = fresh_dir("scenario_twice");
+  const std::string file = write(dir, "twice.yaml", kPlacedPenalisedWaitedFor);
   nlohmann::json results[2];
   for (int run = 0; run < 2; ++run) {
     const std::string out = dir + "/out" + std::to_string(run);
@@ -153,6 +156,31 @@ steps:
   EXPECT_EQ(results[0]["ticks"], results[1]["ticks"]);
   EXPECT_EQ(results[0]["events"], results[1]["events"]);
   EXPECT_EQ(results[0]["score"], (nlohmann::json{0, 1}));
+}
+
+// With DDS-Security (--secure) the launcher and its probe are identity
+// "scenario": they gate the referee, give its commands and read the truth
+// the conditions check, and the gated secure match is the plain one.
+TEST(Scenario, ASecureScenarioIsThePlainOnesMatch) {
+  const std::string dir = fresh_dir("scenario_secure");
+  const std::string keys = dir + "/keys";
+  make_keys(keys);
+  const std::string file = write(dir, "twice.yaml", kPlacedPenalisedWaitedFor);
+  nlohmann::json results[2];
+  for (int secure = 0; secure < 2; ++secure) {
+    const std::string out = dir + "/out" + std::to_string(secure);
+    std::vector<std::string> argv{"legged", "scenario", file, "--keep", "--out", out, "--domain",
+                                  std::to_string(test_domain(5 + secure))};
+    if (secure) argv.insert(argv.end(), {"--secure", "--keys-dir", keys});
+    RunResult r = run_binary(argv, seconds(180));
+    ASSERT_EQ(r.exit_code, 0) << (secure ? "secure: " : "plain: ") << r.err;
+    results[secure] = read_json(out + "/twice.result.json");
+    ASSERT_FALSE(results[secure].is_discarded());
+  }
+  EXPECT_EQ(results[0]["truth_hash"], results[1]["truth_hash"]);
+  EXPECT_EQ(results[0]["events"], results[1]["events"]);
+  EXPECT_EQ(results[0]["commands"], results[1]["commands"]);
+  EXPECT_EQ(results[1]["score"], (nlohmann::json{0, 1}));
 }
 
 // match.in_process: the same scenario on the lockstep engine in this
