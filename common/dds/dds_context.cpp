@@ -101,7 +101,8 @@ bool participant_qos_from_profile(bool secure, fdds::DomainParticipantQos* qos) 
 }
 
 Expected<std::unique_ptr<DdsContext>> DdsContext::create(int domain_id, const std::string& profile_path,
-                                                         const std::string& participant_name, int participant_id) {
+                                                         const std::string& participant_name, int participant_id,
+                                                         const SecuritySettings* own_security) {
   if (Status s = check_domain_id(domain_id); !s.ok()) return s;
   if (!std::filesystem::exists(profile_path)) {
     return Status::Error(profile_path + ": DDS profile file not found");
@@ -116,7 +117,7 @@ Expected<std::unique_ptr<DdsContext>> DdsContext::create(int domain_id, const st
   ctx->domain_id_ = domain_id;
   ctx->listener_ = std::make_unique<Listener>();
 
-  const SecuritySettings& security = process_security();
+  const SecuritySettings& security = own_security ? *own_security : process_security();
   fdds::DomainParticipantQos qos;
   if (!participant_qos_from_profile(security.enabled, &qos)) {
     return Status::Error(profile_path + ": has no participant profile '" + kParticipantProfile + "'");
@@ -125,6 +126,7 @@ Expected<std::unique_ptr<DdsContext>> DdsContext::create(int domain_id, const st
   if (participant_id >= 0) qos.wire_protocol().participant_id = participant_id;
   if (security.enabled) add_security_properties(qos, security);
   ctx->secure_ = security.enabled;
+  ctx->identity_ = security.identity;
   fdds::StatusMask mask = fdds::StatusMask::none();
   ctx->participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos,
                                                   ctx->listener_.get(), mask);
@@ -196,7 +198,7 @@ Expected<fdds::DataWriter*> DdsContext::create_writer(fdds::Topic* topic, const 
   // other writer of them stays in the default one (and the permissions
   // refuse it).
   std::vector<std::string> partitions;
-  const SecurityIdentity& who = process_security().identity;
+  const SecurityIdentity& who = identity_;
   if (secure_ && who.robot && is_robot_written_topic(topic->get_name())) partitions = {robot_partition(*who.robot)};
   auto publisher = publisher_for(partitions);
   if (!publisher) return publisher.status();
@@ -217,7 +219,7 @@ Expected<fdds::DataReader*> DdsContext::create_reader(fdds::TopicDescription* to
   if (!subscriber) return subscriber.status();
   fdds::DataReader* r = (*subscriber)->create_datareader_with_profile(topic, profile);
   if (!r && secure_) {
-    return Status::Error("dds: identity '" + process_security().identity.name() + "' may not read " +
+    return Status::Error("dds: identity '" + identity_.name() + "' may not read " +
                          topic->get_name() + " (refused by the DDS-Security permissions)");
   }
   if (!r) {

@@ -50,6 +50,7 @@
 
 #include "common/core/status.h"
 #include "common/dds/security_identity.h"
+#include "common/dds/security_settings.h"
 
 namespace legged::dds {
 
@@ -116,9 +117,11 @@ class DdsContext {
  public:
   // `participant_id` -1 lets Fast DDS pick the lowest free one; a process
   // restarted after a SIGKILL passes one its dead predecessor did not use
-  // (see restart_participant_id()).
+  // (see restart_participant_id()). `security` null: the process's
+  // (process_security()); else this participant's own, e.g. security_as().
   static Expected<std::unique_ptr<DdsContext>> create(int domain_id, const std::string& profile_path,
-                                                      const std::string& participant_name, int participant_id = -1);
+                                                      const std::string& participant_name, int participant_id = -1,
+                                                      const SecuritySettings* security = nullptr);
   ~DdsContext();
   DdsContext(const DdsContext&) = delete;
   DdsContext& operator=(const DdsContext&) = delete;
@@ -166,6 +169,7 @@ class DdsContext {
   std::string name_;
   int domain_id_ = 0;
   bool secure_ = false;
+  SecurityIdentity identity_;  // under DDS-Security, whose permissions this participant has
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

@@ -59,10 +59,20 @@ Status configure_security(SecureOptions o, const std::string& config_dir, const 
   SecuritySettings s;
   s.enabled = true;
   s.identity = identity;
+  s.keys_dir = o.keys_dir;
   s.paths = credential_paths(o.keys_dir, identity);
   if (Status st = check_credentials(s.paths, identity); !st.ok()) return Status::Error("--secure: " + st.message());
   settings() = s;
   return Status::Ok();
+}
+
+Expected<SecuritySettings> security_as(const SecurityIdentity& identity) {
+  SecuritySettings s = settings();
+  if (!s.enabled) return s;
+  s.identity = identity;
+  s.paths = credential_paths(s.keys_dir, identity);
+  if (Status st = check_credentials(s.paths, identity); !st.ok()) return Status::Error("--secure: " + st.message());
+  return s;
 }
 
 void add_security_properties(eprosima::fastdds::dds::DomainParticipantQos& qos, const SecuritySettings& s) {

@@ -57,6 +57,7 @@ CredentialPaths credential_paths(const std::string& keys_dir, const SecurityIden
 struct SecuritySettings {
   bool enabled = false;
   SecurityIdentity identity;
+  std::string keys_dir;  // the key set `paths` come from
   CredentialPaths paths;
 };
 
@@ -67,6 +68,11 @@ const SecuritySettings& process_security();
 // the identity's credentials and makes them the process's. Errors name
 // the flag or file: "--secure: <file>: <what>".
 Status configure_security(SecureOptions o, const std::string& config_dir, const SecurityIdentity& identity);
+
+// The process's key set as another identity, its credentials checked: for
+// a participant of this process that plays another role (the launcher's
+// live view reads as the monitor). A plain process gets plain settings.
+Expected<SecuritySettings> security_as(const SecurityIdentity& identity);
 
 // The participant properties that turn the builtin plugins on with `s`'s files.
 void add_security_properties(eprosima::fastdds::dds::DomainParticipantQos& qos, const SecuritySettings& s);

@@ -111,9 +111,12 @@ identities:
       - topics: [legged/RefereeCommand]
     subscribe:
       - topics: [legged/RefereeEvent, legged/GameState, legged/TournamentState]
+  # A viewer (legged view, legged match --view): the field, the beliefs and
+  # any robot's camera.
   monitor:
     subscribe:
       - topics: [legged/GameState, legged/RefereeEvent, legged/WorldTruth, legged/TournamentState]
+      - topics: [legged/SensorFrame/*]
       - topics: [legged/RobotStatus]
         partitions: *robots
   # legged scenario's launcher: it gates the referee and gives its commands,

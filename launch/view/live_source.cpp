@@ -53,7 +53,11 @@ LiveSource::~LiveSource() { impl_.reset(); }
 
 Expected<std::unique_ptr<LiveSource>> LiveSource::create(int domain_id, const std::string& dds_profile) {
   std::unique_ptr<LiveSource> s(new LiveSource());
-  auto ctx = dds::DdsContext::create(domain_id, dds_profile, "legged view");
+  // Under DDS-Security the view reads as the monitor, whatever identity the
+  // process holds (the launcher of `legged match --view` is the operator).
+  auto security = dds::security_as(dds::SecurityIdentity::monitor());
+  if (!security) return security.status();
+  auto ctx = dds::DdsContext::create(domain_id, dds_profile, "legged view", -1, &*security);
   if (!ctx) return ctx.status();
   Impl& m = *s->impl_;
   m.ctx = std::move(*ctx);

@@ -28,6 +28,7 @@ void add_view_options(CLI::App& sub, ViewOptions& o) {
   add_view_serve_options(sub, o.serve);
   sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
+  dds::add_secure_options(sub, o.security);
 }
 
 namespace {
@@ -62,6 +63,9 @@ int run_replay(const ViewOptions& o, const std::string& web_dir) {
 
 int run_live(const ViewOptions& o, const std::string& web_dir) {
   if (Status s = dds::check_domain_id(o.domain_id); !s.ok()) return cli::fail(s);
+  if (Status s = dds::configure_security(o.security, o.config_dir, dds::SecurityIdentity::monitor()); !s.ok()) {
+    return cli::fail(s);
+  }
   LiveViewDef def{o.domain_id, o.dds_profile, o.config_dir, web_dir, o.serve};
   auto live = LiveView::start(def);
   if (!live) return cli::fail(live.status());

@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "common/dds/security_settings.h"
 #include "launch/view/view_options.h"
 
 namespace CLI {
@@ -22,6 +23,7 @@ struct ViewOptions {
   ViewServeOptions serve;
   std::string config_dir;
   std::string dds_profile;
+  dds::SecureOptions security;  // live: --secure, --keys-dir; reads as identity "monitor"
 };
 
 void add_view_options(CLI::App& sub, ViewOptions& o);

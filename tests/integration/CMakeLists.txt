@@ -49,10 +49,10 @@ add_executable(security_probe security_probe.cpp)
 target_link_libraries(security_probe PRIVATE legged_dds)
 legged_project_target(security_probe)
 target_sources(integration_tests PRIVATE security_start_test.cpp security_attack_test.cpp netns_lan.cpp
-  multi_host_test.cpp)
+  multi_host_test.cpp secure_view_test.cpp ${CMAKE_SOURCE_DIR}/tests/unit/launch/view/raw_client.cpp)
 target_compile_definitions(integration_tests PRIVATE LEGGED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(integration_tests security_probe)
-foreach(suite SecurityStart SecurityAttacks MultiHost)
+foreach(suite SecurityStart SecurityAttacks SecurityView MultiHost)
   add_test(NAME integration.${suite}
            COMMAND ${_wrap} $<TARGET_FILE:integration_tests> --gtest_filter=${suite}.*
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
