@@ -108,7 +108,7 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
                  "faults: N kills (default 1) of processes and at ticks drawn from SEED over the match's span")
       ->type_name("SEED[:N]");
   dds::add_secure_options(sub, o.security);
-  sub.add_option("--identity", o.identity, "with --secure: the launcher's own identity (operator, tournament, or scenario for legged scenario's matches)")
+  sub.add_option("--identity", o.identity, "with --secure: the launcher's own identity (operator or tournament)")
       ->check(CLI::IsMember({"operator", "tournament"}))
       ->capture_default_str();
   sub.add_flag("--keep-journals", o.keep_journals,
