@@ -268,14 +268,9 @@ int run_match(MatchOptions o) {
   RestartPolicy policy;
   std::vector<Fault> faults;
   if (Status s = validate(o, &home_display, &away_display, &policy, &faults); !s.ok()) return cli::fail(s);
-  o.security.secure = o.security.secure || dds::secure_from_env();
-  if (o.security.secure) {
-    if (o.security.keys_dir.empty()) o.security.keys_dir = dds::default_keys_dir(o.config_dir);
-    o.security.keys_dir = std::filesystem::absolute(o.security.keys_dir).string();
-    auto identity = dds::parse_identity(o.identity);
-    if (!identity) return cli::fail("--identity: " + identity.status().message());
-    if (Status s = dds::configure_security(o.security, o.config_dir, *identity); !s.ok()) return cli::fail(s);
-  }
+  auto identity = dds::parse_identity(o.identity);
+  if (!identity) return cli::fail("--identity: " + identity.status().message());
+  if (Status s = dds::configure_launcher_security(&o.security, o.config_dir, *identity); !s.ok()) return cli::fail(s);
   if (o.in_process) {
     if (Status s = check_in_process_options(o); !s.ok()) return cli::fail(s);
     if (o.view) return cli::fail("--view: the live view watches a match over DDS, not --in-process");

@@ -500,14 +500,10 @@ int run_tournament(TournamentOptions o) {
   Context c;
   o.config_dir = config_dir(o.config_dir);
   if (o.dds_profile.empty()) o.dds_profile = dds::default_profile_path(o.config_dir);
-  o.security.secure = o.security.secure || dds::secure_from_env();
-  if (o.security.secure) {
-    if (o.security.keys_dir.empty()) o.security.keys_dir = dds::default_keys_dir(o.config_dir);
-    o.security.keys_dir = std::filesystem::absolute(o.security.keys_dir).string();
-    // Refused here, once, rather than by every process.
-    if (Status s = dds::configure_security(o.security, o.config_dir, dds::SecurityIdentity::tournament()); !s.ok()) {
-      return cli::fail(s);
-    }
+  // Refused here, once, rather than by every process.
+  if (Status s = dds::configure_launcher_security(&o.security, o.config_dir, dds::SecurityIdentity::tournament());
+      !s.ok()) {
+    return cli::fail(s);
   }
   if (o.view && o.match_logs.empty()) o.match_logs = "mcap";  // every finished match gets a replay
   c.files.out = o.out_dir;

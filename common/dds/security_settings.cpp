@@ -66,6 +66,14 @@ Status configure_security(SecureOptions o, const std::string& config_dir, const 
   return Status::Ok();
 }
 
+Status configure_launcher_security(SecureOptions* o, const std::string& config_dir, const SecurityIdentity& identity) {
+  o->secure = o->secure || secure_from_env();
+  if (!o->secure) return Status::Ok();
+  if (o->keys_dir.empty()) o->keys_dir = default_keys_dir(config_dir);
+  o->keys_dir = std::filesystem::absolute(o->keys_dir).string();
+  return configure_security(*o, config_dir, identity);
+}
+
 Expected<SecuritySettings> security_as(const SecurityIdentity& identity) {
   SecuritySettings s = settings();
   if (!s.enabled) return s;

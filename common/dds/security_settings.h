@@ -69,6 +69,12 @@ const SecuritySettings& process_security();
 // the flag or file: "--secure: <file>: <what>".
 Status configure_security(SecureOptions o, const std::string& config_dir, const SecurityIdentity& identity);
 
+// configure_security() for a launcher, whose children are given the keys
+// directory: resolves `o` in place (the flag or LEGGED_DDS_SECURE=1; the
+// keys directory default_keys_dir() when empty, made absolute) and, when
+// secure, checks `identity`'s credentials and makes them the process's.
+Status configure_launcher_security(SecureOptions* o, const std::string& config_dir, const SecurityIdentity& identity);
+
 // The process's key set as another identity, its credentials checked: for
 // a participant of this process that plays another role (the launcher's
 // live view reads as the monitor). A plain process gets plain settings.

@@ -173,15 +173,11 @@ int run_scenarios(ScenarioOptions o) {
   if (o.domain_id != -1) {
     if (Status s = dds::check_domain_id(o.domain_id); !s.ok()) return cli::fail(s);
   }
-  o.security.secure = o.security.secure || dds::secure_from_env();
-  if (o.security.secure) {
-    // Before any scenario's probe joins the domain: its participant is
-    // created before the match configures the launcher, with these keys.
-    if (o.security.keys_dir.empty()) o.security.keys_dir = dds::default_keys_dir(o.config_dir);
-    o.security.keys_dir = std::filesystem::absolute(o.security.keys_dir).string();
-    if (Status s = dds::configure_security(o.security, o.config_dir, dds::SecurityIdentity::scenario()); !s.ok()) {
-      return cli::fail(s);
-    }
+  // Before any scenario's probe joins the domain: its participant is
+  // created before the match configures the launcher, with these keys.
+  if (Status s = dds::configure_launcher_security(&o.security, o.config_dir, dds::SecurityIdentity::scenario());
+      !s.ok()) {
+    return cli::fail(s);
   }
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
