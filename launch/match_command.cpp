@@ -363,6 +363,7 @@ int run_match(MatchOptions o) {
   f.seed = o.seed;
   f.half_s = o.half_s;
   f.domain = o.domain_id;
+  f.secure = o.security.secure;
   f.wall_s = wall_s;
   f.policy = policy;
   if (monitor.seen_game()) f.latest_game = monitor.latest();

@@ -129,6 +129,7 @@ json assemble_result(const json& referee_result, const MatchFacts& f) {
   r["timing"] = f.timing;
   r["wall_s"] = f.wall_s;
   r["domain"] = f.domain;
+  r["secure"] = f.secure;
   return r;
 }
 

@@ -37,6 +37,7 @@
 //                     was stopped and the match started again from nothing
 //   "supervisor"      {"restart","max_restarts","restart_backoff_ms"}
 //   "timing", "wall_s", "domain"
+//   "secure"          whether the match ran with DDS-Security (docs/security.md)
 #pragma once
 
 #include <cstdint>
@@ -116,6 +117,7 @@ struct MatchFacts {
   uint64_t seed = 0;
   double half_s = 0.0;
   int domain = 0;
+  bool secure = false;  // the match ran with DDS-Security
   double wall_s = 0.0;
   bool finished = false;        // the referee ended the match with status "finished"
   std::string aborted_reason;   // when !finished

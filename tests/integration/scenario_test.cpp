@@ -181,6 +181,8 @@ TEST(Scenario, ASecureScenarioIsThePlainOnesMatch) {
   EXPECT_EQ(results[0]["events"], results[1]["events"]);
   EXPECT_EQ(results[0]["commands"], results[1]["commands"]);
   EXPECT_EQ(results[1]["score"], (nlohmann::json{0, 1}));
+  EXPECT_EQ(results[0]["secure"], false);
+  EXPECT_EQ(results[1]["secure"], true);
 }
 
 // match.in_process: the same scenario on the lockstep engine in this

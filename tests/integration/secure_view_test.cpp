@@ -68,7 +68,9 @@ TEST(SecurityView, TheLaunchersLiveViewShowsASecureMatch) {
   const std::set<int64_t> ticks = ticks_with_truth(port, seconds(60), 10);
   EXPECT_GE(ticks.size(), 10u) << read_text(log + ".err");
   EXPECT_EQ(wait_pid(pid, seconds(180)), 0) << read_text(log + ".err");
-  EXPECT_EQ(read_json(dir + "/r.json")["status"], "finished");
+  const json result = read_json(dir + "/r.json");
+  EXPECT_EQ(result["status"], "finished");
+  EXPECT_EQ(result["secure"], true);
 }
 
 TEST(SecurityView, AViewOfItsOwnShowsASecureMatch) {
@@ -87,6 +89,7 @@ TEST(SecurityView, AViewOfItsOwnShowsASecureMatch) {
   const std::set<int64_t> ticks = ticks_with_truth(port, seconds(60), 10);
   EXPECT_GE(ticks.size(), 10u) << read_text(view_log + ".err") << read_text(match_log + ".err");
   EXPECT_EQ(wait_pid(match, seconds(180)), 0) << read_text(match_log + ".err");
+  EXPECT_EQ(read_json(dir + "/r.json")["secure"], true);
   kill(view, SIGTERM);
   EXPECT_EQ(wait_pid(view, seconds(20)), 0) << read_text(view_log + ".err");
 }

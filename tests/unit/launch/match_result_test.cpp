@@ -20,6 +20,7 @@ MatchFacts facts() {
   f.seed = 7;
   f.half_s = 30;
   f.domain = 190;
+  f.secure = true;
   f.wall_s = 12.5;
   f.processes = {{"worldsim", 10, 0, 0, 0}, {"robot blue-2", 17, 0, 0, 1}};
   RestartRecord r;
@@ -86,6 +87,7 @@ TEST(MatchResult, AFinishedMatchIsTheRefereesResultPlusTheSupervisorsRecord) {
   EXPECT_EQ(r["faults"][1]["freeze_ms"], 500);
   EXPECT_EQ(r["supervisor"], json({{"restart", "on-failure"}, {"max_restarts", 3}, {"restart_backoff_ms", 100}}));
   EXPECT_EQ(r["domain"], 190);
+  EXPECT_EQ(r["secure"], true);
   EXPECT_EQ(r["wall_s"], 12.5);
 }
 
