@@ -194,8 +194,11 @@ TEST_F(SupervisorTest, AStartThatFailsBeforeTickZeroStartsEveryProcessAgainFromN
   o.policy = {RestartMode::kOnFailure, 3, 0};
   o.max_fresh_starts = 2;
   // The world fails its first start (as when not every process answered its
-  // handshake in time), then runs.
-  const std::string world = "[ -e " + dir_ + "/once ] && exec sleep 30\ntouch " + dir_ + "/once\nexit 1";
+  // handshake in time), then runs. It fails only once the others have written
+  // their first arguments: else the fresh start could stop one before it did.
+  const std::string world = "[ -e " + dir_ + "/once ] && exec sleep 30\n" +
+                            "until [ -s " + dir_ + "/referee.args ] && [ -s " + dir_ + "/blue-2.args ]; do sleep 0.01; done\n" +
+                            "touch " + dir_ + "/once\nexit 1";
   Supervisor s(procs_, *monitor_, o,
                {process("worldsim", "worldsim", world), process("referee", "referee", "sleep 30"),
                 process("blue-2", "robot blue-2", "sleep 30", true)},
