@@ -116,6 +116,7 @@ async function watched(browser) {
     const L = h.readLog(log);
     const field = h.fieldSize();
     const lastTick = Math.max(...L.truth.keys());
+    const finalGame = L.game.length ? L.game[L.game.length - 1] : null;
 
     // Followed the match to its end.
     if (snapshots.length < 8) h.fail(`only ${snapshots.length} live samples of the page`);
@@ -136,7 +137,12 @@ async function watched(browser) {
       const truth = L.truth.get(board.tick);
       if (!truth) h.fail(`the page drew tick ${board.tick}, which the log has no truth for`);
       h.checkTruthDrawn(drawn, truth, field, TOL_PX, `live tick ${board.tick}`);
-      const g = h.gameAt(L, board.tick);
+      // When the truths stop before the referee's last GameState (the world's
+      // last truth did not reach the view), the view shows the final GameState
+      // over the newest truth it heard (LatestState::release_waiting): the
+      // match's last frame may be finished a tick before the log's is.
+      const released = board.state === 'finished' && board.tick >= lastTick - 1 && finalGame && finalGame.state === 'finished';
+      const g = released ? finalGame : h.gameAt(L, board.tick);
       if (!g) continue;
       if (board.state === '-') {  // the view had not yet heard a GameState of this tick or before
         ++noGame;
