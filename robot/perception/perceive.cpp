@@ -69,7 +69,7 @@ std::vector<int> indices_by_size(const BlobList& blobs, ColourClass colour) {
 
 struct BallMeasurement {
   ObjectPercept percept;
-  double ray_elevation_rad = 0.0;
+  double ray_elevation_rad = 0.0;  // of the ray through the blob's centre, from the camera
 };
 
 std::optional<BallMeasurement> measure_ball(const Blob& b, const CameraView& view, double radius_m) {
@@ -339,11 +339,15 @@ Percepts perceive(const BlobList& blobs, const JointAngles& head, double ir_rang
 
   // Ball: the biggest orange blob that passes the sanity checks.
   const double radius_m = def.ball_diameter_m / 2.0;
+  const double reach_m = ball_reach_m(field);
   for (int i : indices_by_size(blobs, ColourClass::kOrange)) {
     if (more_red_than_orange(blobs, i)) continue;
     if (near_yellow_goal(blobs, i) && !sits_on_green(blobs, i, view.height_px())) continue;
     auto m = measure_ball(blobs[i], view, radius_m);
     if (!m || m->percept.elevation_rad >= kMaxBallElevationRad) continue;
+    if (!ball_ray_meets_carpet(-m->ray_elevation_rad, 1.0 / view.fy(), view.position_m().z, radius_m, reach_m)) {
+      continue;
+    }
     const bool below_landmarks =
         std::all_of(landmark_ray_elevations.begin(), landmark_ray_elevations.end(),
                     [&](double e) { return m->ray_elevation_rad < e; });

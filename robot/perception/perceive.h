@@ -30,7 +30,9 @@
 //     the height to w/2 or the width to 2h), capped at 1000.
 //   - ball: the orange blobs in decreasing bounding-box size; the first whose
 //     centre lies below 20 degrees of elevation from the neck and lower in the
-//     image geometry (ray elevation) than every beacon and goal seen, that
+//     image geometry (ray elevation) than every beacon and goal seen, whose
+//     centre ray meets the carpet's ball plane within the field's reach
+//     (ball_ray_meets_carpet: not at or above the horizon), that
 //     is not mostly red (more robot_red than orange pixels around it: a
 //     blurred red uniform) and, when it touches a yellow blob, sits on the
 //     carpet (sanity_checks.h). Distance

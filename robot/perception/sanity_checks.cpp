@@ -1,6 +1,7 @@
 #include "robot/perception/sanity_checks.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace legged::robot {
 
@@ -21,6 +22,18 @@ double box_intersection_px(const Blob& a, const Blob& b) {
 }
 
 }  // namespace
+
+bool ball_ray_meets_carpet(double ray_depression_rad, double pixel_rad, double camera_height_m, double radius_m,
+                           double reach_m) {
+  const double drop_m = camera_height_m - radius_m;
+  if (!(drop_m > 0.0)) return true;
+  return ray_depression_rad + pixel_rad > std::atan2(drop_m, reach_m);
+}
+
+double ball_reach_m(const FieldModel& field) {
+  const FieldDef& d = field.def();
+  return std::hypot(d.length_m + 2.0 * d.goal_depth_m, d.width_m);
+}
 
 bool sits_on_green(const BlobList& blobs, int index, int image_height_px) {
   const Blob& c = blobs[index];

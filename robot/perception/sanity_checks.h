@@ -27,6 +27,17 @@
 //     (docs/behaviour.md, "Side bias").
 //   - near_yellow_goal(blobs, i): a yellow blob's bounding box, grown by
 //     kNearGoalPx, overlaps the orange blob's.
+//   - ball_ray_meets_carpet(depression, pixel, camera height, radius,
+//     reach): a ball lies on the carpet, so the ray through its centre
+//     meets the plane of ball centres (radius above the carpet) no farther
+//     than `reach` from the camera (the farthest a ball on the field can be
+//     from a camera on it): the ray's depression below the horizontal plus
+//     one pixel's angle (the centre's quantisation) must exceed
+//     atan((camera height - radius) / reach). Hall clutter the colour table
+//     calls orange lies at or above the horizon: no ball can be there. A
+//     camera at or below the plane of ball centres passes every ray.
+//   - ball_reach_m(field): that reach: the diagonal of the carpet with
+//     both goals' depth, the farthest apart two points of the field are.
 //   - within_side_beacons(azimuth, goal, field, beacons): the seed's "the
 //     goal cannot be to the left of left side beacons nor to the right of
 //     right side beacons" (4.2.2). A beacon is on a goal's left side when,
@@ -52,6 +63,10 @@ bool sits_on_green(const BlobList& blobs, int index, int image_height_px);
 bool goal_shape_plausible(const Blob& b, int image_width_px, int image_height_px);
 bool more_red_than_orange(const BlobList& blobs, int index);
 bool near_yellow_goal(const BlobList& blobs, int index);
+
+bool ball_ray_meets_carpet(double ray_depression_rad, double pixel_rad, double camera_height_m, double radius_m,
+                           double reach_m);
+double ball_reach_m(const FieldModel& field);
 
 struct SeenBeaconAzimuth {
   int beacon_index = -1;  // FieldModel::beacons()

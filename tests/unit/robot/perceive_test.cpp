@@ -120,20 +120,56 @@ TEST(RobotPerceive, OrangeBlobHigherThanTwentyDegreesIsNotTheBall) {
   EXPECT_NEAR(p.ball.distance_m, 1.2, 0.06);
 }
 
+// Hall clutter the table calls orange lies at or above the horizon; a ball
+// on the carpet as far as the field reaches, on the same bearing, is seen.
+TEST(RobotPerceive, OrangeAtOrAboveTheHorizonIsNotTheBall) {
+  Scene s;
+  JointAngles head;
+  head.head_tilt_rad = s.model.head.tilt_max_rad;
+  const double r = s.field.def().ball_diameter_m / 2;
+  for (const Vec3& clutter : {Vec3{3.0, 0.25, 0.85}, Vec3{3.0, 0.25, 0.16}, Vec3{6.0, 0.5, 0.10}}) {
+    SyntheticCamera cam(s.model, head.head_tilt_rad, head.head_pan_rad);
+    cam.add_sphere(clutter, 0.06, ColourClass::kOrange);
+    EXPECT_FALSE(perceive(cam.render(), head, s.model, s.field, testing::committed_robot_distance()).ball.seen)
+        << clutter.x << " " << clutter.y << " " << clutter.z;
+  }
+  SyntheticCamera far(s.model, head.head_tilt_rad, head.head_pan_rad);
+  far.add_sphere({3.2, 0.25, r}, r, ColourClass::kOrange);
+  EXPECT_TRUE(perceive(far.render(), head, s.model, s.field, testing::committed_robot_distance()).ball.seen);
+}
+
+// The seed's check (4.2.3): the ball must lie lower in the image than every
+// beacon seen. A real beacon stands above the horizon, so only a beacon
+// drawn lower than it could be (the blobs moved down) catches a ball on
+// the carpet.
 TEST(RobotPerceive, OrangeBlobAboveABeaconIsNotTheBall) {
   Scene s;
   const FieldDef& def = s.field.def();
   JointAngles head;
-  head.head_tilt_rad = s.model.head.tilt_max_rad;
-  const Vec3 background{3.0, 0.25, 0.85};  // below 20 degrees, but higher than the beacon
-  SyntheticCamera alone(s.model, head.head_tilt_rad, head.head_pan_rad);
-  alone.add_sphere(background, 0.06, ColourClass::kOrange);
-  ASSERT_TRUE(perceive(alone.render(), head, s.model, s.field, testing::committed_robot_distance()).ball.seen);
-
-  SyntheticCamera with_beacon(s.model, head.head_tilt_rad, head.head_pan_rad);
-  with_beacon.add_sphere(background, 0.06, ColourClass::kOrange);
-  with_beacon.add_beacon({1.0, -0.2}, ColourClass::kPink, ColourClass::kGreen, def);
-  const Percepts p = perceive(with_beacon.render(), head, s.model, s.field, testing::committed_robot_distance());
+  head.head_tilt_rad = 0.0;
+  const double r = def.ball_diameter_m / 2;
+  SyntheticCamera cam(s.model, head.head_tilt_rad, head.head_pan_rad);
+  cam.add_sphere({2.5, 0.25, r}, r, ColourClass::kOrange);
+  cam.add_beacon({1.0, -0.2}, ColourClass::kPink, ColourClass::kGreen, def);
+  BlobList blobs = cam.render();
+  const Percepts as_seen = perceive(blobs, head, s.model, s.field, testing::committed_robot_distance());
+  ASSERT_EQ(as_seen.beacons.size(), 1u);
+  ASSERT_TRUE(as_seen.ball.seen);
+  int ball_bottom_px = 0;
+  for (const Blob& b : blobs) ball_bottom_px = b.colour == ColourClass::kOrange ? b.y_max_px : ball_bottom_px;
+  int beacon_top_px = 1000;
+  for (const Blob& b : blobs) {
+    if (b.colour == ColourClass::kPink || b.colour == ColourClass::kGreen) beacon_top_px = std::min(beacon_top_px, b.y_min_px);
+  }
+  const int shift_px = ball_bottom_px - beacon_top_px + 2;
+  ASSERT_GT(shift_px, 0);
+  for (Blob& b : blobs) {
+    if (b.colour != ColourClass::kPink && b.colour != ColourClass::kGreen) continue;
+    b.y_min_px += shift_px;
+    b.y_max_px += shift_px;
+    b.centroid_y_px += shift_px;
+  }
+  const Percepts p = perceive(blobs, head, s.model, s.field, testing::committed_robot_distance());
   ASSERT_EQ(p.beacons.size(), 1u);
   EXPECT_FALSE(p.ball.seen);
 }

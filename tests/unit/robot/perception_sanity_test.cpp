@@ -5,6 +5,8 @@
 // on the carpet.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/config/robot_model.h"
 #include "common/field/field_model.h"
 #include "robot/perception/perceive.h"
@@ -28,6 +30,21 @@ TEST(PerceptionSanity, SitsOnGreen) {
   EXPECT_FALSE(sits_on_green({goal, box(ColourClass::kFieldGreen, 0, 40, 87, 59, 2000)}, 0, kH));  // carpet far below
   EXPECT_FALSE(sits_on_green({goal, box(ColourClass::kFieldGreen, 60, 31, 87, 59, 500)}, 0, kH));  // beside, not below
   EXPECT_FALSE(sits_on_green({goal, box(ColourClass::kGreen, 0, 31, 87, 59, 2000)}, 0, kH));       // beacon green
+}
+
+// A camera 0.12 m up, balls of radius 0.04 m, a field reaching 4 m: the
+// ray to a ball centre 4 m away dips atan(0.08 / 4) below the horizontal.
+TEST(PerceptionSanity, BallRayMeetsCarpetWithinTheFieldsReach) {
+  const double limit = std::atan2(0.08, 4.0), pixel = 0.01;
+  EXPECT_TRUE(ball_ray_meets_carpet(0.3, pixel, 0.12, 0.04, 4.0));
+  EXPECT_TRUE(ball_ray_meets_carpet(limit - 0.5 * pixel, pixel, 0.12, 0.04, 4.0));   // within one pixel of it
+  EXPECT_FALSE(ball_ray_meets_carpet(limit - 1.5 * pixel, pixel, 0.12, 0.04, 4.0));  // beyond the field
+  EXPECT_FALSE(ball_ray_meets_carpet(0.0, pixel, 0.12, 0.04, 4.0));                  // the horizon
+  EXPECT_FALSE(ball_ray_meets_carpet(-0.2, pixel, 0.12, 0.04, 4.0));                 // above it
+  EXPECT_TRUE(ball_ray_meets_carpet(-0.2, pixel, 0.03, 0.04, 4.0));  // a camera below the ball plane
+  FieldModel field;
+  const FieldDef& d = field.def();
+  EXPECT_DOUBLE_EQ(ball_reach_m(field), std::hypot(d.length_m + 2 * d.goal_depth_m, d.width_m));
 }
 
 TEST(PerceptionSanity, GoalShape) {
