@@ -126,6 +126,19 @@ void score_frame(const worldsim::SceneRobot& me, const worldsim::Scene& scene,
     r->false_ball_frames += p.ball.seen ? 1 : 0;
   }
   // Beacons.
+  bool shows_beacon = false, beacon_identified = false;
+  for (int beacon = 0; beacon < 6; ++beacon) {
+    const uint8_t object = static_cast<uint8_t>(worldsim::object_id::kFirstBeacon + beacon);
+    int bands = 0;
+    for (const auto& o : objects) {
+      bands += o.object == object && o.colour != ColourClass::kWhite && o.pixel_count >= kMinBeaconBandPixels ? 1 : 0;
+    }
+    if (bands < 2) continue;
+    shows_beacon = true;
+    for (const robot::BeaconPercept& b : p.beacons) beacon_identified = beacon_identified || b.beacon_index == beacon;
+  }
+  r->beacon_frames += shows_beacon ? 1 : 0;
+  r->beacon_frames_identified += beacon_identified ? 1 : 0;
   for (const robot::BeaconPercept& b : p.beacons) {
     const uint8_t object = static_cast<uint8_t>(worldsim::object_id::kFirstBeacon + b.beacon_index);
     if (b.beacon_index < 0 || b.beacon_index >= 6 || visible_pixels(objects, object) == 0) {
@@ -173,6 +186,8 @@ std::vector<LevelResult> run_vision_eval(const FieldModel& field, const RobotMod
     def.height_px = model.camera.height_px;
     def.lighting = params.lighting[level];
     def.noise_sigma = params.noise_sigma;
+    def.hall_seed = params.hall_seed;
+    def.light_warmth = params.light_warmth;
     const worldsim::ImageCamera camera(field, model, def);
     LevelResult r;
     r.lighting = params.lighting[level];

@@ -24,6 +24,10 @@
 //     percept's reference point, the goal's nearest visible bottom edge,
 //     is near it). For the beacons also the median signed error (its sign
 //     tells a bias long or short).
+//   - beacon frames: a frame shows a beacon when each of its two coloured
+//     bands has at least kMinBeaconBandPixels pixels in view; of the frames
+//     that show one, the share in which a beacon shown is recognised as
+//     itself;
 //   - robots (seed 4.3, per team colour): a frame is positive for a team
 //     when a robot of that team shows at least kMinRobotPixels of its
 //     uniform and stands within kRobotRangeM of the viewer's camera
@@ -38,7 +42,9 @@
 //     views carry no IR reading (the RRA's visual path alone).
 // Frames are those of tools/frames/render_set.h's sampler (random robots,
 // ball and head directions), view i of seed S depending only on (S, i); the
-// lighting level only changes the light. Deterministic.
+// lighting level only changes the light; hall_seed and light_warmth are
+// the image camera's (worldsim/camera/image_camera.h): the hall behind the
+// walls and the light's colour. Deterministic.
 #pragma once
 
 #include <array>
@@ -57,6 +63,7 @@ namespace legged::eval {
 constexpr int kMinBallPixels = 4;
 constexpr double kBallRangeM = 1.5;
 constexpr int kMinRobotPixels = 20;
+constexpr int kMinBeaconBandPixels = 6;
 constexpr double kRobotRangeM = 0.5;
 
 struct VisionEvalParams {
@@ -64,6 +71,8 @@ struct VisionEvalParams {
   int frames_per_level = 200;
   std::vector<double> lighting = {1.0, 0.7, 0.4};
   double noise_sigma = 2.0;
+  uint64_t hall_seed = 2000;  // the hall the default table was trained in
+  double light_warmth = 0.0;  // the training light's colour
 };
 
 struct LevelResult {
@@ -82,6 +91,7 @@ struct LevelResult {
   std::vector<double> ball_rel_errors, beacon_rel_errors, goal_rel_errors;
   std::vector<double> beacon_signed_rel_errors;  // (measured - true) / true: + = long
   int beacons_recognised = 0, beacons_misidentified = 0;
+  int beacon_frames = 0, beacon_frames_identified = 0;  // frames that show a beacon
   int goals_recognised = 0, goals_wrong_colour = 0;
 
   int robot_positive = 0, robot_recalled = 0;  // frame-teams
@@ -94,6 +104,7 @@ struct LevelResult {
   double ball_recall() const { return ball_positive_frames ? double(ball_recalled) / ball_positive_frames : 0.0; }
   double ball_precision() const { return ball_detections ? double(ball_correct) / ball_detections : 1.0; }
   double false_balls_per_frame() const { return no_ball_frames ? double(false_ball_frames) / no_ball_frames : 0.0; }
+  double beacon_frame_recall() const { return beacon_frames ? double(beacon_frames_identified) / beacon_frames : 0.0; }
   double robot_recall() const { return robot_positive ? double(robot_recalled) / robot_positive : 0.0; }
   double robot_precision() const { return robot_reports ? double(robot_correct) / robot_reports : 1.0; }
 };

@@ -46,6 +46,7 @@ TargetSheet vision_targets(const std::vector<eval::LevelResult>& results) {
   if (const auto* dim = level_at(results, 0.55)) {
     add("pixel_accuracy_55pct_light", dim->pixel_accuracy(), TargetBound::kAtLeast, 0.90);
     add("ball_recall_55pct_light", dim->ball_recall(), TargetBound::kAtLeast, 0.95);
+    add("beacon_frames_recognised_55pct_light", dim->beacon_frame_recall(), TargetBound::kAtLeast, 0.80);
   }
   if (const auto* dark = level_at(results, 0.4)) {
     add("ball_recall_40pct_light", dark->ball_recall(), TargetBound::kAtLeast, 0.80);
@@ -87,6 +88,15 @@ void add_vision_eval_options(CLI::App& sub, VisionEvalOptions& o) {
       ->check(CLI::Range(0.05, 2.0))
       ->capture_default_str();
   sub.add_option("--noise", o.noise, "sensor noise sigma per Y/U/V channel")->check(CLI::Range(0.0, 50.0))->capture_default_str();
+  sub.add_option("--hall-seed", o.hall_seed,
+                 "layout of the hall behind the walls (the default table is trained in hall 2000; another seed is a "
+                 "hall it never saw)")
+      ->capture_default_str();
+  sub.add_option("--light-warmth", o.light_warmth,
+                 "the light's colour against the training light: red scaled by 1 + W and blue by 1 - W "
+                 "(> 0 warmer, < 0 whiter)")
+      ->check(CLI::Range(-0.5, 0.5))
+      ->capture_default_str();
   sub.add_option("--colour-table", o.colour_table, "colour table to evaluate (default: the build's default table)");
   sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
   sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
@@ -114,11 +124,13 @@ int run_vision_eval(VisionEvalOptions o) {
   params.frames_per_level = o.frames;
   params.lighting = o.lighting;
   params.noise_sigma = o.noise;
+  params.hall_seed = o.hall_seed;
+  params.light_warmth = o.light_warmth;
   const auto results = eval::run_vision_eval(*field, *model, *table, *robot_distance, params, progress);
 
-  std::printf("vision-eval: %d frames per level, seed %llu, %dx%d, noise %.1f, table %s\n", o.frames,
-              static_cast<unsigned long long>(o.seed), model->camera.width_px, model->camera.height_px, o.noise,
-              table_path.c_str());
+  std::printf("vision-eval: %d frames per level, seed %llu, %dx%d, noise %.1f, hall %llu, light warmth %+.2f, table %s\n",
+              o.frames, static_cast<unsigned long long>(o.seed), model->camera.width_px, model->camera.height_px,
+              o.noise, static_cast<unsigned long long>(o.hall_seed), o.light_warmth, table_path.c_str());
   nlohmann::json levels = nlohmann::json::array();
   for (const auto& r : results) {
     std::printf("\nlighting %.2f\n  pixel accuracy %s\n ", r.lighting, pct(r.pixel_accuracy()).c_str());
@@ -140,6 +152,8 @@ int run_vision_eval(VisionEvalOptions o) {
                 "goals %s (n=%zu, %d not in view)\n",
                 pct(ball_err).c_str(), r.ball_rel_errors.size(), pct(beacon_err).c_str(), r.beacon_rel_errors.size(),
                 r.beacons_misidentified, pct(goal_err).c_str(), r.goal_rel_errors.size(), r.goals_wrong_colour);
+    std::printf("  beacons: recognised in %s of %d frames showing one (both bands, %d+ pixels each)\n",
+                pct(r.beacon_frame_recall()).c_str(), r.beacon_frames, eval::kMinBeaconBandPixels);
     const double robot_err = median(r.robot_rel_errors).value_or(-1.0);
     if (!r.beacon_signed_rel_errors.empty()) {
       std::printf("  beacon distance bias (median signed error, + = long): %+.2f%%\n",
@@ -184,6 +198,8 @@ int run_vision_eval(VisionEvalOptions o) {
                       {"robot_positive", r.robot_positive},
                       {"robot_precision", r.robot_precision()},
                       {"robot_reports", r.robot_reports},
+                      {"beacon_frame_recall", r.beacon_frame_recall()},
+                      {"beacon_frames", r.beacon_frames},
                       {"beacons_misidentified", r.beacons_misidentified},
                       {"goals_wrong_colour", r.goals_wrong_colour}});
   }
@@ -192,9 +208,9 @@ int run_vision_eval(VisionEvalOptions o) {
   std::printf("\n");
   targets.print(stdout, "the targets are stated at lighting levels 1.0, 0.7, 0.55 and 0.4");
   if (o.json) {
-    nlohmann::json j{{"seed", o.seed},           {"frames_per_level", o.frames}, {"colour_table", table_path},
-                     {"held_out", held_out},     {"noise_sigma", o.noise},       {"levels", levels},
-                     {"targets", targets.json()}};
+    nlohmann::json j{{"seed", o.seed},         {"frames_per_level", o.frames}, {"colour_table", table_path},
+                     {"held_out", held_out},   {"noise_sigma", o.noise},       {"hall_seed", o.hall_seed},
+                     {"light_warmth", o.light_warmth}, {"levels", levels},      {"targets", targets.json()}};
     std::printf("%s\n", j.dump().c_str());
   }
   return targets.exit_code(!o.no_targets);

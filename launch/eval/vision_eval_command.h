@@ -3,15 +3,18 @@
 // whether its targets are met, and with --json one JSON object as
 // the last line of stdout:
 //   {"seed":N,"frames_per_level":N,"colour_table":PATH,"held_out":bool,
+//    "hall_seed":N,"light_warmth":W,
 //    "levels":[{"lighting","pixel_accuracy","class_accuracy":{class:acc},
 //      "ball_recall","ball_precision","ball_positive_frames",
 //      "false_balls_per_frame","no_ball_frames","median_rel_error":{"ball",
-//      "beacon","goal"},"beacons_misidentified","goals_wrong_colour",
+//      "beacon","goal"},"beacon_frame_recall","beacon_frames",
+//      "beacons_misidentified","goals_wrong_colour",
 //      "confusion":{true class:{classified as: pixels}}}],
 //    "targets":{name:{"value","bound","limit","met"}}}
 // Targets, each judged when its lighting level was evaluated: pixel
 // accuracy >= 97 % at full light, >= 90 % at 70 % and at 55 %; ball recall
-// >= 95 % at full light and at 55 %, >= 80 % at 40 %; false balls <= 1 % of
+// >= 95 % at full light and at 55 %, >= 80 % at 40 %; beacons recognised in
+// >= 80 % of the frames that show one at 55 %; false balls <= 1 % of
 // the frames without a ball at full light, <= 2 % at 40 %; the median beacon
 // distance error <= 10 % at full light; no beacon or goal misidentified at
 // any level.
@@ -35,6 +38,8 @@ struct VisionEvalOptions {
   int frames = 1000;  // per lighting level
   std::vector<double> lighting = {1.0, 0.7, 0.4};
   double noise = 2.0;
+  uint64_t hall_seed = 2000;  // the hall behind the walls (the default table's is 2000)
+  double light_warmth = 0.0;  // the light's colour: > 0 warmer, < 0 whiter than the training light
   std::string colour_table;  // empty: the default table
   std::string config_dir;
   bool json = false;

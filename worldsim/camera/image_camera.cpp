@@ -290,6 +290,16 @@ ImageCamera::ImageCamera(const FieldModel& field, const RobotModel& model, const
 }
 
 Yuv ImageCamera::lit(Yuv c) const {
+  if (def_.light_warmth != 0.0) {
+    const float w = static_cast<float>(def_.light_warmth);
+    const float du = c.u - 128.0f, dv = c.v - 128.0f;
+    const float r = (c.y + 1.402f * dv) * (1.0f + w);
+    const float g = c.y - 0.344136f * du - 0.714136f * dv;
+    const float b = (c.y + 1.772f * du) * (1.0f - w);
+    c.y = 0.299f * r + 0.587f * g + 0.114f * b;
+    c.u = 128.0f + (b - c.y) / 1.772f;
+    c.v = 128.0f + (r - c.y) / 1.402f;
+  }
   const float l = static_cast<float>(def_.lighting);
   const float chroma = static_cast<float>(1.0 - def_.chroma_compression * (1.0 - def_.lighting));
   return {c.y * l, 128.0f + (c.u - 128.0f) * chroma, 128.0f + (c.v - 128.0f) * chroma};

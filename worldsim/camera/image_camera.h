@@ -19,7 +19,11 @@
 //     pixel's ray, among them skin tones and orange-ish distractors. The
 //     hall is fixed by hall_seed, so it stays put as the camera turns.
 //  3. The ball is shaded: darker toward its rim and its bottom.
-//  4. Lighting scales Y by `lighting` and chroma (U-128, V-128) by
+//  4. The light's colour: with light_warmth w != 0 each colour's RGB
+//     (BT.601 full range, from its YUV) has R scaled by 1 + w and B by
+//     1 - w, G kept: w > 0 a warmer (yellower) light than the training
+//     light, w < 0 a whiter (bluer) one; w = 0 leaves every colour as it is.
+//     Then lighting scales Y by `lighting` and chroma (U-128, V-128) by
 //     1 - chroma_compression * (1 - lighting).
 //  5. Motion blur: a horizontal box of |angular speed| * exposure_s * f_x
 //     pixels (f_x the pinhole's focal length in pixels), so colours of
@@ -55,6 +59,7 @@ struct ImageCameraDef {
   double max_blur_px = 24.0;
   bool ball_shading = true;
   uint64_t hall_seed = 2000;  // the background hall's layout
+  double light_warmth = 0.0;  // the light's colour against the training light (step 4), in [-0.5, 0.5]
 };
 
 // One visible (object, colour) part, from the canvas before blur and noise.

@@ -177,6 +177,7 @@ std::string encode_header(const MatchHeader& h) {
   w.put<double>(c.max_blur_px);
   w.put<uint8_t>(c.ball_shading ? 1 : 0);
   w.put<uint64_t>(c.hall_seed);
+  w.put<double>(c.light_warmth);
   w.put<uint64_t>(h.config_hash);
   return w.take();
 }
@@ -203,6 +204,7 @@ Expected<MatchHeader> decode_header(const std::string& payload) {
   c.max_blur_px = r.get<double>();
   c.ball_shading = r.get<uint8_t>() != 0;
   c.hall_seed = r.get<uint64_t>();
+  c.light_warmth = r.get<double>();
   h.config_hash = r.get<uint64_t>();
   if (r.failed() || !r.at_end()) return Status::Error("journal header: malformed");
   return h;
@@ -228,6 +230,7 @@ std::string header_mismatch(const MatchHeader& j, const MatchHeader& run) {
   differ("camera max_blur_px", j.image_camera.max_blur_px, run.image_camera.max_blur_px);
   differ("camera ball_shading", j.image_camera.ball_shading, run.image_camera.ball_shading);
   differ("camera hall_seed", j.image_camera.hall_seed, run.image_camera.hall_seed);
+  differ("camera light_warmth", j.image_camera.light_warmth, run.image_camera.light_warmth);
   if (out.str().empty() && j.config_hash != run.config_hash) {
     out << "field.yaml/robot.yaml differ from the journal's (config hash " << std::hex << j.config_hash
         << " in the journal, " << run.config_hash << " here)";

@@ -46,7 +46,7 @@ namespace legged::worldsim {
 
 inline constexpr uint8_t kHeaderRecord = 1;
 inline constexpr uint8_t kTickRecord = 2;
-inline constexpr uint32_t kJournalFormatVersion = 1;
+inline constexpr uint32_t kJournalFormatVersion = 2;
 
 // Everything besides the tick inputs that the world's state and its frames
 // depend on. config_hash fingerprints field.yaml and robot.yaml.

@@ -116,6 +116,39 @@ TEST_F(ImageCameraTest, HalfLightHalvesYAndCompressesChroma) {
   EXPECT_NEAR(cb / ca, 0.75, 0.02);  // 1 - 0.5 * (1 - 0.5)
 }
 
+// A warmer light scales red up and blue down: a white surface gains V
+// (Cr) and loses U (Cb); a whiter (bluer) light does the opposite.
+// White (229, 126, 128), RGB (230, 230, 225), under warmth 0.2 is RGB
+// (275, 230, 180): U 95.7, V 154.6.
+TEST_F(ImageCameraTest, TheLightsWarmthTintsWhite) {
+  auto mean_white_uv = [&](double warmth) {
+    ImageCameraDef d = def_with(1.0, 0.0);
+    d.light_warmth = warmth;
+    LabelImage truth;
+    const YuvFrame f = ImageCamera(field_, model_, d).render(scene_, kViewer, 1, 0, 0.0, &truth);
+    double u = 0, v = 0;
+    int n = 0;
+    for (size_t k = 0; k < truth.labels.size(); ++k) {
+      if (truth.labels[k] != ColourClass::kWhite) continue;
+      u += f.yuv[3 * k + 1];
+      v += f.yuv[3 * k + 2];
+      ++n;
+    }
+    EXPECT_GT(n, 50);
+    return std::pair{u / n, v / n};
+  };
+  const auto [u0, v0] = mean_white_uv(0.0);
+  const auto [uw, vw] = mean_white_uv(0.2);
+  const auto [uc, vc] = mean_white_uv(-0.2);
+  EXPECT_NEAR(u0, 126.0, 1.0);
+  EXPECT_NEAR(v0, 128.0, 1.0);
+  EXPECT_NEAR(uw, 95.7, 1.0);
+  EXPECT_NEAR(vw, 154.6, 1.0);
+  EXPECT_LT(uw, u0 - 20);
+  EXPECT_GT(uc, u0 + 20);
+  EXPECT_LT(vc, v0 - 20);
+}
+
 TEST_F(ImageCameraTest, NoiseIsSeededPerRobotAndTick) {
   const ImageCamera cam(field_, model_, def_with(1.0, 2.0));
   const ImageCamera clean(field_, model_, def_with(1.0, 0.0));

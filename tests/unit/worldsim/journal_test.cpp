@@ -151,10 +151,12 @@ TEST(WorldJournal, HeaderRoundTripsAndACutRecordIsRefused) {
   h.legs = false;
   h.robots = 4;
   h.image_camera.lighting = 0.7;
+  h.image_camera.light_warmth = -0.15;
   h.config_hash = 0x1234;
   auto back = decode_header(encode_header(h));
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(header_mismatch(*back, h), "");
+  EXPECT_EQ(back->image_camera.light_warmth, -0.15);
   EXPECT_FALSE(decode_header(encode_header(h).substr(0, 20)).ok());
 
   RngStream rng(3, 1);
@@ -178,6 +180,9 @@ TEST(WorldJournal, AHeaderOfAnotherMatchIsNamed) {
   b = a;
   b.image_camera.noise_sigma = 3.0;
   EXPECT_NE(header_mismatch(a, b).find("--image-noise"), std::string::npos);
+  b = a;
+  b.image_camera.light_warmth = 0.1;
+  EXPECT_NE(header_mismatch(a, b).find("camera light_warmth"), std::string::npos);
   b = a;
   b.config_hash = 99;
   EXPECT_NE(header_mismatch(a, b).find("field.yaml/robot.yaml"), std::string::npos);
