@@ -21,20 +21,23 @@ add_executable(colour_trainer colour_trainer/main.cpp)
 target_link_libraries(colour_trainer PRIVATE legged_colour_trainer legged_frame_tools)
 legged_project_target(colour_trainer)
 
-# The default table: 300 frames (100 each at lighting 1.0, 0.85, 0.7) from
-# seed 2000, trained with the default parameters. Deterministic.
+# The default table: 300 frames of seed 2000 at full light only (as the
+# seed trained its table), trained with the default parameters and each
+# colour region grown toward dimmer light (--grow-light: docs/vision.md,
+# "Growing the colour regions toward poorer light"). Deterministic.
 set(LEGGED_COLOUR_DIR ${CMAKE_BINARY_DIR}/colour)
 set(LEGGED_DEFAULT_FRAMES ${LEGGED_COLOUR_DIR}/default_frames)
 add_custom_command(
   OUTPUT ${LEGGED_DEFAULT_FRAMES}/index.json
   COMMAND render_frames --dump-frames ${LEGGED_DEFAULT_FRAMES} --frames 300 --seed 2000
-          --lighting 1.0,0.85,0.7 --config-dir ${CMAKE_SOURCE_DIR}/configs
+          --lighting 1.0 --config-dir ${CMAKE_SOURCE_DIR}/configs
   DEPENDS render_frames ${CMAKE_SOURCE_DIR}/configs/field.yaml ${CMAKE_SOURCE_DIR}/configs/robot.yaml
   COMMENT "Rendering the default colour table's training frames"
   VERBATIM)
 add_custom_command(
   OUTPUT ${LEGGED_COLOUR_DIR}/default.lct
   COMMAND colour_trainer --frames ${LEGGED_DEFAULT_FRAMES} --out ${LEGGED_COLOUR_DIR}/default.lct
+          --grow-light 0.85,0.7,0.55,0.4,0.3
   DEPENDS colour_trainer ${LEGGED_DEFAULT_FRAMES}/index.json
   COMMENT "Training the default colour table (colour/default.lct)"
   VERBATIM)

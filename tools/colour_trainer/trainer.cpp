@@ -174,7 +174,7 @@ std::string light_growth_problem(const LightGrowth& growth) {
 
 void add_with_light_growth(TrainingPixels* pixels, const uint8_t* yuv, const ColourClass* labels, size_t n,
                            const LightGrowth& growth) {
-  pixels->add(yuv, labels, n);
+  for (int i = 0; i < growth.chroma_samples; ++i) pixels->add(yuv, labels, n);
   std::vector<uint8_t> dim(3 * n);
   for (double k : growth.factors) {
     for (int i = 0; i < growth.chroma_samples; ++i) {

@@ -82,14 +82,20 @@ class TrainingPixels {
 // below the trained light gets each class's region over that whole band,
 // and the usual hull, overlap and negative-evidence steps of the trainer
 // apply to them as to measured pixels (unclassified pixels are dimmed too,
-// so background clutter clears cells in the dark planes as well).
+// so background clutter clears cells in the dark planes as well). The
+// measured pixel itself is added chroma_samples times, so the training
+// light weighs as much as each dimmer light: where a dimmed colour falls on
+// a cell that background fills at the training light (a white wall in dim
+// light is the hall's grey panel in full light), negative evidence weighs
+// one light against one light.
 struct LightGrowth {
   std::vector<double> factors;  // each in (0, 1); empty: no growth
   int chroma_samples = 5;       // >= 2: s = k .. 1
 };
 // Checks factors in (0, 1) and chroma_samples >= 2 ("" when valid).
 std::string light_growth_problem(const LightGrowth& growth);
-// Adds the n pixels as TrainingPixels::add does, and their dimmed copies.
+// Adds the n pixels (chroma_samples times) as TrainingPixels::add does, and
+// their dimmed copies.
 void add_with_light_growth(TrainingPixels* pixels, const uint8_t* yuv, const ColourClass* labels, size_t n,
                            const LightGrowth& growth);
 

@@ -122,11 +122,12 @@ TEST(ColourTrainer, LightGrowthAddsDimmedPixelsOverTheChromaBand) {
   growth.factors = {0.5};
   growth.chroma_samples = 3;  // s = 0.5, 0.75, 1
   add_with_light_growth(&pixels, yuv, label, 1, growth);
-  EXPECT_EQ(pixels.pixel_count(), 4u);
+  EXPECT_EQ(pixels.pixel_count(), 6u);
   const int bright = ColourTable().plane_of(200), dim = ColourTable().plane_of(100);
   const auto* b = pixels.histogram(bright, ColourClass::kOrange);
   ASSERT_NE(b, nullptr);
-  EXPECT_EQ((*b)[(178u << 8) + 98], 1u);
+  // The training light weighs as much as the dimmer one: three samples each.
+  EXPECT_EQ((*b)[(178u << 8) + 98], 3u);
   const auto* d = pixels.histogram(dim, ColourClass::kOrange);
   ASSERT_NE(d, nullptr);
   EXPECT_EQ((*d)[(153u << 8) + 113], 1u);  // s = 0.5: (+25, -15)
@@ -138,6 +139,35 @@ TEST(ColourTrainer, LightGrowthAddsDimmedPixelsOverTheChromaBand) {
   growth.factors = {0.5};
   growth.chroma_samples = 1;
   EXPECT_NE(light_growth_problem(growth), "");
+}
+
+// A dimmed colour on a cell the training light showed as background: each
+// light weighs the same, so background seen twice at the training light
+// outweighs a white pixel dimmed onto that cell, and background seen once
+// ties with it (a tie keeps the colour).
+TEST(ColourTrainer, LightGrowthWeighsTheTrainingLightAsMuchAsEachDimmerLight) {
+  LightGrowth growth;
+  growth.factors = {0.5};
+  growth.chroma_samples = 3;
+  TrainerParams params;
+  params.min_pixels = 1;
+  params.margin = 0.0;
+  params.outlier_fraction = 0.0;
+  for (const auto& [background_pixels, want] :
+       {std::pair{2, ColourClass::kUnclassified}, std::pair{1, ColourClass::kWhite}}) {
+    TrainingPixels pixels(params.plane_boundaries);
+    std::vector<uint8_t> yuv = {200, 128, 128};
+    std::vector<ColourClass> labels = {ColourClass::kWhite};
+    for (int i = 0; i < background_pixels; ++i) {
+      yuv.insert(yuv.end(), {100, 128, 128});
+      labels.push_back(ColourClass::kUnclassified);
+    }
+    add_with_light_growth(&pixels, yuv.data(), labels.data(), labels.size(), growth);
+    const auto table = train_colour_table(pixels, params);
+    ASSERT_TRUE(table.ok());
+    EXPECT_EQ(table->classify(100, 128, 128), want) << background_pixels << " background pixels";
+    EXPECT_EQ(table->classify(200, 128, 128), ColourClass::kWhite);
+  }
 }
 
 // Negative evidence with a margin clears a class's cells that background

@@ -35,9 +35,10 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(RobotDistanceFile, TheCommittedCurveIsTheOneTheRobotPlaysWith) {
-  // The constants the build used to fit and compile in (seed 4300, 636 of
-  // 1500 samples): the matches' truth hashes were recorded with them.
-  const RobotDistanceFit want{0.020586436291640441, 22223.675407271068, 2.2181784324999998};
+  // The curve robot_distance_fit makes with the default colour table (seed
+  // 4300, 636 of 1500 samples): the image matches' truth hashes in the docs
+  // were recorded with it.
+  const RobotDistanceFit want{0.019520764982434068, 22916.632156608892, 2.2389256524999999};
   auto fit = load_robot_distance(robot_distance_path(config_dir()));
   ASSERT_TRUE(fit.ok()) << fit.status().message();
   expect_same_bits(*fit, want);
