@@ -5,7 +5,9 @@
 #include <utility>
 
 #include "common/dds/game_msg.h"
+#include "actuator.h"
 #include "engine/robot_cycle.h"
+#include "robot/app/robot_msg.h"
 #include "robot/behaviour/behaviour.h"
 #include "sensor.h"
 #include "worldsim/app/msg_convert.h"
@@ -30,6 +32,12 @@ struct Session::State {
       world.set_active(w, true);
       world.place_robot(w, r.pose);
     }
+    for (const ScriptedRobotDef& r : def.scripted) {
+      const int w = static_cast<int>(r.id.wire());
+      scripts[w] = r.script;
+      world.set_active(w, true);
+      world.place_robot(w, r.pose);
+    }
     for (const StandingBodyDef& b : def.standing) {
       world.set_active(static_cast<int>(b.id.wire()), true);
       world.place_robot(static_cast<int>(b.id.wire()), b.pose);
@@ -42,6 +50,7 @@ struct Session::State {
   worldsim::SensorFrameRenderer renderer;
   worldsim::LoopState loop;
   std::array<std::unique_ptr<robot::RobotBrain>, kMaxRobots> brains;
+  std::array<std::function<robot::RobotOutputs(const robot::RobotInputs&, int64_t)>, kMaxRobots> scripts;
   std::array<std::optional<robot::RobotTickResult>, kMaxRobots> cycles;
 };
 
@@ -57,9 +66,23 @@ Status Session::step(const GameOf& game_of) {
   std::array<bool, kMaxRobots> got{};
   msg::SensorFrame frame;
   for (int w = 0; w < kMaxRobots; ++w) {
-    if (!s.brains[w]) continue;
+    if (!s.brains[w] && !s.scripts[w]) continue;
     const RobotId id = *RobotId::from_wire(static_cast<uint32_t>(w));
     s.renderer.fill(scene, w, 0, &frame);
+    if (s.scripts[w]) {
+      robot::RobotTickResult cycle;
+      std::string why;
+      if (!robot::from_sensor_frame(frame, &cycle.inputs, &why)) {
+        return Status::Error("session: tick " + std::to_string(t) + ": SensorFrame of " + id.name() + " refused: " + why);
+      }
+      cycle.outputs = s.scripts[w](cycle.inputs, t);
+      msg::ActuatorCommand sample;
+      robot::to_actuator_command(id, t, cycle.outputs, &sample);
+      inputs.commands[w] = worldsim::wire_command_of(sample);
+      s.cycles[w] = std::move(cycle);
+      got[w] = true;
+      continue;
+    }
     // The GameState as the robot gets it: through the wire's sample.
     msg::GameState game_msg;
     to_msg(game_of(id, t), &game_msg);

@@ -8,9 +8,12 @@
 // evaluation tools' set pieces: a penalty kick, a walk, a challenge.
 //
 // Only the robots named in the definition take part: those with a brain,
-// and standing bodies (on the field, answering nothing: obstacles); the
-// others are inactive (parked off the field by the world). No team
-// messages.
+// scripted robots (the caller's script answers in place of a brain: given
+// the robot's inputs off its SensorFrame, it returns the outputs whose
+// ActuatorCommand goes to the world as a brain's does, through the wire's
+// values), and standing bodies (on the field, answering nothing:
+// obstacles); the others are inactive (parked off the field by the world).
+// No team messages.
 //
 // Ownership: Session owns the world, the renderer and the brains. Not
 // thread-safe: one thread steps it.
@@ -51,6 +54,15 @@ struct StandingBodyDef {
   Pose2D pose;
 };
 
+// A robot whose commands the caller writes: each tick the script gets the
+// robot's inputs (its SensorFrame as a robot reads it) and the tick, and
+// returns the outputs to send (frames and walk; the rest is not sent).
+struct ScriptedRobotDef {
+  RobotId id;
+  Pose2D pose;
+  std::function<robot::RobotOutputs(const robot::RobotInputs& in, int64_t tick)> script;
+};
+
 struct SessionDef {
   worldsim::WorldDef world;
   worldsim::CameraMode camera = worldsim::CameraMode::kBlobs;
@@ -61,6 +73,7 @@ struct SessionDef {
   // Required: the default is a placeholder, not the robots' curve.
   robot::RobotDistanceFit robot_distance;
   std::vector<SessionRobotDef> robots;  // distinct ids
+  std::vector<ScriptedRobotDef> scripted;  // ids distinct from every other
   std::vector<StandingBodyDef> standing;  // ids distinct from each other and the robots'
   Vec2 ball_m;                          // where the ball is put before tick 0
 };
@@ -75,9 +88,10 @@ class Session {
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
-  // One tick: every present robot's frame, its cycle, the world's step
-  // from world().tick() to the next. A frame or command the robot's part
-  // refuses is an error (the set piece is then not what it claims).
+  // One tick: every present robot's frame, its cycle (or its script), the
+  // world's step from world().tick() to the next. A frame or command the
+  // robot's part refuses is an error (the set piece is then not what it
+  // claims).
   Status step(const GameOf& game_of);
 
   worldsim::World& world();

@@ -20,7 +20,7 @@ legged_project_target(legged_loc_eval_command)
 # legged_walk_eval: the walk harness (bodies moved by their legs, PWalk).
 add_library(legged_walk_eval STATIC walk_eval.cpp walk_calibration.cpp)
 target_include_directories(legged_walk_eval PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_walk_eval PUBLIC legged_worldsim_core legged_pwalk legged_common)
+target_link_libraries(legged_walk_eval PUBLIC legged_engine legged_worldsim_core legged_pwalk legged_common)
 legged_project_target(legged_walk_eval)
 
 add_library(legged_walk_eval_command STATIC walk_eval_command.cpp)

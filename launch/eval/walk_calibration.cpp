@@ -46,7 +46,9 @@ CalibrationFit fit_calibration(const WalkEvalSetup& setup, const pw::ParaWalkPar
     // Room to walk: forward and back from the centre line's ends, sideways
     // from the middle, turns in the centre circle.
     t.start = {fwd > 0 ? -1.1 : (fwd < 0 ? 1.1 : 0.0), left > 0 ? -0.5 : (left < 0 ? 0.5 : 0.0), 0.0};
-    return run_walk_trial(s, t);
+    WalkTrialResult r = run_walk_trial(s, t);
+    if (!r.error.empty() && fit.error.empty()) fit.error = r.error;
+    return r;
   };
   const WalkTrialResult spot = run(0, 0, 0);
   std::vector<double> fx, fy, lx, ly, tx, ty;

@@ -40,6 +40,7 @@ struct CalibrationFit {
   WalkType walk_type = WalkType::kFastTrot;
   OdometryCalibration calibration;
   std::vector<CalibrationPoint> points;
+  std::string error;  // a trial's WalkTrialResult::error: the fit is not valid
 };
 
 // `stance` gives walk_type, PG and stance; its motion fields are ignored.

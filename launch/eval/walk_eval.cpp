@@ -2,13 +2,13 @@
 
 #include <cmath>
 
+#include "engine/session.h"
 #include "robot/motion/pwalk/pwalk.h"
 
 namespace legged::eval {
 namespace {
 
 namespace pw = legged::robot::pwalk;
-using worldsim::RobotCommand;
 
 constexpr int kRobot = 0;  // red-1
 
@@ -50,22 +50,40 @@ std::vector<WalkTrialSpec> default_walk_trials() {
 }
 
 WalkTrialResult run_walk_trial(const WalkEvalSetup& setup, const WalkTrialSpec& spec) {
-  worldsim::WorldDef def;
-  def.field = setup.field;
-  def.robot = setup.robot;
-  def.physics = setup.physics;
-  def.seed = setup.seed;
-  worldsim::World world(def);
-  for (int i = 0; i < kMaxRobots; ++i) {
-    if (i != kRobot) world.set_active(i, false);
-  }
-  world.place_ball({setup.field.half_length_m() - 0.1, setup.field.half_width_m() - 0.1});
-  world.place_robot(kRobot, spec.start);
-
   pw::PWalkConfig config;
   config.head = setup.robot.head;
   config.calibration = setup.robot.odometry_calibration;
   pw::PWalk walk(config);
+
+  // red-1 alone on the field, the ball in a corner; PWalk answers in place
+  // of a brain, through the wire as a robot's answer goes.
+  engine::SessionDef def;
+  def.world.field = setup.field;
+  def.world.robot = setup.robot;
+  def.world.physics = setup.physics;
+  def.world.seed = setup.seed;
+  def.ball_m = {setup.field.half_length_m() - 0.1, setup.field.half_width_m() - 0.1};
+  engine::ScriptedRobotDef robot;
+  robot.id = *RobotId::from_wire(kRobot);
+  robot.pose = spec.start;
+  robot.script = [&walk, &spec](const robot::RobotInputs&, int64_t) {
+    walk.request(spec.params);
+    const auto frames = walk.next_tick();
+    robot::RobotOutputs out;
+    for (int k = 0; k < kSubstepsPerTick; ++k) {
+      out.frames[k].leg_rad = frames[k].leg_rad;
+      out.frames[k].head_tilt_rad = frames[k].head_tilt_rad;
+      out.frames[k].head_pan_rad = frames[k].head_pan_rad;
+      out.frames[k].head_roll_rad = frames[k].head_roll_rad;
+      out.frames[k].mouth_rad = frames[k].mouth_rad;
+    }
+    out.walk.walk_type = spec.params.walk_type;
+    return out;
+  };
+  def.scripted.push_back(std::move(robot));
+  engine::Session session(std::move(def));
+  const auto no_game = [](RobotId, int64_t) { return GameState(); };
+
   const int warmup = static_cast<int>(std::lround(setup.warmup_s / kTickS));
   const int measured = static_cast<int>(std::lround(setup.measure_s / kTickS));
 
@@ -78,28 +96,21 @@ WalkTrialResult run_walk_trial(const WalkEvalSetup& setup, const WalkTrialSpec& 
   r.commanded_left_cm_per_min = spec.params.left_cm / step_min;
   r.commanded_turn_deg_per_s = spec.params.turn_ccw_deg / (spec.params.pg * pw::kFrameS);
 
-  std::array<RobotCommand, kMaxRobots> commands{};
   Pose2D odo;            // PWalk's estimate, in the frame of the measurement's start
   Pose2D truth_start;
   double sum_dx = 0, sum_dy = 0, sum_dh = 0, odo_heading = 0;
   for (int t = 0; t < warmup + measured; ++t) {
-    walk.request(spec.params);
-    const auto frames = walk.next_tick();
-    RobotCommand& c = commands[kRobot];
-    c.present = true;
-    c.has_leg_frames = true;
-    c.walk_type = spec.params.walk_type;
-    for (int k = 0; k < kSubstepsPerTick; ++k) c.leg_frames[k] = frames[k].leg_rad;
-    c.head_tilt_rad = frames[4].head_tilt_rad;
-    c.head_pan_rad = frames[4].head_pan_rad;
-    const Pose2D before = world.robot(kRobot).pose;
+    const Pose2D before = session.world().robot(kRobot).pose;
     if (t == warmup) truth_start = before;
-    world.step(commands);
+    if (Status st = session.step(no_game); !st.ok()) {
+      r.error = st.message();
+      return r;
+    }
     if (t < warmup) continue;
     for (const pw::FrameTrace& f : walk.last_tick_trace()) {
       if (f.clamped[0] || f.clamped[1] || f.clamped[2] || f.clamped[3]) ++r.clamped_frames;
     }
-    const Pose2D d = relative(before, world.robot(kRobot).pose);
+    const Pose2D d = relative(before, session.world().robot(kRobot).pose);
     sum_dx += d.x_m;
     sum_dy += d.y_m;
     sum_dh += d.heading_rad;
@@ -113,7 +124,7 @@ WalkTrialResult run_walk_trial(const WalkEvalSetup& setup, const WalkTrialSpec& 
   r.left_cm_per_min = sum_dy * 100.0 / minutes;
   r.turn_deg_per_s = rad_to_deg(sum_dh) / setup.measure_s;
   r.turned_deg = rad_to_deg(sum_dh);
-  const Pose2D truth = relative(truth_start, world.robot(kRobot).pose);
+  const Pose2D truth = relative(truth_start, session.world().robot(kRobot).pose);
   r.odometry_position_error_m = std::hypot(odo.x_m - truth.x_m, odo.y_m - truth.y_m);
   r.odometry_position_error_pct = r.distance_m > 0.05 ? 100.0 * r.odometry_position_error_m / r.distance_m : 0.0;
   r.odometry_heading_error_deg = rad_to_deg(odo_heading - sum_dh);

@@ -15,7 +15,9 @@
 //           between where PWalk's odometry and the truth put the robot, as
 //           % of the distance walked, and the heading error, in degrees and
 //           in degrees per full turn walked.
-// A trial: one robot (red-1) alone on the field, the ball in a corner,
+// A trial is a set piece on the lockstep engine (engine/session.h): red-1
+// alone on the field, its commands written by PWalk in place of a brain and
+// sent as the wire carries them, the ball in a corner,
 // warmup_s of walking (the stance change from PWalk's initial trot stand
 // and the first half cycle) and then measure_s measured.
 // Pure and deterministic: the same setup and spec give the same result.
@@ -74,6 +76,9 @@ struct WalkTrialResult {
   double odometry_heading_error_deg = 0.0;    // signed, odometry - truth
   double odometry_heading_error_deg_per_turn = 0.0;  // per 360 deg turned (0 when not turning)
   int clamped_frames = 0;                     // frames with any IK target clamped
+  // Non-empty: the trial stopped because the engine refused a frame or a
+  // command (the parts disagree); the figures are then not valid.
+  std::string error;
 };
 
 WalkTrialResult run_walk_trial(const WalkEvalSetup& setup, const WalkTrialSpec& spec);

@@ -79,6 +79,7 @@ int run_walk_eval(WalkEvalOptions o) {
   const auto trials = eval::default_walk_trials();
   for (const eval::WalkTrialSpec& t : trials) {
     results.push_back(eval::run_walk_trial(setup, t));
+    if (!results.back().error.empty()) return cli::fail("walk-eval: " + t.name + ": " + results.back().error, cli::kExitFailed);
     std::fprintf(stderr, "walk-eval: [%zu/%zu] %s\n", results.size(), trials.size(), t.name.c_str());
   }
 
@@ -114,6 +115,7 @@ int run_walk_eval(WalkEvalOptions o) {
     std::printf("odometry_calibration:\n");
     for (WalkType type : {WalkType::kFastTrot, WalkType::kTrot}) {
       const eval::CalibrationFit fit = eval::fit_calibration(setup, robot::pwalk::default_params(type));
+      if (!fit.error.empty()) return cli::fail("walk-eval: calibration sweep: " + fit.error, cli::kExitFailed);
       std::fprintf(stderr, "walk-eval: calibration sweep of the %s done\n", walk_type_name(type));
       const OdometryCalibration& c = fit.calibration;
       std::printf("  %s:\n    forward_gain: %.3f\n    forward_offset_cm: %.3f\n    left_gain: %.3f\n"

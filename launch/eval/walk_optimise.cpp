@@ -77,6 +77,10 @@ WalkCandidate evaluate_walk(const WalkEvalSetup& setup, const WalkOptimiseSpec& 
   c.trial = run_walk_trial(setup, t);
   c.simulated = true;
   const WalkTrialResult& r = c.trial;
+  if (!r.error.empty()) {
+    c.violation = "the walk could not be simulated: " + r.error;
+    return c;
+  }
   const double frames = std::max(1.0, std::round(setup.measure_s / kTickS) * kSubstepsPerTick);
   c.clamped_fraction = r.clamped_frames / frames;
   if (spec.max_clamped_fraction >= 0.0 && c.clamped_fraction > spec.max_clamped_fraction + 1e-12) {

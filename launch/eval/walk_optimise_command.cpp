@@ -110,7 +110,9 @@ int run_walk_optimise(WalkOptimiseOptions o) {
     profile.bso_mm = r.best.params.bso_mm;
     profile.max_forward_m_per_step = spec.forward_cm / 100.0;
     std::fprintf(stderr, "walk-optimise: fitting the odometry calibration of the best stance\n");
-    profile.odometry = eval::fit_calibration(setup, r.best.params).calibration;
+    const eval::CalibrationFit fit = eval::fit_calibration(setup, r.best.params);
+    if (!fit.error.empty()) return cli::fail("walk-optimise: calibration of the best stance: " + fit.error, cli::kExitFailed);
+    profile.odometry = fit.calibration;
     char comment[512];
     std::snprintf(comment, sizeof comment,
                   "Walk profile found by `legged walk-optimise --walk-type %d --seed %llu --evaluations %d\n"

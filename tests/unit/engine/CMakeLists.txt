@@ -1,1 +1,1 @@
-legged_add_unit_test(engine_tests SOURCES in_process_match_test.cpp LIBS legged_engine nlohmann_json::nlohmann_json)
+legged_add_unit_test(engine_tests SOURCES in_process_match_test.cpp session_test.cpp LIBS legged_engine nlohmann_json::nlohmann_json)
