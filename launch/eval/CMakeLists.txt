@@ -10,7 +10,7 @@ legged_project_target(legged_eval_targets)
 # unit test; legged_loc_eval_command: the CLI and report around it.
 add_library(legged_loc_eval STATIC loc_eval.cpp)
 target_include_directories(legged_loc_eval PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_loc_eval PUBLIC legged_sim_bridge legged_localisers legged_common)
+target_link_libraries(legged_loc_eval PUBLIC legged_engine legged_localisers legged_common)
 legged_project_target(legged_loc_eval)
 
 add_library(legged_loc_eval_command STATIC loc_eval_command.cpp)

@@ -4,31 +4,21 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <memory>
 
 #include "common/core/geometry.h"
 #include "common/core/statistics.h"
 #include "common/field/kickoff.h"
-#include "launch/sim/brain_world_bridge.h"
+#include "engine/session.h"
+#include "robot/behaviour/behaviour.h"
 #include "robot/core/robot_brain.h"
-#include "robot/localisation/localised_world_model.h"
-#include "robot/localisation/mcl/mcl_localiser.h"
-#include "robot/localisation/seed/seed_localiser.h"
-#include "robot/motion/motion.h"
-#include "robot/motion/pwalk_motion.h"
-#include "robot/perception/perceive.h"
-#include "robot/vision/frame_vision.h"
-#include "worldsim/camera/blob_camera.h"
-#include "worldsim/camera/world_scene.h"
 #include "worldsim/physics/world.h"
-#include "worldsim/sensors/robot_sensors.h"
 
 namespace legged::eval {
 
 namespace {
 
-using robot::JointAngles;
-using robot::Odometry;
 using robot::WalkCommand;
 
 
@@ -141,20 +131,6 @@ worldsim::WorldDef world_def(const LocEvalSetup& setup) {
   return def;
 }
 
-const char* update_name(robot::localisation::SeedUpdate u) {
-  switch (u) {
-    case robot::localisation::SeedUpdate::kNone:
-      return "none";
-    case robot::localisation::SeedUpdate::kTriangulation:
-      return "triangulation";
-    case robot::localisation::SeedUpdate::kSingleBeacon:
-      return "single_beacon";
-    case robot::localisation::SeedUpdate::kGoalHeading:
-      return "goal_heading";
-  }
-  return "none";
-}
-
 int beacons_seen(const robot::Percepts& p) {
   int n = 0;
   for (const robot::BeaconPercept& b : p.beacons) n += b.object.seen && b.beacon_index >= 0 ? 1 : 0;
@@ -184,77 +160,125 @@ TraceRow trace_row(double t_s, int wire, const Pose2D& truth, const robot::World
   return row;
 }
 
-// The onboard vision of the scripted robot in image mode: the rendered
-// image to blobs (robot/vision) to percepts, as RobotBrain does it.
-class ScriptedPerception {
+// The session of a scenario: the world with legs on when the team walks
+// with PWalk (its legs move the body; the thin stage's standing legs would
+// not, so its walk request drives the body directly), the camera, the
+// table and the curve the robots play with.
+engine::SessionDef session_def(const LocEvalSetup& setup) {
+  engine::SessionDef def;
+  def.world = world_def(setup);
+  def.world.physics.legs_move_bodies = setup.team.walk.motion == WalkMotion::kPWalk;
+  def.camera = setup.camera;
+  def.colour_table = setup.camera == CameraMode::kImage ? setup.colour_table : nullptr;
+  def.robot_distance = setup.robot_distance;
+  return def;
+}
+
+// The scripted robot's behaviour: stand with the head level until PLAYING,
+// then the scenario's walk (figure eight, or into the walls) with the head
+// scanning; time counts the PLAYING ticks decided.
+class ScriptedWalk : public robot::Behaviour {
  public:
-  explicit ScriptedPerception(const LocEvalSetup& setup) : setup_(setup) {
-    if (setup.camera == CameraMode::kImage && setup.colour_table) {
-      vision_ = std::make_unique<robot::vision::FrameVision>(setup.colour_table);
+  ScriptedWalk(ScenarioKind kind, const TeamConfig& team, const RobotModel& model)
+      : kind_(kind), team_(team), model_(model) {}
+  robot::BehaviourOutput decide(const robot::WorldState&, const robot::RobotInputs& in) override {
+    robot::BehaviourOutput out;
+    if (in.game.state != PlayState::kPlaying) {
+      out.walk = walk_for({}, team_, model_);
+      return out;
     }
-  }
-  robot::Percepts perceive(const robot::RobotInputs& in) {
-    if (in.image.empty()) return robot::perceive(in.blobs, in.joints, setup_.robot, setup_.field, setup_.robot_distance);
-    if (!vision_) return robot::Percepts();
-    RobotModel image_model = setup_.robot;
-    image_model.camera.width_px = in.image.width_px;
-    image_model.camera.height_px = in.image.height_px;
-    const BlobList& blobs =
-        vision_->process(robot::vision::YuvImageView{in.image.yuv.data(), in.image.width_px, in.image.height_px});
-    return robot::perceive(blobs, in.joints, image_model, setup_.field, setup_.robot_distance);
+    const double t_s = static_cast<double>(playing_ticks_++) * kTickS;
+    const Rates rates = kind_ == ScenarioKind::kBlocked ? blocked_rates(t_s, model_.walk.max_forward_mps)
+                                                        : figure_eight_rates(t_s);
+    out.walk = walk_for(rates, team_, model_);
+    scan_head(t_s, model_, &out.walk);
+    out.skill = robot::Skill::kSearch;
+    return out;
   }
 
  private:
-  const LocEvalSetup& setup_;
-  std::unique_ptr<robot::vision::FrameVision> vision_;
+  ScenarioKind kind_;
+  const TeamConfig& team_;
+  const RobotModel& model_;
+  int64_t playing_ticks_ = 0;
 };
 
-// The scripted robot's motion stage: the team's walk.motion.
-class ScriptedMotion {
+// The chase's scripted landmark glance (loc_eval.h) over the team's own
+// behaviour: while robot k glances, its head looks to one side, level.
+class GlancingBehaviour : public robot::Behaviour {
  public:
-  explicit ScriptedMotion(const LocEvalSetup& setup) : setup_(setup) {
-    if (setup.team.walk.motion == WalkMotion::kPWalk)
-      pwalk_ = std::make_unique<robot::PWalkMotion>(setup.robot, setup.team);
-  }
-  bool moves_by_legs() const { return pwalk_ != nullptr; }
-  // One tick: the body command for the world; *odometry gets the stage's.
-  worldsim::RobotCommand step(const WalkCommand& walk, const robot::JointAngles& joints, Odometry* odometry) {
-    robot::RobotOutputs out;
-    out.walk = walk;
-    const robot::MotionOutput motion =
-        pwalk_ ? pwalk_->step(walk) : robot::run_motion(walk, joints, setup_.robot, setup_.team);
-    *odometry = motion.odometry;
-    out.frames = motion.frames;
-    return pwalk_ ? sim::body_command(out) : sim::body_command(walk, motion.frames.back());
+  GlancingBehaviour(std::unique_ptr<robot::Behaviour> inner, const ScenarioSpec& spec, size_t k,
+                    const RobotModel& model)
+      : inner_(std::move(inner)), spec_(spec), k_(k), model_(model) {}
+  robot::BehaviourOutput decide(const robot::WorldState& world, const robot::RobotInputs& in) override {
+    robot::BehaviourOutput out = inner_->decide(world, in);
+    if (in.game.state != PlayState::kPlaying) return out;
+    const double t_s = static_cast<double>(playing_ticks_++) * kTickS;
+    if (spec_.chase_glance_every_s <= 0.0 || spec_.chase_glance_s <= 0.0) return out;
+    // Robots staggered over the period so they do not all look away at once.
+    const double offset_s = spec_.chase_glance_every_s * (0.5 + static_cast<double>(k_) / kPlayersPerTeam);
+    const double phase_s = std::fmod(t_s + offset_s, spec_.chase_glance_every_s);
+    if (phase_s >= spec_.chase_glance_s) return out;
+    const double side = phase_s < 0.5 * spec_.chase_glance_s ? 1.0 : -1.0;
+    out.walk.head_type = robot::HeadType::kAbsolute;
+    out.walk.head_pan_rad = side * 0.8 * model_.head.pan_max_rad;
+    out.walk.head_tilt_rad = std::clamp(0.0, model_.head.tilt_min_rad, model_.head.tilt_max_rad);
+    return out;
   }
 
  private:
-  const LocEvalSetup& setup_;
-  std::unique_ptr<robot::PWalkMotion> pwalk_;
+  std::unique_ptr<robot::Behaviour> inner_;
+  const ScenarioSpec& spec_;
+  size_t k_;
+  const RobotModel& model_;
+  int64_t playing_ticks_ = 0;
 };
 
-// One robot (blue-2) on a scripted walk, its world model fed by perceive().
+// Steps the session from tick 0 to `total`: before each tick `before(tick)`
+// (placements), after it `after(tick, truth of each robot before the step,
+// ball before the step)`. An error of the session ends the run.
+Status run_ticks(engine::Session* session, int64_t total, int set_ticks, TeamColour kickoff,
+                 const std::function<void(int64_t)>& before,
+                 const std::function<void(int64_t, const std::array<Pose2D, kMaxRobots>&, const Vec2&)>& after) {
+  const auto game_of = [&](RobotId, int64_t tick) { return game_at(tick, set_ticks, kickoff); };
+  for (int64_t tick = 0; tick < total; ++tick) {
+    before(tick);
+    std::array<Pose2D, kMaxRobots> truth;
+    for (int w = 0; w < kMaxRobots; ++w) truth[static_cast<size_t>(w)] = session->world().robot(w).pose;
+    const Vec2 ball = session->world().ball().position_m;
+    if (Status st = session->step(game_of); !st.ok()) return st;
+    after(tick, truth, ball);
+  }
+  return Status::Ok();
+}
+
+TraceRow trace_row_of(double t_s, int wire, const Pose2D& truth, const robot::RobotOutputs& out,
+                      const FieldModel& field) {
+  robot::WorldState state;
+  state.pose = out.belief.pose;
+  state.pose_confidence = out.belief.pose_confidence;
+  TraceRow row = trace_row(t_s, wire, truth, state, out.trace.percepts, field);
+  row.update = out.trace.localiser_update;
+  return row;
+}
+
+// One robot (blue-2) on a scripted walk, its brain's world model on
+// the localiser under test.
 ScenarioResult run_scripted(const LocEvalSetup& setup, LocalisationMethod method, const ScenarioSpec& spec) {
   const RobotId id{TeamColour::kBlue, 2};
   const int wire = id.wire();
-  ScriptedMotion motion(setup);
-  // PWalk moves the body by its legs (the world's default); the thin stage's
-  // standing legs would not, so its walk request drives the body directly.
-  worldsim::WorldDef def = world_def(setup);
-  def.physics.legs_move_bodies = motion.moves_by_legs();
-  worldsim::World world(def);
-  const sim::SimCamera camera(setup.field, setup.robot, setup.camera);
-  ScriptedPerception perception(setup);
-  for (int w = 0; w < kMaxRobots; ++w) world.set_active(w, w == wire);
-  const TeamColour kickoff = id.team;
-  world.place_robot(wire, kickoff_pose(setup.field, id, /*attacks_yellow=*/false, /*kicking_off=*/true));
+  TeamConfig team = setup.team;
+  team.localisation.method = method;
+  engine::SessionDef def = session_def(setup);
+  engine::SessionRobotDef robot;
+  robot.id = id;
+  robot.team = team;
+  robot.pose = kickoff_pose(setup.field, id, /*attacks_yellow=*/false, /*kicking_off=*/true);
+  robot.behaviour = [&] { return std::make_unique<ScriptedWalk>(spec.kind, team, setup.robot); };
+  def.robots.push_back(std::move(robot));
   // The ball lies in a corner, out of the scripted paths' way.
-  world.place_ball({-0.8 * setup.field.half_length_m(), 0.75 * setup.field.half_width_m()});
-
-  LocalisationDef loc_def = setup.team.localisation;
-  loc_def.method = method;
-  std::unique_ptr<robot::WorldModel> model = robot::make_world_model(id, setup.field, loc_def, setup.seed, kTickS);
-  const auto* localised = dynamic_cast<const robot::LocalisedWorldModel*>(model.get());
+  def.ball_m = {-0.8 * setup.field.half_length_m(), 0.75 * setup.field.half_width_m()};
+  engine::Session session(std::move(def));
 
   const int64_t playing_ticks = static_cast<int64_t>(std::llround(spec.duration_s / kTickS));
   const int64_t total = spec.set_ticks + playing_ticks;
@@ -262,48 +286,26 @@ ScenarioResult run_scripted(const LocEvalSetup& setup, LocalisationMethod method
   Errors errors;
   std::vector<bool> ok;
   std::vector<TraceRow> trace;
-  Odometry last_odometry;
-  std::array<worldsim::RobotCommand, kMaxRobots> commands{};
-  for (int64_t tick = 0; tick < total; ++tick) {
-    if (spec.kind == ScenarioKind::kKidnap && tick == kidnap_tick) {
-      const Pose2D p = world.robot(wire).pose;
-      world.place_robot(wire, {-p.x_m, -p.y_m, normalize_angle_rad(p.heading_rad + kPi)});
-    }
-    const GameState game = game_at(tick, spec.set_ticks, kickoff);
-    const robot::RobotInputs in = sim::robot_inputs(world, camera, worldsim::scene_of(world), wire, game);
-    const robot::Percepts percepts = perception.perceive(in);
-    model->update(percepts, last_odometry, game, tick);
-    const double t_s = static_cast<double>(tick - spec.set_ticks) * kTickS;
-    if (game.state == PlayState::kPlaying) {
-      const Pose2D truth = world.robot(wire).pose;
-      errors.add(model->state().pose, truth);
-      errors.add_ball(model->state().ball.known, model->state().ball.field_m, world.ball().position_m);
-      ok.push_back(errors.position_m.back() < kRecoveredPositionM && errors.heading_rad.back() < kRecoveredHeadingRad);
-      if (spec.trace) {
-        trace.push_back(trace_row(t_s, wire, truth, model->state(), percepts, setup.field));
-        const auto* seed_loc =
-            localised ? dynamic_cast<const robot::localisation::SeedLocaliser*>(&localised->localiser()) : nullptr;
-        if (seed_loc) trace.back().update = update_name(seed_loc->last_update());
-        const auto* mcl_loc =
-            localised ? dynamic_cast<const robot::localisation::MclLocaliser*>(&localised->localiser()) : nullptr;
-        if (mcl_loc) trace.back().update = mcl_loc->last_reset_fraction() > 0.0 ? "reset" : "none";
-      }
-    }
-
-    WalkCommand walk;  // SET: stand, head level
-    if (game.state == PlayState::kPlaying) {
-      const Rates rates = spec.kind == ScenarioKind::kBlocked ? blocked_rates(t_s, setup.robot.walk.max_forward_mps)
-                                                              : figure_eight_rates(t_s);
-      walk = walk_for(rates, setup.team, setup.robot);
-      scan_head(t_s, setup.robot, &walk);
-    } else {
-      walk = walk_for({}, setup.team, setup.robot);
-    }
-    commands[wire] = motion.step(walk, in.joints, &last_odometry);
-    world.step(commands);
-  }
-
+  const Status st = run_ticks(
+      &session, total, spec.set_ticks, id.team,
+      [&](int64_t tick) {
+        if (spec.kind == ScenarioKind::kKidnap && tick == kidnap_tick) {
+          const Pose2D p = session.world().robot(wire).pose;
+          session.world().place_robot(wire, {-p.x_m, -p.y_m, normalize_angle_rad(p.heading_rad + kPi)});
+        }
+      },
+      [&](int64_t tick, const std::array<Pose2D, kMaxRobots>& truth, const Vec2& ball) {
+        if (tick < spec.set_ticks) return;
+        const robot::RobotOutputs& out = *session.outputs(wire);
+        const Pose2D& me = truth[static_cast<size_t>(wire)];
+        errors.add(out.belief.pose, me);
+        errors.add_ball(out.belief.ball_known, out.belief.ball_m, ball);
+        ok.push_back(errors.position_m.back() < kRecoveredPositionM && errors.heading_rad.back() < kRecoveredHeadingRad);
+        const double t_s = static_cast<double>(tick - spec.set_ticks) * kTickS;
+        if (spec.trace) trace.push_back(trace_row_of(t_s, wire, me, out, setup.field));
+      });
   ScenarioResult r = summarise(method, spec.kind, errors);
+  if (!st.ok()) r.error = st.message();
   r.trace = std::move(trace);
   if (spec.kind == ScenarioKind::kKidnap) {
     const size_t from = static_cast<size_t>(std::max<int64_t>(0, kidnap_tick - spec.set_ticks));
@@ -313,73 +315,49 @@ ScenarioResult run_scripted(const LocEvalSetup& setup, LocalisationMethod method
   return r;
 }
 
-// The scripted landmark glance of the chase (loc_eval.h): whether robot k
-// glances at t_s, and to which side.
-bool glance_head(const ScenarioSpec& spec, size_t k, double t_s, const RobotModel& model, worldsim::RobotCommand* cmd) {
-  if (spec.chase_glance_every_s <= 0.0 || spec.chase_glance_s <= 0.0) return false;
-  // Robots staggered over the period so they do not all look away at once.
-  const double offset_s = spec.chase_glance_every_s * (0.5 + static_cast<double>(k) / kPlayersPerTeam);
-  const double phase_s = std::fmod(t_s + offset_s, spec.chase_glance_every_s);
-  if (phase_s >= spec.chase_glance_s) return false;
-  const double side = phase_s < 0.5 * spec.chase_glance_s ? 1.0 : -1.0;
-  cmd->head_pan_rad = side * 0.8 * model.head.pan_max_rad;
-  cmd->head_tilt_rad = std::clamp(0.0, model.head.tilt_min_rad, model.head.tilt_max_rad);
-  return true;
-}
-
-// Red players 1..3 with full brains chase the ball from the kick-off.
+// Red players 1..3 with full brains chase the ball from the kick-off; the
+// ball is put back on the centre spot when it enters a goal.
 ScenarioResult run_chase(const LocEvalSetup& setup, LocalisationMethod method, const ScenarioSpec& spec) {
-  worldsim::WorldDef def = world_def(setup);
-  def.physics.legs_move_bodies = setup.team.walk.motion == WalkMotion::kPWalk;
-  worldsim::World world(def);
-  const sim::SimCamera camera(setup.field, setup.robot, setup.camera);
   TeamConfig team = setup.team;
   team.localisation.method = method;
-  std::vector<RobotId> ids;
-  std::vector<std::unique_ptr<robot::RobotBrain>> brains;
+  engine::SessionDef def = session_def(setup);
   for (int player = 1; player <= kPlayersPerTeam; ++player) {
     const RobotId id{TeamColour::kRed, player};
-    ids.push_back(id);
-    brains.push_back(std::make_unique<robot::RobotBrain>(id, team, setup.robot, setup.field, setup.robot_distance,
-                                                         setup.seed));
-    if (setup.camera == CameraMode::kImage) brains.back()->set_colour_table(setup.colour_table);
+    engine::SessionRobotDef robot;
+    robot.id = id;
+    robot.team = team;
+    robot.pose = kickoff_pose(setup.field, id, /*attacks_yellow=*/true, /*kicking_off=*/true);
+    const size_t k = static_cast<size_t>(player - 1);
+    robot.behaviour = [&, id, k] {
+      return std::make_unique<GlancingBehaviour>(robot::make_behaviour(id, team, setup.robot, setup.field), spec, k,
+                                                 setup.robot);
+    };
+    def.robots.push_back(std::move(robot));
   }
-  for (int w = 0; w < kMaxRobots; ++w) world.set_active(w, w < kPlayersPerTeam);
-  for (const RobotId& id : ids) {
-    world.place_robot(id.wire(), kickoff_pose(setup.field, id, /*attacks_yellow=*/true, /*kicking_off=*/true));
-  }
-  world.place_ball({0.0, 0.0});
+  def.ball_m = {0.0, 0.0};
+  engine::Session session(std::move(def));
 
   const int64_t total = spec.set_ticks + static_cast<int64_t>(std::llround(spec.duration_s / kTickS));
   Errors errors;
   std::vector<TraceRow> trace;
-  std::array<worldsim::RobotCommand, kMaxRobots> commands{};
-  for (int64_t tick = 0; tick < total; ++tick) {
-    if (world.ball_in_goal()) world.place_ball({0.0, 0.0});
-    const GameState game = game_at(tick, spec.set_ticks, TeamColour::kRed);
-    const worldsim::Scene scene = worldsim::scene_of(world);
-    const double t_s = static_cast<double>(tick - spec.set_ticks) * kTickS;
-    for (size_t k = 0; k < ids.size(); ++k) {
-      const int wire = ids[k].wire();
-      const robot::RobotInputs in = sim::robot_inputs(world, camera, scene, wire, game);
-      const robot::RobotOutputs out = brains[k]->step(in);
-      if (game.state == PlayState::kPlaying) {
-        const Pose2D truth = world.robot(wire).pose;
-        errors.add(out.belief.pose, truth);
-        errors.add_ball(out.belief.ball_known, out.belief.ball_m, world.ball().position_m);
-        if (spec.trace) {
-          robot::WorldState state;
-          state.pose = out.belief.pose;
-          state.pose_confidence = out.belief.pose_confidence;
-          trace.push_back(trace_row(t_s, wire, truth, state, out.trace.percepts, setup.field));
+  const Status st = run_ticks(
+      &session, total, spec.set_ticks, TeamColour::kRed,
+      [&](int64_t) {
+        if (session.world().ball_in_goal()) session.world().place_ball({0.0, 0.0});
+      },
+      [&](int64_t tick, const std::array<Pose2D, kMaxRobots>& truth, const Vec2& ball) {
+        if (tick < spec.set_ticks) return;
+        const double t_s = static_cast<double>(tick - spec.set_ticks) * kTickS;
+        for (int wire = 0; wire < kPlayersPerTeam; ++wire) {
+          const robot::RobotOutputs& out = *session.outputs(wire);
+          const Pose2D& me = truth[static_cast<size_t>(wire)];
+          errors.add(out.belief.pose, me);
+          errors.add_ball(out.belief.ball_known, out.belief.ball_m, ball);
+          if (spec.trace) trace.push_back(trace_row_of(t_s, wire, me, out, setup.field));
         }
-      }
-      commands[wire] = sim::body_command(out);  // leg frames: a world with legs on moves the body by them
-      if (game.state == PlayState::kPlaying) glance_head(spec, k, t_s, setup.robot, &commands[wire]);
-    }
-    world.step(commands);
-  }
+      });
   ScenarioResult r = summarise(method, spec.kind, errors);
+  if (!st.ok()) r.error = st.message();
   r.trace = std::move(trace);
   return r;
 }

@@ -1,6 +1,7 @@
 // The localisation evaluation harness behind `legged loc-eval`: scripted
-// runs in the simulated world with ground truth, one process (DESIGN
-// section 3 allows the pure cores to be hosted together for evaluation).
+// runs in the simulated world with ground truth, set pieces on the lockstep
+// engine (engine/session.h): the robots' whole brains, their frames and
+// commands through the wire's values, as in a match.
 //
 // REQUIRES: a LocEvalSetup (field, robot model, the team config whose walk
 //           the robots use, camera mode, seed) and, per run, a localisation
@@ -26,24 +27,24 @@
 //     ScenarioSpec::chase_glance_every_s > 0 the harness scripts the seed
 //     players' landmark glance: every glance_every_s (robots staggered) the
 //     head is turned, for chase_glance_s, level to one side and then the
-//     other (+-0.8 of the pan range), overriding the behaviour's head
-//     (the world reads it back through the joint sensors, so perception
-//     stays honest); the behaviour owns the head otherwise.
+//     other (+-0.8 of the pan range): a behaviour around the team's
+//     overrides its walk command's head (the brain's motion stage then
+//     turns it, the world reads it back through the joint sensors); the
+//     team's behaviour owns the head otherwise.
 // Every scenario starts with set_ticks SET ticks at the kick-off placement
 // (the world model resets there), then PLAYING.
-// Motion path: the team's walk.motion, as the robots run it. PWalk (the
-// default): the scripted walk goes through PWalkMotion, odometry is PWalk's
-// (calibrated), and the world (legs on, its default) moves the body by the
-// leg frames. thin: run_motion's commanded-speed odometry in a world with
-// legs off. The chase runs the brains' own motion stage the same way.
-// Camera: blobs (BlobCamera) or image (ImageCamera through the launch/sim
-// SimCamera; the scripted robot runs robot/vision's FrameVision on it with
-// LocEvalSetup::colour_table, the chase brains get the table too).
-// The scripted scenarios use the brain's world model class directly
-// (make_world_model) fed by perceive().
+// The scripted robot is a RobotBrain whose behaviour is the script (the
+// walk and the head scan); its perception, world model (the localiser
+// under test) and motion stage are the brain's. Motion path: the team's
+// walk.motion, as the robots run it. PWalk (the default): odometry is
+// PWalk's (calibrated), and the world (legs on) moves the body by the leg
+// frames. thin: the commanded-speed odometry in a world with legs off.
+// Camera: blobs (BlobCamera) or image (the ImageCamera's frames through the
+// robots' vision with LocEvalSetup::colour_table).
 // Trace (ScenarioSpec::trace): one TraceRow per evaluated robot and PLAYING
-// tick: truth, belief, what was seen, and (scripted runs) which update the
-// localiser made (seed method) or whether it reset particles (MCL).
+// tick: truth, belief, what was seen (the brain's RobotTrace), and which
+// update the localiser made (seed method) or whether it reset particles
+// (MCL): RobotTrace::localiser_update.
 // Pure and deterministic: the same setup, method and spec give the same
 // result.
 #pragma once
@@ -143,6 +144,9 @@ struct ScenarioResult {
   double ball_mean_cm = 0.0;
   double ball_p95_cm = 0.0;
   std::vector<TraceRow> trace;  // ScenarioSpec::trace only
+  // Non-empty: the engine refused a frame or command (its parts disagree)
+  // and the run stopped there; the figures are not valid.
+  std::string error;
 };
 
 // Runs one scenario. Image mode without a colour table is a precondition

@@ -151,6 +151,10 @@ int run_loc_eval(LocEvalOptions o) {
       spec.trace = trace.is_open();
       spec.chase_glance_every_s = o.chase_glance_every_s;
       results.push_back(eval::run_scenario(setup, m, spec));
+      if (!results.back().error.empty()) {
+        return cli::fail(std::string("loc-eval: ") + eval::scenario_name(k) + ": " + results.back().error,
+                         cli::kExitFailed);
+      }
       for (const eval::TraceRow& row : results.back().trace) {
         char line[320];
         std::snprintf(line, sizeof line,

@@ -93,6 +93,7 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
     s.pending.pop_front();
   }
   s.world->update(percepts, s.last_odometry, in.game, in.tick);
+  out.trace.localiser_update = s.world->localiser_update();
   const BehaviourOutput decision = s.behaviour->decide(s.world->state(), in);
   const MotionOutput motion =
       s.pwalk ? s.pwalk->step(decision.walk) : run_motion(decision.walk, in.joints, s.model, s.team);

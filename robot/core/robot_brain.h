@@ -67,7 +67,8 @@ class Behaviour;  // robot/behaviour/behaviour.h
 // and what recognition made of them, before any reaction delay.
 struct RobotTrace {
   BlobList blobs;
-  Percepts percepts;
+  Percepts percepts;  // perceived this step (the world model gets them after the reaction delay)
+  const char* localiser_update = "none";  // WorldModel::localiser_update() of this step
 };
 
 struct RobotOutputs {

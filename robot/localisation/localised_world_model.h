@@ -57,6 +57,7 @@ class LocalisedWorldModel : public WorldModel {
   // An obstacle sighting (body frame, from the body centre) this tick.
   void observe_obstacle(localisation::ObstacleId obstacle, double distance_m, double bearing_rad);
   const localisation::Localiser& localiser() const { return *localiser_; }
+  const char* localiser_update() const override { return localiser_->last_update_name(); }
 
  private:
   void make_localiser(bool attacks_yellow);

@@ -82,6 +82,11 @@ class Localiser {
   virtual RobotPoseEstimate estimate() const = 0;
   virtual void reset(const Pose2D& pose_team) = 0;
   virtual void reset_unknown() = 0;
+  // What the last observe() did, for monitors and evaluation traces (no
+  // effect on the robot): the seed method's update rule ("triangulation",
+  // "single_beacon", "goal_heading" or "none"), MCL's "reset" when sensor
+  // resetting replaced particles, else "none". A static string.
+  virtual const char* last_update_name() const = 0;
 };
 
 // The one field<->team conversion. Attacking yellow, the frames coincide;

@@ -110,6 +110,9 @@ class WorldModel {
   // the kick-off spot. Dead reckoning has nothing to start from and keeps
   // the kick-off spot.
   virtual void start_unplaced() {}
+  // The localiser's Localiser::last_update_name() ("none" without one: dead
+  // reckoning). A static string; for traces only.
+  virtual const char* localiser_update() const { return "none"; }
   // The belief for RobotOutputs (field frame).
   Belief belief() const;
 };

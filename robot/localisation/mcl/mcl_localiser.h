@@ -99,6 +99,7 @@ class MclLocaliser : public Localiser {
   const std::vector<Particle>& particles() const { return particles_; }
   // The fraction of particles the last observe() replaced.
   double last_reset_fraction() const { return last_reset_fraction_; }
+  const char* last_update_name() const override { return last_reset_fraction_ > 0.0 ? "reset" : "none"; }
 
  private:
   // The likelihood of the observations at each particle into weights;

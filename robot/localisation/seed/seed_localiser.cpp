@@ -177,4 +177,18 @@ void SeedLocaliser::goal_heading_update(const GoalObservation& g) {
   last_update_ = SeedUpdate::kGoalHeading;
 }
 
+const char* SeedLocaliser::last_update_name() const {
+  switch (last_update_) {
+    case SeedUpdate::kNone:
+      return "none";
+    case SeedUpdate::kTriangulation:
+      return "triangulation";
+    case SeedUpdate::kSingleBeacon:
+      return "single_beacon";
+    case SeedUpdate::kGoalHeading:
+      return "goal_heading";
+  }
+  return "none";
+}
+
 }  // namespace legged::robot::localisation

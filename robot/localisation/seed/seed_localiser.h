@@ -108,6 +108,7 @@ class SeedLocaliser : public Localiser {
   };
   const std::vector<StationaryLandmark>& stationary_landmarks() const { return stationary_; }
   SeedUpdate last_update() const { return last_update_; }
+  const char* last_update_name() const override;
   const SeedFrameStats& frame_stats() const { return stats_; }
   const SeedLocaliserParams& params() const { return params_; }
   // Whether a goal observation would count as "near" (rule 5).
