@@ -192,7 +192,6 @@ class ScriptedWalk : public robot::Behaviour {
                                                         : figure_eight_rates(t_s);
     out.walk = walk_for(rates, team_, model_);
     scan_head(t_s, model_, &out.walk);
-    out.skill = robot::Skill::kSearch;
     return out;
   }
 
