@@ -5,6 +5,7 @@ add_library(legged_worldsim_core STATIC
   physics/world.cpp
   physics/field_bodies.cpp
   physics/leg_locomotion.cpp
+  physics/leg_ball_contact.cpp
   camera/blob_camera.cpp
   camera/world_scene.cpp
   camera/scene_geometry.cpp

@@ -102,6 +102,7 @@ struct World::Impl {
   SlipFactors draw_slip();
   void walk_on_legs(int i, const RobotCommand& cmd, const SlipFactors& slip, int frame);
   void maybe_kick(int i, const RobotCommand& cmd, int frame);
+  void push_ball_by_legs(int i, const LegJoints& joints_before);
   RobotCommand with_slip(const RobotCommand& cmd, const SlipFactors& slip);
   void drive_robot(int i, const RobotCommand& cmd);
   void move_head(int i, const RobotCommand& cmd);
@@ -244,6 +245,20 @@ void World::Impl::maybe_kick(int i, const RobotCommand& cmd, int frame) {
   ++robots[i].kicks;
 }
 
+void World::Impl::push_ball_by_legs(int i, const LegJoints& joints_before) {
+  const PhysicsDef& p = def.physics;
+  b2Body* b = robot_bodies[i];
+  const Pose2D body{b->GetPosition().x, b->GetPosition().y, b->GetAngle()};
+  const Vec2 ball_v = from_b2(ball_body->GetLinearVelocity());
+  const BallPush push = push_ball(joints_before, legs[i].joints(), body, from_b2(b->GetLinearVelocity()),
+                                  from_b2(ball_body->GetPosition()), ball_v, def.field.def().ball_diameter_m / 2.0,
+                                  kSubstepSeconds, p.leg_ball_contact);
+  if (push.delta_v_mps.x == 0.0 && push.delta_v_mps.y == 0.0) return;
+  const Vec2 v = ball_v + push.delta_v_mps;
+  ball_body->SetLinearVelocity(to_b2(v));
+  if (ball_v.norm() < p.kick_count_speed_mps && v.norm() >= p.kick_count_speed_mps) ++robots[i].kicks;
+}
+
 void World::Impl::move_head(int i, const RobotCommand& cmd) {
   RobotState& r = robots[i];
   const HeadDef& head = def.robot.head;
@@ -337,13 +352,15 @@ void World::step(const std::array<RobotCommand, kMaxRobots>& commands) {
     for (int i = 0; i < kMaxRobots; ++i) {
       if (!w.robots[i].active) continue;
       if (legs) {
+        const LegJoints before = w.legs[i].joints();
         w.walk_on_legs(i, commands[i], slip[i], s);
+        if (w.def.physics.kick_model == KickModel::kLegContact) w.push_ball_by_legs(i, before);
       } else {
         w.drive_robot(i, slipped[i]);
         if (commands[i].present && commands[i].has_leg_frames) w.legs[i].track(commands[i].leg_frames[s]);
       }
       w.move_head(i, commands[i]);
-      w.maybe_kick(i, commands[i], s);
+      if (w.def.physics.kick_model == KickModel::kTriggered) w.maybe_kick(i, commands[i], s);
     }
     w.roll_ball();
     w.b2.Step(static_cast<float>(kSubstepSeconds), kVelocityIterations, kPositionIterations);

@@ -32,8 +32,11 @@
 #include "common/core/timing.h"
 #include "common/core/walk_type.h"
 #include "common/field/field_model.h"
+#include "worldsim/physics/leg_ball_contact.h"
 
 namespace legged::worldsim {
+
+enum class KickModel { kTriggered, kLegContact };
 
 struct PhysicsDef {
   // Walk slip: per robot and tick the achieved body speed is the commanded
@@ -81,9 +84,21 @@ struct PhysicsDef {
   double kick_zone_depth_m = 0.10;
   double kick_zone_half_width_m = 0.05;
   double kick_trigger_drop_rad = 0.5;
+
+  // How the ball is kicked. kTriggered: the trigger, chest zone, success
+  // probability and fixed speed above. kLegContact: none of those: every
+  // frame the front forearms the motors reached push the ball where they
+  // touch it (leg_ball_contact.h), kick or walk, so how hard and where a
+  // kick goes comes from the kick's poses and the motors' speed; needs
+  // legs_move_bodies. Then a push that takes the ball from below
+  // kick_count_speed_mps to above it counts as a kick (RobotState::kicks).
+  KickModel kick_model = KickModel::kTriggered;
+  LegBallContactDef leg_ball_contact;
+  double kick_count_speed_mps = 0.5;
 };
 
 // RngStream(seed, RngEntity::kWorld, kKickStreamOffset): the kick's draws.
+// (PhysicsDef::kick_model kTriggered only.)
 constexpr uint64_t kKickStreamOffset = 1000;
 
 struct WorldDef {

@@ -4,6 +4,7 @@ legged_add_unit_test(worldsim_robot_sensors_test SOURCES robot_sensors_test.cpp 
 legged_add_unit_test(worldsim_image_camera_test SOURCES image_camera_test.cpp LIBS legged_worldsim_core)
 # The leg model test drives the world's bodies with PWalk's joint frames.
 legged_add_unit_test(worldsim_leg_locomotion_test SOURCES leg_locomotion_test.cpp LIBS legged_worldsim_core legged_pwalk)
+legged_add_unit_test(worldsim_leg_ball_contact_test SOURCES leg_ball_contact_test.cpp LIBS legged_worldsim_core)
 legged_add_unit_test(worldsim_journal_test SOURCES journal_test.cpp LIBS legged_worldsim_journal legged_pwalk)
 legged_add_unit_test(worldsim_frame_history_test SOURCES frame_history_test.cpp LIBS legged_worldsim_adapter)
 legged_add_unit_test(worldsim_image_camera_golden_test SOURCES image_camera_golden_test.cpp LIBS legged_worldsim_core)
