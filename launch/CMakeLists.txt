@@ -36,7 +36,7 @@ target_link_libraries(legged PRIVATE legged_launch legged_loc_eval_command legge
 target_link_libraries(legged PRIVATE legged_tournament_command)
 target_link_libraries(legged PRIVATE legged_view_command)
 target_link_libraries(legged PRIVATE legged_match_eval_command)
-target_link_libraries(legged PRIVATE legged_challenge_command legged_shootout_eval_command)
+target_link_libraries(legged PRIVATE legged_challenge_command legged_shootout_eval_command legged_kick_eval_command)
 target_link_libraries(legged PRIVATE legged_vision_eval_command legged_view_frame_command)
 legged_project_target(legged)
 # The processes a match launches sit beside `legged`.

@@ -9,6 +9,7 @@
 #include "launch/eval/challenge_command.h"
 #include "launch/eval/loc_eval_command.h"
 #include "launch/eval/match_eval_command.h"
+#include "launch/eval/kick_eval_command.h"
 #include "launch/eval/shootout_eval_command.h"
 #include "launch/eval/vision_eval_command.h"
 #include "launch/eval/walk_eval_command.h"
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
       "  legged match-eval [--home unsw --away simple] [--matches N] [--half S] [--teamcomm-home on|off] [--json]\n"
       "  legged challenge striker|collaboration|obstacles [--trials N] [--seed S] [--json]\n"
       "  legged shootout-eval [--strikers unsw,cmu] [--goalies cmu,held:cmu,none] [--kicks N] [--json]\n"
+      "  legged kick-eval [--model legs|triggered] [--team unsw] [--kicks N] [--offsets-mm 0,10,20] [--json]\n"
       "  legged vision-eval [--seed 77] [--frames 1000] [--lighting 1.0,0.7,0.4] [--json]\n"
       "  legged view-frame [--seed 77] [--frame I] [--lighting L] [--out DIR]\n"
       "  legged walk-eval [--seed N] [--seconds S] [--motor-dps D] [--slip F] [--fit-calibration] [--json]\n"
@@ -89,6 +91,8 @@ int main(int argc, char** argv) {
       launch::add_challenge_options, launch::run_challenge_command);
   add(app, commands, "shootout-eval", "the penalty-kick table: goals per striker team against each goalie",
       launch::add_shootout_eval_options, launch::run_shootout_eval);
+  add(app, commands, "kick-eval", "seeded kicks from the seed's set-up: how often the ball goes forward over 1 m",
+      launch::add_kick_eval_options, launch::run_kick_eval);
   add(app, commands, "vision-eval",
       "evaluate the onboard vision on held-out rendered images against their ground truth",
       launch::add_vision_eval_options, launch::run_vision_eval);

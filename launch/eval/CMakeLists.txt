@@ -80,3 +80,14 @@ legged_project_target(legged_shootout_eval)
 add_library(legged_shootout_eval_command STATIC shootout_eval_command.cpp)
 target_link_libraries(legged_shootout_eval_command PUBLIC legged_shootout_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_shootout_eval_command)
+
+# legged_kick_eval: seeded kicks from the seed's set-up on the engine;
+# legged_kick_eval_command: `legged kick-eval`.
+add_library(legged_kick_eval STATIC kick_eval.cpp)
+target_include_directories(legged_kick_eval PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_kick_eval PUBLIC legged_engine legged_pwalk legged_common)
+legged_project_target(legged_kick_eval)
+
+add_library(legged_kick_eval_command STATIC kick_eval_command.cpp)
+target_link_libraries(legged_kick_eval_command PUBLIC legged_eval_targets legged_kick_eval nlohmann_json::nlohmann_json)
+legged_project_target(legged_kick_eval_command)

@@ -7,6 +7,7 @@ legged_add_unit_test(tournament_launch_tests
   LIBS legged_tournament_command)
 # The walk-eval harness and the walk optimiser.
 legged_add_unit_test(launch_walk_eval_test SOURCES walk_eval_test.cpp LIBS legged_walk_eval)
+legged_add_unit_test(launch_kick_eval_test SOURCES kick_eval_test.cpp LIBS legged_kick_eval)
 legged_add_unit_test(launch_walk_optimise_test SOURCES walk_optimise_test.cpp LIBS legged_walk_optimise)
 # The match-eval harness (whole matches in one process).
 legged_add_unit_test(launch_match_eval_test SOURCES match_eval_test.cpp LIBS legged_match_eval)
