@@ -181,7 +181,7 @@ class ScriptedWalk : public robot::Behaviour {
  public:
   ScriptedWalk(ScenarioKind kind, const TeamConfig& team, const RobotModel& model)
       : kind_(kind), team_(team), model_(model) {}
-  robot::BehaviourOutput decide(const robot::WorldState&, const robot::RobotInputs& in) override {
+  robot::BehaviourOutput decide(const robot::WorldState&, const robot::BehaviourInputs& in) override {
     robot::BehaviourOutput out;
     if (in.game.state != PlayState::kPlaying) {
       out.walk = walk_for({}, team_, model_);
@@ -209,7 +209,7 @@ class GlancingBehaviour : public robot::Behaviour {
   GlancingBehaviour(std::unique_ptr<robot::Behaviour> inner, const ScenarioSpec& spec, size_t k,
                     const RobotModel& model)
       : inner_(std::move(inner)), spec_(spec), k_(k), model_(model) {}
-  robot::BehaviourOutput decide(const robot::WorldState& world, const robot::RobotInputs& in) override {
+  robot::BehaviourOutput decide(const robot::WorldState& world, const robot::BehaviourInputs& in) override {
     robot::BehaviourOutput out = inner_->decide(world, in);
     if (in.game.state != PlayState::kPlaying) return out;
     const double t_s = static_cast<double>(playing_ticks_++) * kTickS;

@@ -11,7 +11,7 @@ class SimpleAdapter : public Behaviour {
  public:
   SimpleAdapter(RobotId id, const TeamConfig& team, const RobotModel& model, double ball_radius_m)
       : simple_(id, team, model, ball_radius_m) {}
-  BehaviourOutput decide(const WorldState& world, const RobotInputs& in) override {
+  BehaviourOutput decide(const WorldState& world, const BehaviourInputs& in) override {
     BehaviourOutput out = simple_.decide(world, in.game, in.tick);
     out.intention = goes_for_ball(out.skill) ? teamcomm::Intention::kGoingForBall : teamcomm::Intention::kNone;
     return out;

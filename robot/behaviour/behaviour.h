@@ -2,7 +2,7 @@
 // behaviour each tick, whichever one the team config names.
 //
 // REQUIRES: the WorldState of this tick (robot/localisation/world_model.h)
-//           and the tick's RobotInputs (GameState, the non-camera sensors:
+//           and the tick's BehaviourInputs (GameState, the non-camera sensors:
 //           IR, chin switch, mouth load, joints; the teammates' reports).
 //           Never ground truth.
 // PROVIDES: BehaviourOutput: the WalkCommand for PWalk, the Skill (skill.h)
@@ -30,7 +30,7 @@ namespace legged::robot {
 class Behaviour {
  public:
   virtual ~Behaviour() = default;
-  virtual BehaviourOutput decide(const WorldState& world, const RobotInputs& in) = 0;
+  virtual BehaviourOutput decide(const WorldState& world, const BehaviourInputs& in) = 0;
 };
 
 std::unique_ptr<Behaviour> make_behaviour(RobotId id, const TeamConfig& team, const RobotModel& model,

@@ -20,7 +20,7 @@ SeedBehaviour::SeedBehaviour(RobotId id, const TeamConfig& team, const RobotMode
       forward_(id, field, ctx_),
       goalie_(id, field, ctx_) {}
 
-BehaviourOutput SeedBehaviour::decide(const WorldState& world, const RobotInputs& in) {
+BehaviourOutput SeedBehaviour::decide(const WorldState& world, const BehaviourInputs& in) {
   if (id_.player == 1) return goalie_.decide(world, in);
   team::BallCall call;
   call.taker_player = id_.player;

@@ -4,7 +4,7 @@
 //
 // REQUIRES: the robot's id, its TeamConfig (walk limits, behaviour
 //           parameters), the RobotModel (head, body), the FieldModel; each
-//           tick the WorldState and the RobotInputs.
+//           tick the WorldState and the BehaviourInputs.
 // PROVIDES: Behaviour::decide(): the role's BehaviourOutput. With no
 //           teammates' reports (teamcomm off) every Forward takes the ball
 //           and the behaviour plays as the seed's did in 2000.
@@ -25,7 +25,7 @@ class SeedBehaviour : public Behaviour {
  public:
   SeedBehaviour(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field);
 
-  BehaviourOutput decide(const WorldState& world, const RobotInputs& in) override;
+  BehaviourOutput decide(const WorldState& world, const BehaviourInputs& in) override;
 
  private:
   RobotId id_;

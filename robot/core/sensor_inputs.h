@@ -36,11 +36,13 @@ struct CameraImage {
   bool empty() const { return yuv.empty(); }
 };
 
-struct RobotInputs {
+// The part of a tick's inputs that is not the camera: the game, the body's
+// own sensors and the teammates' reports. What the behaviour stage gets
+// (robot/behaviour/behaviour.h): it never sees the image or the blobs,
+// only what perception and the world model made of them.
+struct BehaviourInputs {
   int64_t tick = 0;
   GameState game;
-  BlobList blobs;               // the camera's blobs this tick (blob mode); ignored when image is set
-  CameraImage image;            // image mode: the brain classifies it and forms the blobs
   JointAngles joints;           // servo readings
   double ir_range_m = 1.501;
   bool chin_switch = false;
@@ -48,6 +50,12 @@ struct RobotInputs {
   // The newest report of each teammate that teamcomm delivered for this
   // tick (own team only, well formed); empty with --teamcomm off.
   std::vector<teamcomm::TeamReport> teammates;
+};
+
+// Everything the brain gets for a tick: the above and the camera.
+struct RobotInputs : BehaviourInputs {
+  BlobList blobs;               // the camera's blobs this tick (blob mode); ignored when image is set
+  CameraImage image;            // image mode: the brain classifies it and forms the blobs
 };
 
 }  // namespace legged::robot

@@ -89,7 +89,7 @@ void ChallengeBehaviour::start(const SkillRun& run) {
   memory_ = SkillMemory{};
 }
 
-BehaviourOutput ChallengeBehaviour::decide(const WorldState& world, const RobotInputs& in) {
+BehaviourOutput ChallengeBehaviour::decide(const WorldState& world, const BehaviourInputs& in) {
   if (!roles::may_play(id_, in.game)) {
     run_index_ = -1;
     return roles::stand(ctx_, teamcomm::Role::kForward);

@@ -4,7 +4,7 @@
 //
 // REQUIRES: the robot's id, TeamConfig (walk limits, behaviour parameters),
 //           RobotModel, FieldModel and ChallengeParams; each tick the
-//           WorldState and the RobotInputs (GameState, sensors). Never truth.
+//           WorldState and the BehaviourInputs (GameState, sensors). Never truth.
 // PROVIDES: Behaviour::decide(): the tick's BehaviourOutput, skill named
 //           "challenge.<skill>". The tree is traversed every tick (the
 //           seed's 25 times a second) and its leaf fired at once, unless a
@@ -33,7 +33,7 @@ class ChallengeBehaviour : public Behaviour {
   ChallengeBehaviour(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
                      const ChallengeParams& params);
 
-  BehaviourOutput decide(const WorldState& world, const RobotInputs& in) override;
+  BehaviourOutput decide(const WorldState& world, const BehaviourInputs& in) override;
 
   // The tree's inputs for a WorldState (for monitors and tests).
   TreeInputs tree_inputs(const WorldState& world) const;

@@ -22,7 +22,7 @@ double obstacle_clearance_m(const Vec2& destination_m, const std::vector<Vec2>& 
   return std::clamp(nearest_m - kDestinationRoomM, kMinObstacleClearanceM, kMaxObstacleClearanceM);
 }
 
-void avoid_obstacles(ChallengeSkill ran, const WorldState& world, const RobotInputs& in, const SkillInputs& si,
+void avoid_obstacles(ChallengeSkill ran, const WorldState& world, const BehaviourInputs& in, const SkillInputs& si,
                      const FieldModel& field, const skills::SkillContext& ctx, BehaviourOutput* out) {
   const std::vector<Vec2> obstacles = planning::known_obstacles_m(world);
   std::optional<Vec2> destination;

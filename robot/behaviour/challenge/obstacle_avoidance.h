@@ -4,7 +4,7 @@
 //
 // REQUIRES: the skill that ran and its SkillInputs, the WorldState (its
 //           obstacles: the world model's map fed by robot recognition), the
-//           tick's RobotInputs (IR range, head pan), the field and the
+//           tick's BehaviourInputs (IR range, head pan), the field and the
 //           SkillContext; the BehaviourOutput the skill made.
 // PROVIDES: avoid_obstacles() rewrites out in place:
 //   - IR step-away (planning/ir_step_away.h) active: its sideways step,
@@ -42,7 +42,7 @@ constexpr double kMaxObstacleClearanceM = 0.50;
 constexpr double kDestinationRoomM = 0.10;
 double obstacle_clearance_m(const Vec2& destination_m, const std::vector<Vec2>& obstacles_m);
 
-void avoid_obstacles(ChallengeSkill ran, const WorldState& world, const RobotInputs& in, const SkillInputs& si,
+void avoid_obstacles(ChallengeSkill ran, const WorldState& world, const BehaviourInputs& in, const SkillInputs& si,
                      const FieldModel& field, const skills::SkillContext& ctx, BehaviourOutput* out);
 
 }  // namespace legged::robot::challenge

@@ -59,7 +59,7 @@ IrStepAway decide_ir_step_away(const FieldModel& field, const IrStepAwayInputs& 
   return out;
 }
 
-IrStepAway decide_ir_step_away(const FieldModel& field, const RobotInputs& in, const HeadDef& head,
+IrStepAway decide_ir_step_away(const FieldModel& field, const BehaviourInputs& in, const HeadDef& head,
                                const WorldState& world, std::optional<Vec2> waypoint_m, const IrStepAwayParams& p) {
   IrStepAwayInputs v;
   v.ir_range_m = in.ir_range_m;

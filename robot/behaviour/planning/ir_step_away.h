@@ -63,7 +63,7 @@ IrStepAway decide_ir_step_away(const FieldModel& field, const IrStepAwayInputs& 
 // The same from the robot's own inputs (IR, head joint readings), its head
 // geometry (the IR's origin, as common/core/camera_geometry.h places the
 // camera) and its world model (pose, known obstacles).
-IrStepAway decide_ir_step_away(const FieldModel& field, const RobotInputs& in, const HeadDef& head,
+IrStepAway decide_ir_step_away(const FieldModel& field, const BehaviourInputs& in, const HeadDef& head,
                                const WorldState& world, std::optional<Vec2> waypoint_m, const IrStepAwayParams& p);
 
 WalkCommand ir_step_away_command(const IrStepAway& step, const skills::SkillContext& ctx, const IrStepAwayParams& p);

@@ -50,7 +50,7 @@ void Forward::reset_find() {
   scanning_ = false;
 }
 
-bool Forward::backup(const WorldState& world, const RobotInputs& in, WalkCommand* cmd) const {
+bool Forward::backup(const WorldState& world, const BehaviourInputs& in, WalkCommand* cmd) const {
   if (ball_usable(world) && world.ball.relative_m.norm() < ctx_.params.backoff_ignore_ball_m) return false;
   Vec2 nearest;
   double nearest_gap = 1e9;
@@ -71,7 +71,7 @@ bool Forward::backup(const WorldState& world, const RobotInputs& in, WalkCommand
   return true;
 }
 
-bool Forward::shared_ball(const WorldState& world, const RobotInputs& in, Vec2* ball_body_m) const {
+bool Forward::shared_ball(const WorldState& world, const BehaviourInputs& in, Vec2* ball_body_m) const {
   double best_age = kSharedBallFreshS;
   bool found = false;
   for (const teamcomm::TeamReport& r : in.teammates) {
@@ -86,7 +86,7 @@ bool Forward::shared_ball(const WorldState& world, const RobotInputs& in, Vec2* 
   return found;
 }
 
-BehaviourOutput Forward::find_ball(const WorldState& world, const RobotInputs& in) {
+BehaviourOutput Forward::find_ball(const WorldState& world, const BehaviourInputs& in) {
   BehaviourOutput out;
   out.role = Role::kForward;
   out.intention = Intention::kNone;
@@ -151,7 +151,7 @@ BehaviourOutput Forward::find_ball(const WorldState& world, const RobotInputs& i
   return out;
 }
 
-BehaviourOutput Forward::charge_or_behind(const WorldState& world, const RobotInputs& in) {
+BehaviourOutput Forward::charge_or_behind(const WorldState& world, const BehaviourInputs& in) {
   BehaviourOutput out;
   out.role = Role::kForward;
   out.intention = Intention::kGoingForBall;
@@ -194,7 +194,7 @@ BehaviourOutput Forward::charge_or_behind(const WorldState& world, const RobotIn
   return out;
 }
 
-BehaviourOutput Forward::decide(const WorldState& world, const RobotInputs& in, const team::BallCall& call) {
+BehaviourOutput Forward::decide(const WorldState& world, const BehaviourInputs& in, const team::BallCall& call) {
   BehaviourOutput out = choose(world, in, call);
   if (out.skill != Skill::kStand && ctx_.params.penalty_fence &&
       teammate_holds_own_penalty_region(id_, in, field_, world.attacks_yellow)) {
@@ -209,7 +209,7 @@ BehaviourOutput Forward::decide(const WorldState& world, const RobotInputs& in, 
   return out;
 }
 
-BehaviourOutput Forward::choose(const WorldState& world, const RobotInputs& in, const team::BallCall& call) {
+BehaviourOutput Forward::choose(const WorldState& world, const BehaviourInputs& in, const team::BallCall& call) {
   if (!may_play(id_, in.game)) {
     reset_find();
     kick_ = skills::KickBall();

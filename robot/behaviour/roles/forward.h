@@ -1,6 +1,6 @@
 // The Forward (seed 8.1): one skill a tick from the seed's decision list.
 //
-// REQUIRES: each tick the WorldState, the RobotInputs (game, sensors,
+// REQUIRES: each tick the WorldState, the BehaviourInputs (game, sensors,
 //           teammates' reports) and the ball call (robot/behaviour/team/
 //           ball_call.h: whether this robot takes the ball); at
 //           construction the robot's id, the field, the SkillContext.
@@ -73,15 +73,15 @@ class Forward {
  public:
   Forward(RobotId id, const FieldModel& field, const skills::SkillContext& ctx);
 
-  BehaviourOutput decide(const WorldState& world, const RobotInputs& in, const team::BallCall& call);
+  BehaviourOutput decide(const WorldState& world, const BehaviourInputs& in, const team::BallCall& call);
 
  private:
   // The decision list (0-7 above), before the penalty fence.
-  BehaviourOutput choose(const WorldState& world, const RobotInputs& in, const team::BallCall& call);
-  BehaviourOutput find_ball(const WorldState& world, const RobotInputs& in);
-  bool backup(const WorldState& world, const RobotInputs& in, WalkCommand* cmd) const;
-  bool shared_ball(const WorldState& world, const RobotInputs& in, Vec2* ball_body_m) const;
-  BehaviourOutput charge_or_behind(const WorldState& world, const RobotInputs& in);
+  BehaviourOutput choose(const WorldState& world, const BehaviourInputs& in, const team::BallCall& call);
+  BehaviourOutput find_ball(const WorldState& world, const BehaviourInputs& in);
+  bool backup(const WorldState& world, const BehaviourInputs& in, WalkCommand* cmd) const;
+  bool shared_ball(const WorldState& world, const BehaviourInputs& in, Vec2* ball_body_m) const;
+  BehaviourOutput charge_or_behind(const WorldState& world, const BehaviourInputs& in);
   void reset_find();
 
   RobotId id_;

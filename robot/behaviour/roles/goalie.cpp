@@ -39,7 +39,7 @@ bool Goalie::in_own_penalty_region(const Vec2& team_m) const {
   return team_m.x <= -field_.half_length_m() + d.penalty_depth_m && std::abs(team_m.y) <= d.penalty_width_m / 2.0;
 }
 
-BehaviourOutput Goalie::decide(const WorldState& world, const RobotInputs& in) {
+BehaviourOutput Goalie::decide(const WorldState& world, const BehaviourInputs& in) {
   if (!may_play(id_, in.game)) {
     clearing_ = finding_ = false;
     kick_ = skills::KickBall();
@@ -63,7 +63,7 @@ BehaviourOutput Goalie::decide(const WorldState& world, const RobotInputs& in) {
   return clearing_ ? clear(world, in) : defend(world, in);
 }
 
-BehaviourOutput Goalie::clear(const WorldState& world, const RobotInputs& in) {
+BehaviourOutput Goalie::clear(const WorldState& world, const BehaviourInputs& in) {
   BehaviourOutput out;
   out.role = Role::kGoalie;
   out.intention = Intention::kGoingForBall;
@@ -111,7 +111,7 @@ BehaviourOutput Goalie::clear(const WorldState& world, const RobotInputs& in) {
   return out;
 }
 
-BehaviourOutput Goalie::defend(const WorldState& world, const RobotInputs& in) {
+BehaviourOutput Goalie::defend(const WorldState& world, const BehaviourInputs& in) {
   BehaviourOutput out;
   out.role = Role::kGoalie;
   out.intention = Intention::kNone;
@@ -138,7 +138,7 @@ BehaviourOutput Goalie::defend(const WorldState& world, const RobotInputs& in) {
   return out;
 }
 
-BehaviourOutput Goalie::find(const WorldState& world, const RobotInputs& in) {
+BehaviourOutput Goalie::find(const WorldState& world, const BehaviourInputs& in) {
   BehaviourOutput out;
   out.role = Role::kGoalie;
   out.intention = Intention::kNone;

@@ -1,6 +1,6 @@
 // The Goalie (seed 8.2): find the ball, track it on the ball-goal line, clear it.
 //
-// REQUIRES: each tick the WorldState and the RobotInputs (game, sensors);
+// REQUIRES: each tick the WorldState and the BehaviourInputs (game, sensors);
 //           at construction the robot's id, the field, the SkillContext
 //           (params: goalie_defend_radius_m, goalie_clear_start_m,
 //           goalie_clear_end_m, kick_heading_deg).
@@ -55,13 +55,13 @@ class Goalie {
  public:
   Goalie(RobotId id, const FieldModel& field, const skills::SkillContext& ctx);
 
-  BehaviourOutput decide(const WorldState& world, const RobotInputs& in);
+  BehaviourOutput decide(const WorldState& world, const BehaviourInputs& in);
 
  private:
   enum class FindPhase { kRotate, kRetreat, kOscillate };
-  BehaviourOutput find(const WorldState& world, const RobotInputs& in);
-  BehaviourOutput clear(const WorldState& world, const RobotInputs& in);
-  BehaviourOutput defend(const WorldState& world, const RobotInputs& in);
+  BehaviourOutput find(const WorldState& world, const BehaviourInputs& in);
+  BehaviourOutput clear(const WorldState& world, const BehaviourInputs& in);
+  BehaviourOutput defend(const WorldState& world, const BehaviourInputs& in);
   bool in_own_penalty_region(const Vec2& team_m) const;
 
   RobotId id_;

@@ -7,7 +7,7 @@
 
 namespace legged::robot::roles {
 
-bool teammate_holds_own_penalty_region(RobotId self, const RobotInputs& in, const FieldModel& field,
+bool teammate_holds_own_penalty_region(RobotId self, const BehaviourInputs& in, const FieldModel& field,
                                        bool attacks_yellow) {
   const GoalColour own_goal = attacks_yellow ? GoalColour::kBlue : GoalColour::kYellow;
   const TeamGameState& team = in.game.team(self.team);

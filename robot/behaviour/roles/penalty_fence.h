@@ -7,7 +7,7 @@
 // got there first. The seed's Forwards had no such rule; with team
 // messages a Forward knows where its teammates are, so it keeps out.
 //
-// REQUIRES: the robot's id, the tick's RobotInputs (GameState for
+// REQUIRES: the robot's id, the tick's BehaviourInputs (GameState for
 //           penalties, teammates' reports), the field, whether the robot
 //           attacks the yellow goal; for the fence the team-frame pose and
 //           the walk command the role chose.
@@ -34,7 +34,7 @@
 
 namespace legged::robot::roles {
 
-bool teammate_holds_own_penalty_region(RobotId self, const RobotInputs& in, const FieldModel& field,
+bool teammate_holds_own_penalty_region(RobotId self, const BehaviourInputs& in, const FieldModel& field,
                                        bool attacks_yellow);
 
 struct FenceBox {

@@ -8,7 +8,7 @@ bool may_play(RobotId id, const GameState& game) {
   return game.state == PlayState::kPlaying && !game.paused && !penalized;
 }
 
-skills::SkillSensors sensors_of(const RobotInputs& in) {
+skills::SkillSensors sensors_of(const BehaviourInputs& in) {
   skills::SkillSensors s;
   s.mouth_load = in.mouth_load;
   s.chin_switch = in.chin_switch;

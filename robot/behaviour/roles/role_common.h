@@ -19,7 +19,7 @@ constexpr double kBallMemoryS = 1.5;
 // PLAYING, not paused, and this robot not penalised.
 bool may_play(RobotId id, const GameState& game);
 
-skills::SkillSensors sensors_of(const RobotInputs& in);
+skills::SkillSensors sensors_of(const BehaviourInputs& in);
 
 bool ball_usable(const WorldState& world);
 

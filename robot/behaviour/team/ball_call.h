@@ -3,7 +3,7 @@
 //
 // REQUIRES: this robot's own estimate (its id, field-frame pose, ball and
 //           ball age from its world model), the tick, the teammates'
-//           reports (RobotInputs::teammates, already filtered to the own
+//           reports (BehaviourInputs::teammates, already filtered to the own
 //           team by teamcomm), the team's walk limits and BehaviourDef
 //           (call_hysteresis_s), whether this robot took the ball last
 //           tick.
