@@ -25,9 +25,9 @@
 //   world model    robot/localisation/world_model.h    Percepts (after the reaction delay),   WorldState, Belief
 //                  (localised_world_model.h)           the previous tick's Odometry,
 //                                                      GameState, tick
-//   behaviour      robot/behaviour/behaviour.h         WorldState, RobotInputs (GameState,    BehaviourOutput
-//                                                      sensors, teammates' reports)           (WalkCommand, skill,
-//                                                                                             role, intention)
+//   behaviour      robot/behaviour/behaviour.h         WorldState, BehaviourInputs (Game-     BehaviourOutput
+//                                                      State, sensors, teammates' reports;    (WalkCommand, skill,
+//                                                      no camera)                             role, intention)
 //   motion         robot/motion/pwalk_motion.h         WalkCommand (the thin stage of         MotionOutput (5 effector
 //                  (or motion.h)                       motion.h: and JointAngles)             frames, Odometry)
 //   team report    robot/behaviour/team/               WorldState, Belief, role, intention    TeamReport
