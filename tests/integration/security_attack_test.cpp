@@ -27,6 +27,10 @@
 namespace legged::itest {
 namespace {
 
+// Long enough that the probes, started a second after the kick-off, are
+// all in the match while it plays.
+constexpr const char* kHalfS = "45";
+
 struct Probe {
   std::string name;
   std::vector<std::string> argv;
@@ -34,7 +38,7 @@ struct Probe {
 };
 
 nlohmann::json play(const std::string& dir, const std::string& name, int domain, const std::string& keys) {
-  std::vector<std::string> argv{"legged", "match", "--half", "30", "--seed", "3", "--camera", "blobs",
+  std::vector<std::string> argv{"legged", "match", "--half", kHalfS, "--seed", "3", "--camera", "blobs",
                                 "--domain", std::to_string(domain), "--result", dir + "/" + name + ".json", "--quiet"};
   if (!keys.empty()) {
     for (const std::string& s : {std::string("--secure"), std::string("--keys-dir"), keys}) argv.push_back(s);
@@ -58,7 +62,7 @@ TEST(SecurityAttacks, IntrudersNeitherSteerNorReadASecureMatch) {
 
   const int domain = test_domain(2);
   const std::string result = dir + "/attacked.json";
-  const pid_t match = start_binary({"legged", "match", "--half", "30", "--seed", "3", "--camera", "blobs", "--domain",
+  const pid_t match = start_binary({"legged", "match", "--half", kHalfS, "--seed", "3", "--camera", "blobs", "--domain",
                                     std::to_string(domain), "--result", result, "--quiet", "--secure", "--keys-dir",
                                     keys},
                                    dir + "/attacked.log");
@@ -86,8 +90,17 @@ TEST(SecurityAttacks, IntrudersNeitherSteerNorReadASecureMatch) {
       probe("robot_read_blue", "robot-red-1", keys, {"read-team", "--team", "blue"}),
       probe("robot_read_red", "robot-red-1", keys, {"read-team", "--team", "red"}),
   };
-  // Let the match begin, then attack while it plays.
-  std::this_thread::sleep_for(std::chrono::seconds(2));
+  // Let the match begin, then attack while it plays: the probes' security
+  // handshakes load the machine, and a robot whose first command of tick 0
+  // came late would be marked absent (another match, not an attack's).
+  const std::string world_log = (std::filesystem::path(result).parent_path() / "attacked.logs" / "worldsim.log").string();
+  const auto ready_by = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (read_text(world_log).find("ready on domain") == std::string::npos &&
+         std::chrono::steady_clock::now() < ready_by) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_NE(read_text(world_log).find("ready on domain"), std::string::npos) << read_text(world_log);
+  std::this_thread::sleep_for(std::chrono::seconds(1));
   for (auto& p : probes) p.pid = start_binary(p.argv, dir + "/" + p.name + ".log");
   std::map<std::string, nlohmann::json> seen;
   for (auto& p : probes) {
