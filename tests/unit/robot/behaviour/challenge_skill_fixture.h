@@ -24,7 +24,10 @@ class ChallengeSkillFixture : public ::testing::Test {
     challenge::SkillInputs in;
     in.world = &world_;
     in.aim_m = world_.target_goal.relative_m;
-    in.line_up_m = line_up_team ? world_.pose_team.to_relative(*line_up_team) : in.aim_m;
+    // value_or: a whole Vec2 either way (GCC's maybe-uninitialized misreads
+    // a dereference of the optional under the sanitizers' inlining).
+    const Vec2 line_up = line_up_team.value_or(Vec2{});
+    in.line_up_m = line_up_team.has_value() ? world_.pose_team.to_relative(line_up) : in.aim_m;
     in.defence_m = world_.pose_team.to_relative(defence_team);
     in.ctx = &ctx_;
     in.params = &params_;
