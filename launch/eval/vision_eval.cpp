@@ -127,7 +127,7 @@ void score_frame(const worldsim::SceneRobot& me, const worldsim::Scene& scene,
   }
   // Beacons.
   bool shows_beacon = false, beacon_identified = false;
-  for (int beacon = 0; beacon < 6; ++beacon) {
+  for (int beacon = 0; beacon < static_cast<int>(field.beacons().size()); ++beacon) {
     const uint8_t object = static_cast<uint8_t>(worldsim::object_id::kFirstBeacon + beacon);
     int bands = 0;
     for (const auto& o : objects) {

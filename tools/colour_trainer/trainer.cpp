@@ -138,14 +138,14 @@ TrainingPixels::TrainingPixels(const std::vector<int>& boundaries) : boundaries_
   hist_.resize(static_cast<size_t>(plane_count()) * kColourClassCount);
 }
 
-void TrainingPixels::add(const uint8_t* yuv, const ColourClass* labels, size_t n) {
+void TrainingPixels::add(const uint8_t* yuv, const ColourClass* labels, size_t n, uint32_t weight) {
   for (size_t k = 0; k < n; ++k, yuv += 3) {
     const size_t slot = static_cast<size_t>(plane_of_y_[yuv[0]]) * kColourClassCount + static_cast<size_t>(labels[k]);
     auto& h = hist_[slot];
     if (!h) h = std::make_unique<std::vector<uint32_t>>(kCells, 0);
-    ++(*h)[(static_cast<size_t>(yuv[1]) << 8) + yuv[2]];
+    (*h)[(static_cast<size_t>(yuv[1]) << 8) + yuv[2]] += weight;
   }
-  pixels_ += n;
+  pixels_ += n * weight;
 }
 
 Expected<ColourTable> fill_unclassified_cells(const ColourTable& measured, const ColourTable& grown) {
@@ -174,7 +174,7 @@ std::string light_growth_problem(const LightGrowth& growth) {
 
 void add_with_light_growth(TrainingPixels* pixels, const uint8_t* yuv, const ColourClass* labels, size_t n,
                            const LightGrowth& growth) {
-  for (int i = 0; i < growth.chroma_samples; ++i) pixels->add(yuv, labels, n);
+  pixels->add(yuv, labels, n, static_cast<uint32_t>(growth.chroma_samples));
   std::vector<uint8_t> dim(3 * n);
   for (double k : growth.factors) {
     for (int i = 0; i < growth.chroma_samples; ++i) {

@@ -53,8 +53,9 @@ class TrainingPixels {
   // Boundaries must be valid (ColourTable::validate_boundaries).
   explicit TrainingPixels(const std::vector<int>& boundaries);
 
-  // `n` pixels: yuv holds 3n bytes, labels n classes.
-  void add(const uint8_t* yuv, const ColourClass* labels, size_t n);
+  // `n` pixels: yuv holds 3n bytes, labels n classes; each counts `weight`
+  // times (as that many copies would).
+  void add(const uint8_t* yuv, const ColourClass* labels, size_t n, uint32_t weight = 1);
 
   int plane_count() const { return static_cast<int>(boundaries_.size()) - 1; }
   const std::vector<int>& boundaries() const { return boundaries_; }

@@ -19,7 +19,7 @@ Point3 along(const Point3& a, const Point3& d, double t) { return {a.f + t * d.f
 
 }  // namespace
 
-ForearmMm front_forearm_mm(const LegJoints& joints, int leg) {
+std::array<ForearmMm, 2> front_forearms_mm(const LegJoints& joints) {
   const Paws paws = paws_in_body(joints);
   const GroundContact c = ground_contact(paws, 1.0);
   const double b = std::tan(c.pitch_rad), norm = std::sqrt(1.0 + b * b);
@@ -30,12 +30,16 @@ ForearmMm front_forearm_mm(const LegJoints& joints, int leg) {
   };
   body::LegModel upper_only = body::front_leg_model();
   upper_only.lower_mm = 0.0;  // the knee's hinge: the limb without its lower part
-  const body::LegAngles angles{joints[3 * leg], joints[3 * leg + 1], joints[3 * leg + 2]};
-  const body::LegPointMm k = body::leg_fk(angles, upper_only);
-  const body::PlanPointMm j = body::leg_joint_plan_mm(leg);
-  const Point3 knee = to_ground({j.x_mm + k.x_mm, j.y_mm + body::side_sign(leg) * k.z_mm, -k.y_mm});
-  const Point3 paw = to_ground(paws[leg]);
-  return {knee.f, knee.s, knee.h, paw.f, paw.s, paw.h};
+  std::array<ForearmMm, 2> out;
+  for (int leg : {body::kFrontLeft, body::kFrontRight}) {
+    const body::LegAngles angles{joints[3 * leg], joints[3 * leg + 1], joints[3 * leg + 2]};
+    const body::LegPointMm k = body::leg_fk(angles, upper_only);
+    const body::PlanPointMm j = body::leg_joint_plan_mm(leg);
+    const Point3 knee = to_ground({j.x_mm + k.x_mm, j.y_mm + body::side_sign(leg) * k.z_mm, -k.y_mm});
+    const Point3 paw = to_ground(paws[leg]);
+    out[static_cast<size_t>(leg)] = {knee.f, knee.s, knee.h, paw.f, paw.s, paw.h};
+  }
+  return out;
 }
 
 BallPush push_ball(const LegJoints& joints_before, const LegJoints& joints_after, const Pose2D& body,
@@ -48,8 +52,10 @@ BallPush push_ball(const LegJoints& joints_before, const LegJoints& joints_after
   const Vec2 ball_v = ball_velocity_mps.rotated(-body.heading_rad);
   const Vec2 body_v = body_velocity_mps.rotated(-body.heading_rad);
   Vec2 dv;  // body frame, m/s
-  for (int leg : {body::kFrontLeft, body::kFrontRight}) {
-    const ForearmMm was = front_forearm_mm(joints_before, leg), now = front_forearm_mm(joints_after, leg);
+  const std::array<ForearmMm, 2> before = front_forearms_mm(joints_before), after = front_forearms_mm(joints_after);
+  for (size_t leg = 0; leg < before.size(); ++leg) {
+    const ForearmMm& was = before[leg];
+    const ForearmMm& now = after[leg];
     const Point3 knee1{now.knee_f, now.knee_s, now.knee_h}, paw1{now.paw_f, now.paw_s, now.paw_h};
     const Point3 knee0{was.knee_f, was.knee_s, was.knee_h}, paw0{was.paw_f, was.paw_s, was.paw_h};
     const Point3 d1 = minus(paw1, knee1);

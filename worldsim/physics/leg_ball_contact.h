@@ -32,6 +32,8 @@
 // Pure, deterministic, no allocation; the world applies the result.
 #pragma once
 
+#include <array>
+
 #include "common/core/geometry.h"
 #include "worldsim/physics/leg_locomotion.h"
 
@@ -54,13 +56,13 @@ BallPush push_ball(const LegJoints& joints_before, const LegJoints& joints_after
                    const Vec2& body_velocity_mps, const Vec2& ball_m, const Vec2& ball_velocity_mps,
                    double ball_radius_m, double frame_s, const LegBallContactDef& def);
 
-// A front forearm's knee and paw in the ground frame of `joints` (f along
-// the ground from below the body origin, s to the left, h up; mm). For
-// tests and the kick-eval's pose check.
+// The front forearms' knees and paws in the ground frame of `joints` (f
+// along the ground from below the body origin, s to the left, h up; mm),
+// front left first.
 struct ForearmMm {
   double knee_f = 0, knee_s = 0, knee_h = 0;
   double paw_f = 0, paw_s = 0, paw_h = 0;
 };
-ForearmMm front_forearm_mm(const LegJoints& joints, int leg);
+std::array<ForearmMm, 2> front_forearms_mm(const LegJoints& joints);
 
 }  // namespace legged::worldsim

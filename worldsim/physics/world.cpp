@@ -348,19 +348,22 @@ void World::step(const std::array<RobotCommand, kMaxRobots>& commands) {
     slipped[i] = w.with_slip(commands[i], slip[i]);
   }
   const bool legs = w.def.physics.legs_move_bodies;
+  const bool contact_kick = w.def.physics.kick_model == KickModel::kLegContact;
   for (int s = 0; s < kSubstepsPerTick; ++s) {
     for (int i = 0; i < kMaxRobots; ++i) {
       if (!w.robots[i].active) continue;
-      if (legs) {
+      if (legs && contact_kick) {
         const LegJoints before = w.legs[i].joints();
         w.walk_on_legs(i, commands[i], slip[i], s);
-        if (w.def.physics.kick_model == KickModel::kLegContact) w.push_ball_by_legs(i, before);
+        w.push_ball_by_legs(i, before);
+      } else if (legs) {
+        w.walk_on_legs(i, commands[i], slip[i], s);
       } else {
         w.drive_robot(i, slipped[i]);
         if (commands[i].present && commands[i].has_leg_frames) w.legs[i].track(commands[i].leg_frames[s]);
       }
       w.move_head(i, commands[i]);
-      if (w.def.physics.kick_model == KickModel::kTriggered) w.maybe_kick(i, commands[i], s);
+      if (!contact_kick) w.maybe_kick(i, commands[i], s);
     }
     w.roll_ball();
     w.b2.Step(static_cast<float>(kSubstepSeconds), kVelocityIterations, kPositionIterations);

@@ -35,7 +35,7 @@ LegJoints front_left_swung(double deg) {
 // The ball placed just ahead of the front left paw of `joints`, overlapping
 // its capsule by `overlap_mm` (at the paw's side offset, resting on the carpet).
 Vec2 ball_ahead_of_paw(const LegJoints& joints, double overlap_mm, const LegBallContactDef& def) {
-  const ForearmMm f = front_forearm_mm(joints, 0);
+  const ForearmMm f = front_forearms_mm(joints)[0];
   const double r_mm = 1000.0 * kBallRadiusM;
   // The paw is near the carpet; the ball's centre is r up, so the gap in f
   // that makes the 3D distance r + rho - overlap:
@@ -54,7 +54,7 @@ TEST(LegBallContact, APawMovingIntoTheBallPushesItForward) {
   EXPECT_GT(p.delta_v_mps.x, 0.1);
   EXPECT_LT(std::abs(p.delta_v_mps.y), 0.5 * p.delta_v_mps.x);
   // The paw's own speed bounds the push: (1 + e) v / (floor of |n_h|).
-  const ForearmMm a = front_forearm_mm(before, 0), b = front_forearm_mm(after, 0);
+  const ForearmMm a = front_forearms_mm(before)[0], b = front_forearms_mm(after)[0];
   const double paw_speed = std::sqrt(std::pow(b.paw_f - a.paw_f, 2) + std::pow(b.paw_s - a.paw_s, 2) +
                                      std::pow(b.paw_h - a.paw_h, 2)) / (1000.0 * kFrameS);
   EXPECT_LE(p.delta_v_mps.norm(), (1.0 + def.restitution) * paw_speed / def.min_horizontal_normal + 1e-9);
