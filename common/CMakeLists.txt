@@ -5,8 +5,6 @@ add_library(legged_common STATIC
   config/config_reader.cpp
   config/config_paths.cpp
   config/robot_model.cpp
-  config/team_config.cpp
-  config/walk_profile.cpp
   field/field_model.cpp
   field/kickoff.cpp
   journal/journal.cpp)

@@ -24,7 +24,7 @@
 #include <memory>
 #include <vector>
 
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "common/core/game_state.h"
 #include "common/core/geometry.h"
 #include "common/core/robot_id.h"

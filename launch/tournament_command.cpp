@@ -17,7 +17,7 @@
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/shutdown.h"
 #include "common/field/field_model.h"

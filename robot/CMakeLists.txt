@@ -3,13 +3,18 @@
 # RobotBrain. robot/app adapts DDS samples to it.
 add_library(legged_robot_core STATIC
   core/robot_brain.cpp
+  core/team_config.cpp
+  core/reaction_def.cpp
   perception/camera_view.cpp
   perception/perceive.cpp
   perception/sanity_checks.cpp
   perception/robots/recognise_robots.cpp
   perception/robots/robot_sanity_checks.cpp
+  localisation/localisation_def.cpp
   localisation/world_model.cpp
   localisation/localised_world_model.cpp
+  behaviour/behaviour_def.cpp
+  behaviour/simple_behaviour_def.cpp
   behaviour/simple_behaviour.cpp
   behaviour/behaviour.cpp
   behaviour/seed_behaviour.cpp
@@ -46,10 +51,12 @@ add_library(legged_robot_core STATIC
   behaviour/challenge/line_up.cpp
   behaviour/challenge/challenge_behaviour.cpp
   behaviour/challenge/obstacle_avoidance.cpp
+  motion/team_walk_def.cpp
+  motion/walk_profile.cpp
   motion/motion.cpp
   motion/pwalk_motion.cpp)
 target_link_libraries(legged_robot_core PUBLIC legged_common legged_pwalk legged_vision legged_localisers
-                      legged_robot_rra)
+                      legged_robot_rra legged_teamcomm)
 legged_project_target(legged_robot_core)
 
 # The stage libraries.

@@ -31,7 +31,7 @@
 #include <deque>
 #include <vector>
 
-#include "common/config/team_config.h"
+#include "teamcomm/teamcomm_def.h"
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
 #include "teamcomm/team_report.h"

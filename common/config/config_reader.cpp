@@ -179,6 +179,13 @@ ConfigMap ConfigMap::child(const std::string& key) {
 
 bool ConfigMap::has(const std::string& key) const { return impl_->node.IsMap() && impl_->node[key]; }
 
+std::vector<std::string> ConfigMap::keys() const {
+  std::vector<std::string> out;
+  if (!impl_->node.IsMap()) return out;
+  for (const auto& kv : impl_->node) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
 void ConfigMap::fail(const std::string& key, const std::string& what) { impl_->fail(key, what); }
 
 std::string ConfigMap::where(const std::string& key) const { return impl_->where(key); }

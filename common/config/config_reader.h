@@ -59,6 +59,8 @@ class ConfigMap {
   // A nested mapping; absent gives an empty map (all its reads optional-default).
   ConfigMap child(const std::string& key);
   bool has(const std::string& key) const;
+  // The keys of this mapping in file order (none when absent or not a map).
+  std::vector<std::string> keys() const;
 
   // Records an error at this map's key (a check the caller made itself).
   void fail(const std::string& key, const std::string& what);

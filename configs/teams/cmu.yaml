@@ -7,11 +7,6 @@ walk:
   max_forward_m_per_step: 0.08    # about 600 cm/min at 0.8 s per step
   max_left_m_per_step: 0.03
   max_turn_deg_per_step: 25
-simple_behaviour:
-  behind_ball_m: 0.18
-  aligned_rad: 0.5
-  search_turn_fraction: 0.5
-  ball_memory_s: 1.0
 localisation:
   # CMU-99's Monte Carlo localisation with sensor resetting (Lenser & Veloso
   # 2000), as the seed report describes the competition (section 2.2).

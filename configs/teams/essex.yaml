@@ -10,12 +10,8 @@ walk:
   max_forward_m_per_step: 0.065   # about 490 cm/min
   max_left_m_per_step: 0.025
   max_turn_deg_per_step: 22
-simple_behaviour:
-  behind_ball_m: 0.18
-  aligned_rad: 0.7
-  search_turn_fraction: 0.45
-  reaction_ticks: 15
-  ball_memory_s: 1.0
+reaction:
+  delay_ticks: 15
 localisation:
   method: dead_reckoning
 behaviour:

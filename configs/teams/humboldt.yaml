@@ -2,12 +2,11 @@
 # that sends the ball the full length of the field with very little
 # directional control; weak vision; strikers that fail to chase the ball
 # after the kick; localisation problems (knocked the ball the wrong way).
-# There is no kick in the robot yet, so the hard, undirected kick is
-# expressed as a push-heavy, poorly aligned approach (push from a wide
-# alignment, short approach distance); the failure to chase as a short ball
-# memory and a slow search turn; the localisation problems as dead
-# reckoning only. NOT EXPRESSIBLE: the kick's power itself (no kick motion
-# or kick strength in the team config) and per-team vision errors.
+# The hard, undirected kick is expressed as kicking from far, whatever the
+# aim, without aligning first; the localisation problems as dead reckoning
+# only. NOT EXPRESSIBLE: the kick's power itself (no kick strength in the
+# team config), the failure to chase after the kick (the seed's Forward
+# always chases) and per-team vision errors.
 display_name: Humboldt Heroes
 walk:
   walk_type: 1
@@ -15,12 +14,8 @@ walk:
   max_forward_m_per_step: 0.085   # about 800 cm/min
   max_left_m_per_step: 0.035
   max_turn_deg_per_step: 30
-simple_behaviour:
-  behind_ball_m: 0.12
-  aligned_rad: 1.1                # hits the ball with little regard to direction
-  search_turn_fraction: 0.4
-  reaction_ticks: 6
-  ball_memory_s: 0.5              # loses interest in a ball it kicked away
+reaction:
+  delay_ticks: 6
 localisation:
   method: dead_reckoning
 behaviour:

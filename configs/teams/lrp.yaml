@@ -3,8 +3,8 @@
 # (falls backwards, bumped over when contesting the ball); the only strategy
 # is to dribble the ball toward the opponent goal, with no kick at all.
 # Expressed here as: a crawl-speed trot (long step period, short steps) and
-# a push-heavy approach (pushes from a wide alignment, stands close behind
-# the ball), i.e. it dribbles rather than lining up.
+# the seed's roles without the kick, dribbling from farther and on a wider
+# heading than UNSW.
 # NOT EXPRESSIBLE with the current team config: the instability and falls,
 # and the vision problems (red jackets and the yellow goal's shadow taken
 # for the ball); the walk has no fall model and perception has no per-team
@@ -16,12 +16,8 @@ walk:
   max_forward_m_per_step: 0.076   # about 570 cm/min
   max_left_m_per_step: 0.025
   max_turn_deg_per_step: 22
-simple_behaviour:
-  behind_ball_m: 0.13             # close behind: keeps the ball at its feet
-  aligned_rad: 0.8                # dribbles on even when not well lined up
-  search_turn_fraction: 0.5
-  reaction_ticks: 4
-  ball_memory_s: 1.5
+reaction:
+  delay_ticks: 4
 localisation:
   method: seed
 behaviour:

@@ -8,12 +8,8 @@ walk:
   max_forward_m_per_step: 0.07    # about 580 cm/min
   max_left_m_per_step: 0.03
   max_turn_deg_per_step: 24
-simple_behaviour:
-  behind_ball_m: 0.18
-  aligned_rad: 0.65
-  search_turn_fraction: 0.5
-  reaction_ticks: 10
-  ball_memory_s: 1.2
+reaction:
+  delay_ticks: 10
 localisation:
   method: dead_reckoning
 behaviour:

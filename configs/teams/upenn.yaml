@@ -8,12 +8,8 @@ walk:
   max_forward_m_per_step: 0.085   # about 800 cm/min
   max_left_m_per_step: 0.035
   max_turn_deg_per_step: 28
-simple_behaviour:
-  behind_ball_m: 0.18
-  aligned_rad: 0.55
-  search_turn_fraction: 0.6
-  reaction_ticks: 5
-  ball_memory_s: 1.5
+reaction:
+  delay_ticks: 5
 localisation:
   method: seed
 behaviour:

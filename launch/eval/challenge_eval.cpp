@@ -96,8 +96,8 @@ ChallengeOutcome run_challenge(const ChallengeSetup& setup, const ChallengeProgr
     // Put down by hand at a random spot it is not told (the rules).
     def.robots.push_back({id, team, out.layout.players[i].pose,
                           [id, team, params, &setup]() -> std::unique_ptr<robot::Behaviour> {
-                            return std::make_unique<robot::challenge::ChallengeBehaviour>(id, team, setup.robot,
-                                                                                          setup.field, params);
+                            return std::make_unique<robot::challenge::ChallengeBehaviour>(
+                                id, team.walk, team.behaviour, setup.robot, setup.field, params);
                           },
                           true});
   }

@@ -42,7 +42,7 @@ KickOffsetResult run_kicks(const KickEvalSetup& setup, double offset_mm, int off
     const double gap_m = 0.001 * place.uniform(0.0, setup.max_gap_mm);
     const double lateral_m = 0.001 * (offset_mm + place.uniform(-setup.jitter_mm, setup.jitter_mm));
 
-    robot::PWalkMotion motion(setup.robot, setup.team);
+    robot::PWalkMotion motion(setup.robot, setup.team.walk);
     engine::SessionDef def;
     def.world.field = setup.field;
     def.world.robot = setup.robot;

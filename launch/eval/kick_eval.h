@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "common/field/field_model.h"
 #include "worldsim/physics/world.h"
 

@@ -29,7 +29,7 @@
 #include <string>
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "common/core/status.h"
 #include "common/field/field_model.h"
 #include "referee/rules/referee_core.h"

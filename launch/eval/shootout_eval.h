@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "common/field/field_model.h"
 #include "referee/app/tournament/shootout_kick.h"
 #include "robot/perception/robots/robot_distance.h"

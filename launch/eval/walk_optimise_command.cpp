@@ -9,7 +9,7 @@
 
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
-#include "common/config/walk_profile.h"
+#include "robot/motion/walk_profile.h"
 #include "launch/eval/walk_calibration.h"
 #include "launch/eval/walk_optimise.h"
 

@@ -2,7 +2,7 @@
 // the fastest stable forward walk (walk_optimise.h, a seeded (1+1)-ES),
 // prints the seed defaults against the best found (cm/min, parameters),
 // and with --out writes the best as a walk profile (common/config/
-// walk_profile.h) with its own fitted odometry calibration
+// robot/motion/walk_profile.h) with its own fitted odometry calibration
 // (walk_calibration.h), for a team config's walk.profile. --json prints one
 // JSON object as the last line of stdout:
 //   {"walk_type","seed","evaluations","feasible","measure_s",

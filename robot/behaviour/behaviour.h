@@ -17,7 +17,7 @@
 #include <memory>
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
 #include "robot/behaviour/behaviour_output.h"

@@ -4,19 +4,21 @@
 
 namespace legged::robot {
 
-skills::SkillContext make_skill_context(const TeamConfig& team, const RobotModel& model, const FieldModel& field) {
+skills::SkillContext make_skill_context(const TeamWalkDef& walk, const BehaviourDef& params, const RobotModel& model,
+                                        const FieldModel& field) {
   skills::SkillContext ctx;
-  ctx.walk = team.walk;
+  ctx.walk = walk;
   ctx.head = model.head;
-  ctx.params = team.behaviour;
+  ctx.params = params;
   ctx.ball_radius_m = field.def().ball_diameter_m / 2.0;
   ctx.body_half_length_m = model.body.length_m / 2.0;
   return ctx;
 }
 
-SeedBehaviour::SeedBehaviour(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field)
+SeedBehaviour::SeedBehaviour(RobotId id, const TeamWalkDef& walk, const BehaviourDef& params, const RobotModel& model,
+                             const FieldModel& field)
     : id_(id),
-      ctx_(make_skill_context(team, model, field)),
+      ctx_(make_skill_context(walk, params, model, field)),
       forward_(id, field, ctx_),
       goalie_(id, field, ctx_) {}
 

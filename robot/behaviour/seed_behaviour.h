@@ -19,11 +19,13 @@
 
 namespace legged::robot {
 
-skills::SkillContext make_skill_context(const TeamConfig& team, const RobotModel& model, const FieldModel& field);
+skills::SkillContext make_skill_context(const TeamWalkDef& walk, const BehaviourDef& params, const RobotModel& model,
+                                        const FieldModel& field);
 
 class SeedBehaviour : public Behaviour {
  public:
-  SeedBehaviour(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field);
+  SeedBehaviour(RobotId id, const TeamWalkDef& walk, const BehaviourDef& params, const RobotModel& model,
+                const FieldModel& field);
 
   BehaviourOutput decide(const WorldState& world, const BehaviourInputs& in) override;
 

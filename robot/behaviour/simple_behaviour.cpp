@@ -26,9 +26,9 @@ WalkCommand clamp_to_walk_limits(WalkCommand cmd, const TeamWalkDef& walk) {
   return cmd;
 }
 
-SimpleBehaviour::SimpleBehaviour(RobotId id, const TeamConfig& team, const RobotModel& model,
-                                 double ball_radius_m)
-    : id_(id), walk_(team.walk), simple_(team.simple), head_(model.head), ball_radius_m_(ball_radius_m) {}
+SimpleBehaviour::SimpleBehaviour(RobotId id, const TeamWalkDef& walk, const SimpleBehaviourDef& simple,
+                                 const RobotModel& model, double ball_radius_m)
+    : id_(id), walk_(walk), simple_(simple), head_(model.head), ball_radius_m_(ball_radius_m) {}
 
 WalkCommand SimpleBehaviour::base_command() const {
   WalkCommand cmd;

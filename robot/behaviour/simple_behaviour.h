@@ -3,9 +3,9 @@
 // goalie strategies (chapter 8) sit behind the same decide() shape.
 //
 // REQUIRES: the WorldState of this tick (robot/localisation/world_model.h),
-//           the GameState and the tick. Parameters: TeamConfig::simple
+//           the GameState and the tick. Parameters: SimpleBehaviourDef
 //           (behind_ball_m, aligned_rad, search_turn_fraction, ball_memory_s)
-//           and TeamConfig::walk (walk type, step period, per-step maxima);
+//           and TeamWalkDef (walk type, step period, per-step maxima);
 //           the head limits of the RobotModel.
 // PROVIDES: a WalkCommand (SI per step; forward and left inside the ellipse
 //           of the per-step maxima, turn within its maximum; head angles
@@ -33,7 +33,8 @@
 #include <string>
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/behaviour/simple_behaviour_def.h"
+#include "robot/motion/team_walk_def.h"
 #include "common/core/game_state.h"
 #include "common/core/geometry.h"
 #include "common/core/robot_id.h"
@@ -52,7 +53,8 @@ WalkCommand clamp_to_walk_limits(WalkCommand cmd, const TeamWalkDef& walk);
 
 class SimpleBehaviour {
  public:
-  SimpleBehaviour(RobotId id, const TeamConfig& team, const RobotModel& model, double ball_radius_m);
+  SimpleBehaviour(RobotId id, const TeamWalkDef& walk, const SimpleBehaviourDef& simple, const RobotModel& model,
+                  double ball_radius_m);
 
   BehaviourOutput decide(const WorldState& world, const GameState& game, int64_t tick) const;
 

@@ -1,6 +1,6 @@
 // RobotBrain: perceive -> world model -> behaviour -> motion, one tick at a
 // time (contract in robot_brain.h). The percepts the world model sees can lag
-// by TeamConfig::simple.reaction_ticks ticks (a team that reacts late); the
+// by TeamConfig::reaction.delay_ticks ticks (a team that reacts late); the
 // odometry and the game state are never delayed. The world model is the one
 // TeamConfig::localisation names (dead reckoning, the seed's method or MCL).
 #include "robot/core/robot_brain.h"
@@ -32,8 +32,8 @@ struct RobotBrain::Impl {
         world(make_world_model(id_in, field_in, team_in.localisation, seed, kTickS)),
         behaviour(behaviour_in ? std::move(behaviour_in) : make_behaviour(id_in, team_in, model_in, field_in)),
         rng(seed, RngEntity::kRobotBase, id_in.wire()),
-        reaction_ticks(static_cast<size_t>(std::max(0.0, std::round(team_in.simple.reaction_ticks)))) {
-    if (team_in.walk.motion == WalkMotion::kPWalk) pwalk = std::make_unique<PWalkMotion>(model_in, team_in);
+        reaction_ticks(static_cast<size_t>(std::max(0, team_in.reaction.delay_ticks))) {
+    if (team_in.walk.motion == WalkMotion::kPWalk) pwalk = std::make_unique<PWalkMotion>(model_in, team_in.walk);
   }
 
   RobotId id;
@@ -96,7 +96,7 @@ RobotOutputs RobotBrain::step(const RobotInputs& in) {
   out.trace.localiser_update = s.world->localiser_update();
   const BehaviourOutput decision = s.behaviour->decide(s.world->state(), in);
   const MotionOutput motion =
-      s.pwalk ? s.pwalk->step(decision.walk) : run_motion(decision.walk, in.joints, s.model, s.team);
+      s.pwalk ? s.pwalk->step(decision.walk) : run_motion(decision.walk, in.joints, s.model, s.team.walk);
   s.last_odometry = motion.odometry;
 
   out.frames = motion.frames;

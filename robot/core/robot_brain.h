@@ -33,6 +33,15 @@
 //   team report    robot/behaviour/team/               WorldState, Belief, role, intention    TeamReport
 //                  team_report_fill.h
 //
+// PARAMETERS. Each stage is built with its own definitions from the team
+// config (robot/core/team_config.h), not the whole config: the world model
+// with LocalisationDef; the behaviour (make_behaviour picks it by
+// BehaviourDef::kind) with BehaviourDef and TeamWalkDef's limits, the
+// simple baseline with SimpleBehaviourDef and TeamWalkDef; motion with
+// TeamWalkDef. The brain itself applies ReactionDef (the percept delay).
+// The robot model, the field and the robot distance curve are every
+// team's.
+//
 // No DDS, no wall clock, no global state: robot/app adapts samples to these
 // types. The same inputs in the same order give the same outputs.
 #pragma once
@@ -44,7 +53,7 @@
 #include <vector>
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "common/core/blob.h"
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"

@@ -31,7 +31,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "common/config/team_config.h"
+#include "robot/localisation/localisation_def.h"
 #include "robot/localisation/ball_model.h"
 #include "robot/localisation/localiser.h"
 #include "robot/localisation/obstacle_model.h"

@@ -11,7 +11,7 @@ double clamp_abs(double v, double limit) { return std::clamp(v, -std::abs(limit)
 }  // namespace
 
 MotionOutput run_motion(const WalkCommand& cmd, const JointAngles& current, const RobotModel& model,
-                        const TeamConfig& team) {
+                        const TeamWalkDef& walk) {
   const HeadDef& head = model.head;
   double tilt_target = current.head_tilt_rad, pan_target = current.head_pan_rad;
   if (cmd.head_type == HeadType::kAbsolute) {
@@ -39,7 +39,7 @@ MotionOutput run_motion(const WalkCommand& cmd, const JointAngles& current, cons
   }
 
   if (cmd.walk_type != WalkType::kHeadOnly) {
-    const double period_s = cmd.step_period_s > 0.0 ? cmd.step_period_s : team.walk.step_period_s();
+    const double period_s = cmd.step_period_s > 0.0 ? cmd.step_period_s : walk.step_period_s();
     const double forward_mps = clamp_abs(cmd.forward_m_per_step / period_s, model.walk.max_forward_mps);
     const double left_mps = clamp_abs(cmd.left_m_per_step / period_s, model.walk.max_left_mps);
     const double turn_radps = clamp_abs(cmd.turn_ccw_rad_per_step / period_s, model.walk.max_turn_radps);

@@ -4,7 +4,7 @@
 //
 // REQUIRES: the WalkCommand of this tick, the current joint readings, the
 //           robot model (head limits and speed, the direct walk's body speed
-//           caps) and the team config (its step period when the command
+//           caps) and the team's TeamWalkDef (its step period when the command
 //           carries none).
 // PROVIDES: MotionOutput:
 //   - frames: the 5 effector frames (8 ms each) of the tick. Legs hold
@@ -23,7 +23,7 @@
 #include <array>
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/motion/team_walk_def.h"
 #include "common/core/timing.h"
 #include "robot/core/odometry.h"
 #include "robot/core/sensor_inputs.h"
@@ -43,6 +43,6 @@ struct MotionOutput {
 };
 
 MotionOutput run_motion(const WalkCommand& cmd, const JointAngles& current, const RobotModel& model,
-                        const TeamConfig& team);
+                        const TeamWalkDef& walk);
 
 }  // namespace legged::robot

@@ -60,8 +60,8 @@ pwalk::ParaWalkParams to_para_walk(const WalkCommand& cmd, const TeamWalkDef& wa
   return p;
 }
 
-PWalkMotion::PWalkMotion(const RobotModel& model, const TeamConfig& team)
-    : walk_(team.walk), pwalk_(pwalk_config(model, team.walk)) {}
+PWalkMotion::PWalkMotion(const RobotModel& model, const TeamWalkDef& walk)
+    : walk_(walk), pwalk_(pwalk_config(model, walk)) {}
 
 MotionOutput PWalkMotion::step(const WalkCommand& cmd) {
   pwalk_.request(to_para_walk(cmd, walk_));

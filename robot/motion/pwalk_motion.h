@@ -27,7 +27,7 @@
 #pragma once
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/motion/team_walk_def.h"
 #include "robot/core/walk_command.h"
 #include "robot/motion/motion.h"
 #include "robot/motion/pwalk/pwalk.h"
@@ -39,7 +39,7 @@ pwalk::ParaWalkParams to_para_walk(const WalkCommand& cmd, const TeamWalkDef& wa
 
 class PWalkMotion {
  public:
-  PWalkMotion(const RobotModel& model, const TeamConfig& team);
+  PWalkMotion(const RobotModel& model, const TeamWalkDef& walk);
 
   // One tick: requests the command's walk and returns PWalk's 5 frames and
   // odometry. A request PWalk refuses leaves the previous one in force.

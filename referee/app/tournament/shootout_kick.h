@@ -41,7 +41,7 @@
 #include <optional>
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "common/core/geometry.h"
 #include "common/core/status.h"
 #include "common/field/field_model.h"

@@ -10,7 +10,7 @@
 
 #include "common/cli/cli_support.h"
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/shutdown.h"
 #include "common/dds/topics.h"

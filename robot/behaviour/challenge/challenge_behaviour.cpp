@@ -10,9 +10,9 @@
 
 namespace legged::robot::challenge {
 
-ChallengeBehaviour::ChallengeBehaviour(RobotId id, const TeamConfig& team, const RobotModel& model,
-                                       const FieldModel& field, const ChallengeParams& params)
-    : id_(id), field_(field), ctx_(make_skill_context(team, model, field)), params_(params) {}
+ChallengeBehaviour::ChallengeBehaviour(RobotId id, const TeamWalkDef& walk, const BehaviourDef& behaviour,
+                                       const RobotModel& model, const FieldModel& field, const ChallengeParams& params)
+    : id_(id), field_(field), ctx_(make_skill_context(walk, behaviour, model, field)), params_(params) {}
 
 Vec2 ChallengeBehaviour::aim_of(const WorldState& world) const {
   if (params_.aim == AimKind::kTargetGoal) {

@@ -2,7 +2,7 @@
 // (striker_tree.h) over the challenge skills (challenge_skills.h), for the
 // striker, the collaboration's passer or its shooter (ChallengeParams).
 //
-// REQUIRES: the robot's id, TeamConfig (walk limits, behaviour parameters),
+// REQUIRES: the robot's id, TeamWalkDef (walk limits), BehaviourDef (skill parameters),
 //           RobotModel, FieldModel and ChallengeParams; each tick the
 //           WorldState and the BehaviourInputs (GameState, sensors). Never truth.
 // PROVIDES: Behaviour::decide(): the tick's BehaviourOutput, skill named
@@ -16,7 +16,8 @@
 #pragma once
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/behaviour/behaviour_def.h"
+#include "robot/motion/team_walk_def.h"
 #include "common/core/robot_id.h"
 #include "common/field/field_model.h"
 #include "robot/behaviour/behaviour.h"
@@ -30,8 +31,8 @@ namespace legged::robot::challenge {
 
 class ChallengeBehaviour : public Behaviour {
  public:
-  ChallengeBehaviour(RobotId id, const TeamConfig& team, const RobotModel& model, const FieldModel& field,
-                     const ChallengeParams& params);
+  ChallengeBehaviour(RobotId id, const TeamWalkDef& walk, const BehaviourDef& behaviour, const RobotModel& model,
+                     const FieldModel& field, const ChallengeParams& params);
 
   BehaviourOutput decide(const WorldState& world, const BehaviourInputs& in) override;
 

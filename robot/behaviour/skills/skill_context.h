@@ -9,7 +9,8 @@
 #pragma once
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/behaviour/behaviour_def.h"
+#include "robot/motion/team_walk_def.h"
 #include "robot/core/walk_command.h"
 
 namespace legged::robot::skills {

@@ -21,7 +21,8 @@
 
 #include <vector>
 
-#include "common/config/team_config.h"
+#include "robot/behaviour/behaviour_def.h"
+#include "robot/motion/team_walk_def.h"
 #include "common/core/geometry.h"
 #include "common/core/robot_id.h"
 #include "teamcomm/team_report.h"

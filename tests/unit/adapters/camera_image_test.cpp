@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "common/config/config_paths.h"
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "launch/sim/brain_world_bridge.h"
 #include "robot/app/robot_msg.h"
 #include "robot/core/robot_brain.h"

@@ -3,6 +3,5 @@ legged_add_unit_test(common_tests
           journal_test.cpp statistics_test.cpp
   LIBS legged_common)
 legged_add_unit_test(common_referee_event_type_test SOURCES referee_event_type_test.cpp LIBS legged_common)
-legged_add_unit_test(common_walk_config_test SOURCES walk_config_test.cpp LIBS legged_common)
 legged_add_unit_test(common_body_test SOURCES body/leg_kinematics_test.cpp LIBS legged_body legged_common)
 add_subdirectory(matchlog)

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "common/config/config_paths.h"
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "referee/tournament/tournament_def.h"
 
 namespace legged {
@@ -49,8 +49,8 @@ TEST(TournamentTeams, UnswWalksFastestAndTheCrawlGaitsAreSlower) {
 TEST(TournamentTeams, McGillReactsThreeToFourSecondsLate) {
   auto team = TeamConfig::load(*team_config_path(configs(), "mcgill"));
   ASSERT_TRUE(team);
-  EXPECT_GE(team->simple.reaction_ticks, 75);
-  EXPECT_LE(team->simple.reaction_ticks, 100);
+  EXPECT_GE(team->reaction.delay_ticks, 75);
+  EXPECT_LE(team->reaction.delay_ticks, 100);
 }
 
 }  // namespace

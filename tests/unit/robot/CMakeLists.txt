@@ -9,6 +9,7 @@ legged_add_unit_test(robot_perception_sanity_test SOURCES perception_sanity_test
 legged_add_unit_test(robot_world_model_test SOURCES world_model_test.cpp LIBS legged_robot_core)
 legged_add_unit_test(robot_simple_behaviour_test SOURCES simple_behaviour_test.cpp LIBS legged_robot_core)
 legged_add_unit_test(robot_motion_test SOURCES motion_test.cpp LIBS legged_robot_core)
+legged_add_unit_test(robot_team_config_test SOURCES team_config_test.cpp walk_config_test.cpp LIBS legged_robot_core)
 legged_add_unit_test(robot_brain_test SOURCES robot_brain_test.cpp
   LIBS legged_robot_core legged_robot_test_support)
 

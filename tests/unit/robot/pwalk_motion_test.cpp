@@ -59,8 +59,8 @@ TEST(PWalkMotion, OtherStepPeriodKeepsTheVelocityAndRangesAreClamped) {
 
 TEST(PWalkMotion, WalkingMovesTheLegsAndReportsPWalksOdometry) {
   RobotModel model;
-  TeamConfig team;
-  PWalkMotion motion(model, team);
+  TeamWalkDef walk;
+  PWalkMotion motion(model, walk);
   WalkCommand c;
   c.forward_m_per_step = 0.064;  // 0.1 m/s at 0.64 s per step
   double dx = 0.0;
@@ -105,18 +105,18 @@ TEST(PWalkMotion, WalkProfileGivesTheStanceOfItsWalkTypeOnly) {
 TEST(PWalkMotion, OdometryUsesTheRobotModelsCalibrationAndTheProfilesForItsType) {
   RobotModel model;
   model.odometry_calibration[1].forward_gain = 0.5;
-  TeamConfig team;  // trot, PG 80
+  TeamWalkDef walk;  // trot, PG 80
   WalkCommand cmd;
   cmd.walk_type = WalkType::kTrot;
   cmd.forward_m_per_step = 0.04;
   cmd.step_period_s = 0.64;
-  auto forward_after = [&](const TeamConfig& t) {
+  auto forward_after = [&](const TeamWalkDef& t) {
     PWalkMotion m(model, t);
     double x = 0.0;
     for (int tick = 0; tick < 64; ++tick) x += m.step(cmd).odometry.dx_m;
     return x;
   };
-  const double half = forward_after(team);
+  const double half = forward_after(walk);
   WalkProfile profile = WalkProfile();
   profile.walk_type = WalkType::kTrot;
   profile.pg = 80;
@@ -131,16 +131,16 @@ TEST(PWalkMotion, OdometryUsesTheRobotModelsCalibrationAndTheProfilesForItsType)
   OdometryCalibration own;
   own.forward_gain = 0.25;
   profile.odometry = own;
-  team.walk.profile = profile;
-  const double quarter = forward_after(team);
+  walk.profile = profile;
+  const double quarter = forward_after(walk);
   EXPECT_GT(half, 0.0);
   EXPECT_NEAR(quarter, 0.5 * half, 1e-9);
 }
 
 TEST(PWalkMotion, StandingCommandGivesNoOdometryAndTheHeadFollows) {
   RobotModel model;
-  TeamConfig team;
-  PWalkMotion motion(model, team);
+  TeamWalkDef walk;
+  PWalkMotion motion(model, walk);
   WalkCommand c;
   c.head_type = HeadType::kAbsolute;
   c.head_pan_rad = 0.5;

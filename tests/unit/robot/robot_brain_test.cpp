@@ -133,7 +133,7 @@ TEST(RobotBrain, ReactionTicksDelayWhatTheRobotActsOn) {
   const RobotModel model;
   const FieldModel field;
   TeamConfig team;
-  team.simple.reaction_ticks = 3;
+  team.reaction.delay_ticks = 3;
   RobotBrain brain({TeamColour::kRed, 3}, team, model, field, testing::committed_robot_distance(), 7);
   const double r = field.def().ball_diameter_m / 2;
   RobotInputs in;

@@ -12,11 +12,12 @@ constexpr double kBallRadiusM = 0.0425;
 
 struct Fixture {
   RobotId id{TeamColour::kRed, 2};
-  TeamConfig team;
+  TeamWalkDef walk;
+  SimpleBehaviourDef simple;
   RobotModel model;
   GameState game;
   Fixture() { game.state = PlayState::kPlaying; }
-  SimpleBehaviour behaviour() const { return SimpleBehaviour(id, team, model, kBallRadiusM); }
+  SimpleBehaviour behaviour() const { return SimpleBehaviour(id, walk, simple, model, kBallRadiusM); }
 };
 
 WorldState world_with(Vec2 ball_rel, Vec2 target_goal_rel, Vec2 own_goal_rel = {-2.0, 0.0}) {
@@ -40,12 +41,12 @@ TEST(RobotSimpleBehaviour, BallAheadWithTargetGoalBehindItPushesForwardAtFullSpe
   Fixture f;
   const BehaviourOutput out = f.behaviour().decide(world_with({0.5, 0.0}, {1.5, 0.05}), f.game, 10);
   EXPECT_EQ(out.skill, Skill::kPush);
-  EXPECT_NEAR(out.walk.forward_m_per_step, f.team.walk.max_forward_m_per_step, 1e-9);
+  EXPECT_NEAR(out.walk.forward_m_per_step, f.walk.max_forward_m_per_step, 1e-9);
   EXPECT_NEAR(out.walk.left_m_per_step, 0.0, 1e-9);
   EXPECT_NEAR(out.walk.head_pan_rad, 0.0, 1e-9);
   EXPECT_LT(out.walk.head_tilt_rad, 0.0);  // looking down at the ball
-  EXPECT_EQ(out.walk.walk_type, f.team.walk.walk_type);
-  EXPECT_DOUBLE_EQ(out.walk.step_period_s, f.team.walk.step_period_s());
+  EXPECT_EQ(out.walk.walk_type, f.walk.walk_type);
+  EXPECT_DOUBLE_EQ(out.walk.step_period_s, f.walk.step_period_s());
 }
 
 TEST(RobotSimpleBehaviour, BallToTheLeftTurnsLeftAndPansLeft) {
@@ -77,7 +78,7 @@ TEST(RobotSimpleBehaviour, ApproachHeadsForThePointBehindTheBall) {
   EXPECT_EQ(out.skill, Skill::kApproach);
   EXPECT_GT(out.walk.left_m_per_step, 0.0);
   EXPECT_GT(out.walk.turn_ccw_rad_per_step, 0.0);  // body turns toward the ball
-  const TeamWalkDef& lim = f.team.walk;
+  const TeamWalkDef& lim = f.walk;
   EXPECT_LE(std::hypot(out.walk.forward_m_per_step / lim.max_forward_m_per_step,
                        out.walk.left_m_per_step / lim.max_left_m_per_step),
             1.0 + 1e-9);
@@ -117,7 +118,7 @@ TEST(RobotSimpleBehaviour, NoBallTurnsOnTheSpotWhileTheHeadSweeps) {
   EXPECT_DOUBLE_EQ(a.walk.forward_m_per_step, 0.0);
   EXPECT_DOUBLE_EQ(a.walk.left_m_per_step, 0.0);
   EXPECT_NEAR(a.walk.turn_ccw_rad_per_step,
-              f.team.simple.search_turn_fraction * f.team.walk.max_turn_rad_per_step, 1e-12);
+              f.simple.search_turn_fraction * f.walk.max_turn_rad_per_step, 1e-12);
   const BehaviourOutput quarter = b.decide(w, f.game, kSearchSweepTicks / 4);
   const BehaviourOutput three_quarters = b.decide(w, f.game, 3 * kSearchSweepTicks / 4);
   EXPECT_NEAR(quarter.walk.head_pan_rad, 0.0, 0.2);
@@ -132,9 +133,9 @@ TEST(RobotSimpleBehaviour, BallRememberedTooLongIsSearchedForTowardItsLastSide) 
   Fixture f;
   WorldState w = world_with({0.4, -0.4}, {1.5, 0.0});
   w.ball.seen_now = false;
-  w.ball.age_s = f.team.simple.ball_memory_s - 0.1;
+  w.ball.age_s = f.simple.ball_memory_s - 0.1;
   EXPECT_NE(f.behaviour().decide(w, f.game, 3).skill, Skill::kSearch);
-  w.ball.age_s = f.team.simple.ball_memory_s + 0.1;
+  w.ball.age_s = f.simple.ball_memory_s + 0.1;
   const BehaviourOutput out = f.behaviour().decide(w, f.game, 3);
   EXPECT_EQ(out.skill, Skill::kSearch);
   EXPECT_LT(out.walk.turn_ccw_rad_per_step, 0.0);  // last seen on the right

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "common/field/field_model.h"
 #include "robot/behaviour/behaviour.h"
 

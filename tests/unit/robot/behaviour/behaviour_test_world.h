@@ -3,7 +3,7 @@
 #pragma once
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "common/field/field_model.h"
 #include "robot/behaviour/seed_behaviour.h"
 #include "robot/localisation/world_model.h"
@@ -42,7 +42,7 @@ inline TeamConfig seed_team() {
 }
 
 inline skills::SkillContext test_context() {
-  return make_skill_context(seed_team(), RobotModel{}, FieldModel{});
+  return make_skill_context(seed_team().walk, seed_team().behaviour, RobotModel{}, FieldModel{});
 }
 
 inline RobotInputs playing_inputs(int64_t tick = 100) {

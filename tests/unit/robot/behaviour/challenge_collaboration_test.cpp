@@ -114,7 +114,8 @@ TEST(PassReceiving, TheBeaconOnTheBallsSideAndThePointOnTheLineToIt) {
 
 TEST(PassReceiving, TheShooterWaitsOnThePassLineOnlyWhileTheBallIsInTheBackHalf) {
   const FieldModel f;
-  const ChallengeBehaviour shooter(*RobotId::from_wire(3), testing::seed_team(), RobotModel{}, f, shooter_params(f));
+  const ChallengeBehaviour shooter(*RobotId::from_wire(3), testing::seed_team().walk, testing::seed_team().behaviour,
+                                   RobotModel{}, f, shooter_params(f));
   const ChallengeParams params = shooter_params(f);
   const WorldState back = testing::world_at({0.75, 0.0, kPi}, {-0.8, 0.5});
   const Vec2 wait = shooter.defence_team_of(back);
@@ -126,7 +127,8 @@ TEST(PassReceiving, TheShooterWaitsOnThePassLineOnlyWhileTheBallIsInTheBackHalf)
   EXPECT_NEAR(shooter.defence_team_of(front).y, params.defence_team_m.y, 1e-9);
   EXPECT_NEAR(shooter.defence_team_of(testing::world_without_ball({0.5, 0.0, 0.0})).x, params.defence_team_m.x, 1e-9);
   // The passer and the striker never move their defensive position.
-  const ChallengeBehaviour passer(*RobotId::from_wire(2), testing::seed_team(), RobotModel{}, f, passer_params(f));
+  const ChallengeBehaviour passer(*RobotId::from_wire(2), testing::seed_team().walk, testing::seed_team().behaviour,
+                                  RobotModel{}, f, passer_params(f));
   EXPECT_NEAR(passer.defence_team_of(back).x, passer_params(f).defence_team_m.x, 1e-9);
 }
 
@@ -135,7 +137,8 @@ TEST(GoalAim, TheShooterAimsAtTheBackOfTheGoalTheStrikerAtTheMouth) {
   // so the bearing is steeper than the mouth centre's and a shot lined up
   // with it is not one along the goal line.
   const FieldModel f;
-  const ChallengeBehaviour shooter(*RobotId::from_wire(3), testing::seed_team(), RobotModel{}, f, shooter_params(f));
+  const ChallengeBehaviour shooter(*RobotId::from_wire(3), testing::seed_team().walk, testing::seed_team().behaviour,
+                                   RobotModel{}, f, shooter_params(f));
   const WorldState w = testing::world_at({1.41, 0.61, deg_to_rad(-78.0)}, {1.45, 0.47});
   const Vec2 aim_team = w.pose_team.to_parent(shooter.aim_of(w));
   EXPECT_NEAR(aim_team.x, f.half_length_m() + f.def().goal_depth_m * shooter_params(f).aim_behind_mouth_share, 1e-9);
@@ -144,11 +147,13 @@ TEST(GoalAim, TheShooterAimsAtTheBackOfTheGoalTheStrikerAtTheMouth) {
   // the goal over 25 degrees: the aim turns more than 15 degrees toward +x.
   EXPECT_GT(shooter.aim_of(w).angle_rad() - w.target_goal.relative_m.angle_rad(), deg_to_rad(15.0));
   // The striker keeps the mouth centre.
-  const ChallengeBehaviour striker(*RobotId::from_wire(1), testing::seed_team(), RobotModel{}, f, striker_params(f));
+  const ChallengeBehaviour striker(*RobotId::from_wire(1), testing::seed_team().walk, testing::seed_team().behaviour,
+                                   RobotModel{}, f, striker_params(f));
   EXPECT_NEAR(striker.aim_of(w).x, w.target_goal.relative_m.x, 1e-9);
   EXPECT_NEAR(striker.aim_of(w).y, w.target_goal.relative_m.y, 1e-9);
   // The passer still aims at the beacon (seed 9.2.3).
-  const ChallengeBehaviour passer(*RobotId::from_wire(2), testing::seed_team(), RobotModel{}, f, passer_params(f));
+  const ChallengeBehaviour passer(*RobotId::from_wire(2), testing::seed_team().walk, testing::seed_team().behaviour,
+                                  RobotModel{}, f, passer_params(f));
   WorldState pw = testing::world_at({-0.4, 0.5, 0.0}, {-0.2, 0.5});
   for (size_t i = 0; i < pw.beacons.size(); ++i)
     pw.beacons[i].relative_m = pw.pose_team.to_relative(f.beacons()[i].position_m);

@@ -86,7 +86,8 @@ TEST(StrikerTree, ShooterOutsideItsHalfGoesHomeEvenWithTheBallClose) {
 class ChallengeBehaviourTest : public ::testing::Test {
  protected:
   ChallengeBehaviourTest()
-      : behaviour_(*RobotId::from_wire(1), testing::seed_team(), RobotModel{}, FieldModel{},
+      : behaviour_(*RobotId::from_wire(1), testing::seed_team().walk, testing::seed_team().behaviour,
+                   RobotModel{}, FieldModel{},
                    striker_params(FieldModel{})) {}
   ChallengeBehaviour behaviour_;
 };
@@ -142,7 +143,8 @@ TEST_F(ChallengeBehaviourTest, NotPlayingStands) {
 
 TEST(ChallengeBehaviourPasser, AimsAtTheNearerBeaconBesideTheGoal) {
   const FieldModel field;
-  ChallengeBehaviour passer(*RobotId::from_wire(1), testing::seed_team(), RobotModel{}, field, passer_params(field));
+  ChallengeBehaviour passer(*RobotId::from_wire(1), testing::seed_team().walk, testing::seed_team().behaviour,
+                            RobotModel{}, field, passer_params(field));
   WorldState w = testing::world_at({-0.8, 0.5, 0.0}, {-0.6, 0.5});
   derive_from_pose(field, Percepts{}, &w);
   const Vec2 aim_field = w.pose.to_parent(passer.aim_of(w));

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/config/team_config.h"
+#include "robot/core/team_config.h"
 #include "robot/core/robot_brain.h"
 #include "robot/perception/figure/frame_dumper.h"
 #include "robot/perception/figure/frame_figure.h"

@@ -1,5 +1,6 @@
 // The localisation world model behind WorldModel, and the team config's
 // `localisation:` section that chooses it.
+#include "robot/core/team_config.h"
 #include "robot/localisation/localised_world_model.h"
 
 #include <gtest/gtest.h>

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "common/config/robot_model.h"
-#include "common/config/team_config.h"
-#include "common/config/walk_profile.h"
+#include "robot/core/team_config.h"
+#include "robot/motion/walk_profile.h"
 
 namespace legged {
 namespace {

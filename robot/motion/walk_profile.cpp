@@ -1,4 +1,4 @@
-#include "common/config/walk_profile.h"
+#include "robot/motion/walk_profile.h"
 
 #include <cstdio>
 #include <filesystem>
