@@ -35,7 +35,7 @@ constexpr double kTargetTicksPerS = 1000.0;
 
 int main(int argc, char** argv) {
   std::string half = "600", seed = "1", legs = "on", camera = "blobs", teamcomm = "on";
-  bool json_out = false, no_targets = false;
+  legged::launch::ReportOptions report_options;
   CLI::App app{
       "plays a full match over DDS and reports ticks/s (camera default blobs, the target's mode); exits 1 when\n"
       "the target of at least 1000 ticks/s is missed",
@@ -47,8 +47,7 @@ int main(int argc, char** argv) {
   app.add_option("--teamcomm", teamcomm, "robot --teamcomm: on or off")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
-  app.add_flag("--json", json_out, "print one JSON object as the last line of stdout");
-  legged::launch::add_no_targets_flag(app, &no_targets);
+  legged::launch::add_report_options(app, &report_options);
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   const std::string result = "/tmp/legged-match-throughput-" + std::to_string(getpid()) + ".json";
   const std::string legged = std::string(LEGGED_BIN_DIR) + "/legged";
@@ -96,8 +95,6 @@ int main(int argc, char** argv) {
   targets.add({"ticks_per_s", ticks / wall, legged::launch::TargetBound::kAtLeast, kTargetTicksPerS, 0.0,
                legged::launch::TargetUnit::kCount, ""});
   targets.print(stdout);
-  report["targets"] = targets.json();
-  if (json_out) std::printf("%s\n", report.dump().c_str());
   std::remove(result.c_str());
-  return targets.exit_code(!no_targets);
+  return legged::launch::finish_report(targets, std::move(report), report_options);
 }

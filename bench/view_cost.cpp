@@ -188,7 +188,8 @@ bool play(const std::string& half, const std::string& seed, bool viewed, const s
 int main(int argc, char** argv) {
   std::string half = "600", seed = "1", page = "browser", shows = "field";
   int pairs = 1;
-  bool json_out = false, browser_nice = false, no_targets = false;
+  bool browser_nice = false;
+  legged::launch::ReportOptions report_options;
   CLI::App app{
       "full blob-camera matches over DDS without and with --view and a page connected, alternating; reports\n"
       "the loss of ticks per second and exits 1 when it is above the target of 5 %",
@@ -203,8 +204,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"field", "all"}))
       ->capture_default_str();
   app.add_flag("--browser-nice", browser_nice, "run chromium at nice 19");
-  app.add_flag("--json", json_out, "print one JSON object as the last line of stdout");
-  legged::launch::add_no_targets_flag(app, &no_targets);
+  legged::launch::add_report_options(app, &report_options);
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   std::vector<Run> runs;
   for (int p = 0; p < pairs; ++p) {
@@ -234,12 +234,14 @@ int main(int argc, char** argv) {
   targets.add({"ticks_per_s_lost", loss_pct / 100.0, legged::launch::TargetBound::kAtMost, kTargetLostFraction, 0.0,
                legged::launch::TargetUnit::kFraction, ""});
   targets.print(stdout);
-  if (json_out) {
-    std::printf("%s\n", nlohmann::json{{"page", page}, {"shows", shows}, {"browser_nice", browser_nice}, {"half_s", half}, {"seed", seed}, {"runs", list},
-                                       {"plain_ticks_per_s", plain_rate}, {"viewed_ticks_per_s", viewed_rate},
-                                       {"loss_pct", loss_pct}, {"targets", targets.json()}}
-                            .dump()
-                            .c_str());
-  }
-  return targets.exit_code(!no_targets);
+  nlohmann::json summary{{"page", page},
+                         {"shows", shows},
+                         {"browser_nice", browser_nice},
+                         {"half_s", half},
+                         {"seed", seed},
+                         {"runs", list},
+                         {"plain_ticks_per_s", plain_rate},
+                         {"viewed_ticks_per_s", viewed_rate},
+                         {"loss_pct", loss_pct}};
+  return legged::launch::finish_report(targets, std::move(summary), report_options);
 }

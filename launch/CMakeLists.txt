@@ -1,9 +1,15 @@
 # legged: the user's entry point (launcher, and later tournament, ref,
 # challenge and the eval tools).
+# One loader of the configs/ directory for every subcommand (command_configs.h).
+add_library(legged_command_configs STATIC command_configs.cpp)
+target_include_directories(legged_command_configs PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legged_command_configs PUBLIC legged_robot_core legged_referee_core legged_common)
+legged_project_target(legged_command_configs)
+
 add_library(legged_launch STATIC child_processes.cpp progress_line.cpp match_monitor.cpp match_command.cpp
   fault_schedule.cpp restart_policy.cpp match_result.cpp supervisor.cpp in_process_match.cpp)
 target_include_directories(legged_launch PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_launch PUBLIC legged_dds legged_common legged_matchlog legged_referee_core legged_engine
+target_link_libraries(legged_launch PUBLIC legged_command_configs legged_dds legged_common legged_matchlog legged_referee_core legged_engine
                       nlohmann_json::nlohmann_json)
 target_link_libraries(legged_launch PUBLIC legged_view)  # legged match --view (view/live_view.h)
 legged_project_target(legged_launch)
@@ -28,6 +34,11 @@ add_subdirectory(scenario)
 
 add_subdirectory(view)
 
+# `legged view-frame` (frame/view_frame_command.h): one Figure-7 PNG.
+add_library(legged_view_frame_command STATIC frame/view_frame_command.cpp)
+target_link_libraries(legged_view_frame_command PUBLIC legged_command_configs legged_frame_tools legged_frame_figure)
+legged_project_target(legged_view_frame_command)
+
 add_executable(legged main.cpp)
 target_link_libraries(legged PRIVATE legged_scenario_command)
 target_link_libraries(legged PRIVATE legged_ref_command)
@@ -47,6 +58,6 @@ find_package(OpenSSL REQUIRED)
 add_library(legged_keys_command STATIC keys/keys_command.cpp keys/security_policy.cpp keys/security_documents.cpp
   keys/pki.cpp)
 target_include_directories(legged_keys_command PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(legged_keys_command PUBLIC legged_dds legged_common OpenSSL::Crypto)
+target_link_libraries(legged_keys_command PUBLIC legged_command_configs legged_dds legged_common OpenSSL::Crypto)
 legged_project_target(legged_keys_command)
 target_link_libraries(legged PRIVATE legged_keys_command)

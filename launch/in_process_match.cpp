@@ -7,11 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "common/cli/cli_support.h"
-#include "common/config/config_paths.h"
 #include "engine/in_process_match.h"
+#include "launch/command_configs.h"
 #include "launch/match_result.h"
 #include "launch/progress_line.h"
-#include "robot/perception/robots/robot_distance_file.h"
 #include "robot/vision/default_colour_table.h"
 
 namespace legged::launch {
@@ -28,26 +27,16 @@ bool teamcomm_on(const MatchOptions& o, TeamColour team) {
 
 Expected<engine::MatchDef> match_def(const MatchOptions& o, const std::string& referee_result) {
   engine::MatchDef d;
-  auto field = FieldModel::load(o.config_dir + "/field.yaml");
-  if (!field) return field.status();
-  d.field = *field;
-  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
-  if (!robot) return robot.status();
-  d.robot = *robot;
-  auto rules = referee::RulesDef::load(o.config_dir + "/rules/robocup2000.yaml");
-  if (!rules) return rules.status();
-  rules->half_s = o.half_s;
-  if (o.manual) rules->auto_start = false;
-  d.rules = *rules;
+  auto configs = load_command_configs("match", o.config_dir, {{"--home", o.home}, {"--away", o.away}});
+  if (!configs) return configs.status();
+  d.field = configs->field;
+  d.robot = configs->robot;
+  d.rules = configs->rules;
+  d.rules.half_s = o.half_s;
+  if (o.manual) d.rules.auto_start = false;
   d.home = o.home;
   d.away = o.away;
-  for (auto [name, team] : {std::pair{&o.home, &d.teams[0]}, std::pair{&o.away, &d.teams[1]}}) {
-    auto path = team_config_path(o.config_dir, *name);
-    if (!path) return path.status();
-    auto loaded = TeamConfig::load(*path);
-    if (!loaded) return loaded.status();
-    *team = *loaded;
-  }
+  d.teams = {configs->teams[0], configs->teams[1]};
   d.teamcomm = {teamcomm_on(o, TeamColour::kRed), teamcomm_on(o, TeamColour::kBlue)};
   d.seed = o.seed;
   const auto camera = worldsim::parse_camera_mode(o.camera);
@@ -57,9 +46,7 @@ Expected<engine::MatchDef> match_def(const MatchOptions& o, const std::string& r
   auto table = robot::vision::load_colour_table(robot::vision::default_colour_table_path());
   if (!table) return Status::Error("colour table: " + table.status().message());
   d.colour_table = *table;
-  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
-  if (!robot_distance) return robot_distance.status();
-  d.robot_distance = *robot_distance;
+  d.robot_distance = configs->robot_distance;
   d.result_path = referee_result;
   d.log_path = o.log_path;
   return d;

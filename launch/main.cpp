@@ -20,7 +20,7 @@
 #include "launch/scenario/scenario_command.h"
 #include "launch/tournament_command.h"
 #include "launch/view/view_command.h"
-#include "tools/view_frame/view_frame_command.h"
+#include "launch/frame/view_frame_command.h"
 
 namespace {
 
@@ -31,22 +31,17 @@ struct Subcommand {
   std::function<int()> run;
 };
 
-// A subcommand whose options are added by add_options(sub, options).
+// Every subcommand has one shape: XOptions, add_X_options(sub, options)
+// registering its options (and a longer description, if it has one) on
+// the subcommand, and run_X(options) returning the exit code: parse, then
+// load its configs (launch/command_configs.h), run, report (a table, and
+// with --json one JSON object on the last line: eval/target_sheet.h).
 template <class Options>
 void add(CLI::App& app, std::vector<Subcommand>& commands, const char* name, const char* summary,
          void (*add_options)(CLI::App&, Options&), int (*run)(Options)) {
   auto options = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(name, summary);
   add_options(*sub, *options);
-  commands.push_back({sub, [options, run] { return run(*options); }});
-}
-
-// A subcommand that adds itself: add_command(app, options) returns it.
-template <class Options>
-void add(CLI::App& app, std::vector<Subcommand>& commands, CLI::App* (*add_command)(CLI::App&, Options&),
-         int (*run)(Options)) {
-  auto options = std::make_shared<Options>();
-  CLI::App* sub = add_command(app, *options);
   commands.push_back({sub, [options, run] { return run(*options); }});
 }
 
@@ -100,10 +95,14 @@ int main(int argc, char** argv) {
       launch::add_view_frame_options, launch::run_view_frame);
   add(app, commands, "view", "watch a match in the browser, live (--domain N) or a replay of its log (FILE)",
       launch::view::add_view_options, launch::view::run_view);
-  add(app, commands, launch::add_tournament_command, launch::run_tournament);
-  add(app, commands, launch::add_ref_command, launch::run_ref);
-  add(app, commands, launch::add_scenario_command, launch::run_scenarios);
-  add(app, commands, launch::add_keys_command, launch::run_keys);
+  add(app, commands, "tournament", "play a whole tournament over DDS: the draw, the pools and the knockout",
+      launch::add_tournament_options, launch::run_tournament);
+  add(app, commands, "ref", "inject a referee command into a running match and print the referee's answer",
+      launch::add_ref_options, launch::run_ref);
+  add(app, commands, "scenario", "run scenario tests over the real processes (docs/scenarios.md)",
+      launch::add_scenario_options, launch::run_scenarios);
+  add(app, commands, "keys", "DDS-Security keys: `legged keys init` (docs/security.md)", launch::add_keys_options,
+      launch::run_keys);
   if (auto code = legged::cli::parse(app, argc, argv)) return *code;
   for (const Subcommand& c : commands) {
     if (c.app->parsed()) return c.run();

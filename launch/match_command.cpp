@@ -14,12 +14,10 @@
 
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
-#include "common/config/robot_model.h"
-#include "robot/core/team_config.h"
-#include "common/field/field_model.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/shutdown.h"
 #include "common/matchlog/log_writer.h"
+#include "launch/command_configs.h"
 #include "launch/in_process_match.h"
 #include "launch/child_processes.h"
 #include "launch/fault_schedule.h"
@@ -31,7 +29,6 @@
 #include "launch/view/live_view.h"
 #include "launch/view/static_files.h"
 #include "referee/rules/referee_core.h"
-#include "robot/perception/robots/robot_distance_file.h"
 
 namespace legged::launch {
 
@@ -59,7 +56,7 @@ void add_match_options(CLI::App& sub, MatchOptions& o) {
                  "match log: FILE.mcap (MCAP, zstd; Foxglove reads it) or FILE.jsonl (JSON lines): WorldTruth\n"
                  "every tick, GameState changes, events, each robot's belief 12.5 times a second (docs/logs.md)");
   sub.add_option("--domain", o.domain_id, "DDS domain id 0..232 (default: one picked for this match)");
-  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
+  add_config_dir_option(sub, &o.config_dir);
   sub.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
   sub.add_option("--tick-timeout-ms", o.tick_timeout_ms, "world's longest wait for one robot's command")
       ->check(CLI::Range(1, 600000))
@@ -147,21 +144,12 @@ Status validate(MatchOptions& o, std::string* home_display, std::string* away_di
   if (o.domain_id != -1) {
     if (Status s = dds::check_domain_id(o.domain_id); !s.ok()) return s;
   }
-  for (auto [name, display, flag] : {std::tuple{&o.home, home_display, "--home"}, std::tuple{&o.away, away_display, "--away"}}) {
-    auto path = team_config_path(o.config_dir, *name);
-    if (!path) return Status::Error(std::string(flag) + ": " + path.status().message());
-    auto team = TeamConfig::load(*path);
-    if (!team) return team.status();
-    *display = team->display_name;
-  }
   // Every config the processes will read is checked here, so a bad file is
   // reported once, as bad input, before anything starts.
-  if (auto field = FieldModel::load(o.config_dir + "/field.yaml"); !field) return field.status();
-  if (auto robot = RobotModel::load(o.config_dir + "/robot.yaml"); !robot) return robot.status();
-  if (auto curve = robot::load_robot_distance(robot::robot_distance_path(o.config_dir)); !curve) {
-    return curve.status();
-  }
-  if (auto rules = referee::RulesDef::load(o.config_dir + "/rules/robocup2000.yaml"); !rules) return rules.status();
+  auto configs = load_command_configs("match", o.config_dir, {{"--home", o.home}, {"--away", o.away}});
+  if (!configs) return configs.status();
+  *home_display = configs->teams[0].display_name;
+  *away_display = configs->teams[1].display_name;
   if (!std::filesystem::exists(o.dds_profile)) return Status::Error("--dds-profile: " + o.dds_profile + ": no such file");
   if (!o.log_path.empty()) {
     if (auto format = matchlog::log_format_of(o.log_path); !format) return format.status();

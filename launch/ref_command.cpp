@@ -16,6 +16,7 @@
 #include "common/dds/game_msg.h"
 #include "common/dds/topics.h"
 #include "gamePubSubTypes.h"
+#include "launch/command_configs.h"
 #include "refereePubSubTypes.h"
 
 namespace legged::launch {
@@ -24,9 +25,8 @@ namespace msg = legged::msg;
 using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
-CLI::App* add_ref_command(CLI::App& app, RefOptions& o) {
-  CLI::App* sub = app.add_subcommand(
-      "ref",
+void add_ref_options(CLI::App& sub, RefOptions& o) {
+  sub.description(
       "inject a referee command into a running match and print the referee's answer\n"
       "  commands: pause | resume | status | dropball | goal <team> | kickoff <team> |\n"
       "            penalize <team> <player> [--reason R] | unpenalize <team> <player> |\n"
@@ -34,21 +34,20 @@ CLI::App* add_ref_command(CLI::App& app, RefOptions& o) {
       "            place ball X_M Y_M | place <team> <player> X_M Y_M HEADING_RAD\n"
       "  <team>: red, blue or a team config name; <player>: 1..3\n"
       "  exit: 0 applied, 1 rejected or no answer, 2 bad arguments");
-  sub->add_option("--domain", o.domain_id, "DDS domain id of the match (0..232)")->capture_default_str();
-  sub->add_option("--timeout-s", o.timeout_s, "longest wait for the referee's answer")
+  sub.add_option("--domain", o.domain_id, "DDS domain id of the match (0..232)")->capture_default_str();
+  sub.add_option("--timeout-s", o.timeout_s, "longest wait for the referee's answer")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub->add_flag("--json", o.json, "print the answer as one JSON object on the last line");
-  sub->add_option("--id", o.command_id, "command id (default: a fresh unique one; an id is applied once)");
-  sub->add_option("--reason", o.reason, "why (penalize)");
-  sub->add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  sub->add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
-  dds::add_secure_options(*sub, o.security);
-  sub->add_option("--identity", o.identity, "with --secure: the identity whose keys send the command")
+  sub.add_flag("--json", o.json, "print the answer as one JSON object on the last line");
+  sub.add_option("--id", o.command_id, "command id (default: a fresh unique one; an id is applied once)");
+  sub.add_option("--reason", o.reason, "why (penalize)");
+  add_config_dir_option(sub, &o.config_dir);
+  sub.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
+  dds::add_secure_options(sub, o.security);
+  sub.add_option("--identity", o.identity, "with --secure: the identity whose keys send the command")
       ->capture_default_str();
-  sub->add_option("command", o.verb, "the command (see above)")->required();
-  sub->add_option("args", o.args, "its arguments");
-  return sub;
+  sub.add_option("command", o.verb, "the command (see above)")->required();
+  sub.add_option("args", o.args, "its arguments");
 }
 
 std::string check_ref_arguments(const RefOptions& o) {

@@ -49,7 +49,7 @@ struct RefOptions {
 };
 
 // Adds the `ref` subcommand to `app`, bound to `o`; returns it.
-CLI::App* add_ref_command(CLI::App& app, RefOptions& o);
+void add_ref_options(CLI::App& sub, RefOptions& o);
 
 // Checks a command's verb and arguments; empty when they are well formed,
 // else what is wrong.

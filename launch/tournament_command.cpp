@@ -16,11 +16,10 @@
 
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
-#include "common/config/robot_model.h"
+#include "launch/command_configs.h"
 #include "robot/core/team_config.h"
 #include "common/dds/dds_context.h"
 #include "common/dds/shutdown.h"
-#include "common/field/field_model.h"
 #include "launch/child_processes.h"
 #include "launch/restart_policy.h"
 #include "launch/supervisor.h"
@@ -34,7 +33,6 @@
 #include "referee/tournament/render.h"
 #include "referee/tournament/tournament.h"
 #include "referee/tournament/tournament_json.h"
-#include "robot/perception/robots/robot_distance_file.h"
 
 namespace legged::launch {
 
@@ -42,50 +40,48 @@ namespace tour = referee::tournament;
 using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
-CLI::App* add_tournament_command(CLI::App& app, TournamentOptions& o) {
-  CLI::App* sub = app.add_subcommand(
-      "tournament",
+void add_tournament_options(CLI::App& sub, TournamentOptions& o) {
+  sub.description(
       "play a whole tournament: the draw, the pools, the knockout, every match over DDS; the tournament\n"
       "referee (`referee --tournament`) runs it and referees every match, this command starts each\n"
       "match's world and robots and shows the progress it reads from the TournamentState topic");
-  sub->add_option("tournament", o.tournament_path, "tournament config (default configs/tournaments/robocup2000.yaml)");
-  sub->add_option("--jobs", o.jobs, "matches played at once (each is 8 processes)")->capture_default_str();
-  sub->add_option_function<double>(
+  sub.add_option("tournament", o.tournament_path, "tournament config (default configs/tournaments/robocup2000.yaml)");
+  sub.add_option("--jobs", o.jobs, "matches played at once (each is 8 processes)")->capture_default_str();
+  sub.add_option_function<double>(
       "--half", [&o](const double& v) { o.half_s = v; }, "half length in simulated seconds (default: the config's)");
-  sub->add_option_function<uint64_t>(
+  sub.add_option_function<uint64_t>(
       "--seed", [&o](const uint64_t& v) { o.seed = v; },
       "tournament seed: the draw and every match seed (default: the config's)");
-  sub->add_option("--out", o.out_dir, "output directory (default results/tournament-<name>-seed<N>/)");
-  sub->add_flag("--resume", o.resume, "continue from --out's state.json; finished matches are not replayed");
-  sub->add_option("--domain-base", o.domain_base,
+  sub.add_option("--out", o.out_dir, "output directory (default results/tournament-<name>-seed<N>/)");
+  sub.add_flag("--resume", o.resume, "continue from --out's state.json; finished matches are not replayed");
+  sub.add_option("--domain-base", o.domain_base,
                   "first DDS domain id; match slots use domain-base .. domain-base+jobs-1 (default: from the pid)");
-  sub->add_option("--tournament-domain", o.tournament_domain,
+  sub.add_option("--tournament-domain", o.tournament_domain,
                   "DDS domain of the referee's TournamentState (default: domain-base + jobs)");
-  sub->add_option("--camera", o.camera, "every match's camera mode, as `legged match --camera`")
+  sub.add_option("--camera", o.camera, "every match's camera mode, as `legged match --camera`")
       ->check(CLI::IsMember({"image", "blobs"}))
       ->capture_default_str();
-  sub->add_option("--match-logs", o.match_logs,
+  sub.add_option("--match-logs", o.match_logs,
                   "the referee writes each match's log as matches/<id>.jsonl or .mcap (`legged match --log`)")
       ->check(CLI::IsMember({"jsonl", "mcap"}));
-  sub->add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  sub->add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
-  sub->add_option("--kick-s", o.kick_s, "simulated seconds of one penalty kick")->capture_default_str();
-  sub->add_flag("--quiet", o.quiet, "no progress on stderr");
-  sub->add_option("--match-tries", o.match_tries,
+  add_config_dir_option(sub, &o.config_dir);
+  sub.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
+  sub.add_option("--kick-s", o.kick_s, "simulated seconds of one penalty kick")->capture_default_str();
+  sub.add_flag("--quiet", o.quiet, "no progress on stderr");
+  sub.add_option("--match-tries", o.match_tries,
                   "plays of a match that ends aborted (from its seed) before the tournament gives up")
       ->capture_default_str();
-  sub->add_option("--restart", o.restart,
+  sub.add_option("--restart", o.restart,
                   "each match's world and robots, as `legged match --restart`: on-failure or never")
       ->capture_default_str();
-  sub->add_option("--max-restarts", o.max_restarts, "each match's world and robots, as `legged match --max-restarts`")
+  sub.add_option("--max-restarts", o.max_restarts, "each match's world and robots, as `legged match --max-restarts`")
       ->capture_default_str();
-  dds::add_secure_options(*sub, o.security);
-  sub->add_option("--bin-dir", o.bin_dir, "run referee, worldsim and robot from here (default: beside legged)");
-  sub->add_flag("--view", o.view,
+  dds::add_secure_options(sub, o.security);
+  sub.add_option("--bin-dir", o.bin_dir, "run referee, worldsim and robot from here (default: beside legged)");
+  sub.add_flag("--view", o.view,
                 "serve the tournament's page in the browser (pool tables, knockout tree, live scores, a replay\n"
                 "of every finished match; docs/tournament.md) and keep serving it after the end until Ctrl-C");
-  view::add_view_serve_options(*sub, o.view_serve);
-  return sub;
+  view::add_view_serve_options(sub, o.view_serve);
 }
 
 namespace {
@@ -144,21 +140,13 @@ Status validate(Context* c, tour::TournamentDef* def) {
   *def = *loaded;
   if (o.seed) def->seed = *o.seed;
   if (o.half_s) def->half_s = *o.half_s;
-  for (const std::string& name : def->teams) {
-    auto path = team_config_path(o.config_dir, name);
-    if (!path) return Status::Error(o.tournament_path + ": teams: " + path.status().message());
-    auto team = TeamConfig::load(*path);
-    if (!team) return team.status();
-    c->teams[name] = *team;
-  }
   // Every config the processes will read is checked here, so a bad file is
   // reported once, as bad input, before anything starts.
-  if (auto field = FieldModel::load(o.config_dir + "/field.yaml"); !field) return field.status();
-  if (auto robot = RobotModel::load(o.config_dir + "/robot.yaml"); !robot) return robot.status();
-  if (auto curve = robot::load_robot_distance(robot::robot_distance_path(o.config_dir)); !curve) {
-    return curve.status();
-  }
-  if (auto rules = referee::RulesDef::load(o.config_dir + "/rules/robocup2000.yaml"); !rules) return rules.status();
+  std::vector<TeamRequest> requests;
+  for (const std::string& name : def->teams) requests.push_back({"teams", name});
+  auto configs = load_command_configs(o.tournament_path, o.config_dir, requests);
+  if (!configs) return configs.status();
+  for (const TeamConfig& team : configs->teams) c->teams[team.name] = team;
   if (!std::filesystem::exists(o.dds_profile))
     return Status::Error("--dds-profile: " + o.dds_profile + ": no such file");
   if (o.bin_dir.empty()) o.bin_dir = executable_dir();

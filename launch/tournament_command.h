@@ -75,7 +75,7 @@ struct TournamentOptions {
 };
 
 // Adds the `tournament` subcommand to `app`, bound to `o`; returns it.
-CLI::App* add_tournament_command(CLI::App& app, TournamentOptions& o);
+void add_tournament_options(CLI::App& sub, TournamentOptions& o);
 
 // Runs the tournament; returns the exit code.
 int run_tournament(TournamentOptions o);

@@ -66,7 +66,3 @@ add_custom_target(robot_distance_curve
   VERBATIM)
 add_dependencies(robot_distance_curve robot_distance_fit default_colour_table)
 
-# `legged view-frame` (view_frame/view_frame_command.h): one Figure-7 PNG.
-add_library(legged_view_frame_command STATIC view_frame/view_frame_command.cpp)
-target_link_libraries(legged_view_frame_command PUBLIC legged_frame_tools legged_frame_figure)
-legged_project_target(legged_view_frame_command)

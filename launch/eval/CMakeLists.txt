@@ -14,7 +14,7 @@ target_link_libraries(legged_loc_eval PUBLIC legged_engine legged_localisers leg
 legged_project_target(legged_loc_eval)
 
 add_library(legged_loc_eval_command STATIC loc_eval_command.cpp)
-target_link_libraries(legged_loc_eval_command PUBLIC legged_eval_targets legged_loc_eval nlohmann_json::nlohmann_json)
+target_link_libraries(legged_loc_eval_command PUBLIC legged_command_configs legged_eval_targets legged_loc_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_loc_eval_command)
 
 # legged_walk_eval: the walk harness (bodies moved by their legs, PWalk).
@@ -24,7 +24,7 @@ target_link_libraries(legged_walk_eval PUBLIC legged_engine legged_worldsim_core
 legged_project_target(legged_walk_eval)
 
 add_library(legged_walk_eval_command STATIC walk_eval_command.cpp)
-target_link_libraries(legged_walk_eval_command PUBLIC legged_eval_targets legged_walk_eval nlohmann_json::nlohmann_json)
+target_link_libraries(legged_walk_eval_command PUBLIC legged_command_configs legged_eval_targets legged_walk_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_walk_eval_command)
 
 # legged_walk_optimise: the walk search (walk_optimise.h, walk_optimise_es.h).
@@ -34,7 +34,7 @@ target_link_libraries(legged_walk_optimise PUBLIC legged_walk_eval)
 legged_project_target(legged_walk_optimise)
 
 add_library(legged_walk_optimise_command STATIC walk_optimise_command.cpp)
-target_link_libraries(legged_walk_optimise_command PUBLIC legged_walk_optimise nlohmann_json::nlohmann_json)
+target_link_libraries(legged_walk_optimise_command PUBLIC legged_command_configs legged_eval_targets legged_walk_optimise nlohmann_json::nlohmann_json)
 legged_project_target(legged_walk_optimise_command)
 
 # legged_match_eval: whole matches of the real system in one process
@@ -45,7 +45,7 @@ target_link_libraries(legged_match_eval PUBLIC legged_engine legged_common)
 legged_project_target(legged_match_eval)
 
 add_library(legged_match_eval_command STATIC match_eval_command.cpp)
-target_link_libraries(legged_match_eval_command PUBLIC legged_eval_targets legged_match_eval nlohmann_json::nlohmann_json)
+target_link_libraries(legged_match_eval_command PUBLIC legged_command_configs legged_eval_targets legged_match_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_match_eval_command)
 
 # legged_vision_eval: the onboard vision on held-out rendered images
@@ -56,7 +56,7 @@ target_link_libraries(legged_vision_eval PUBLIC legged_robot_core legged_frame_t
 legged_project_target(legged_vision_eval)
 
 add_library(legged_vision_eval_command STATIC vision_eval_command.cpp)
-target_link_libraries(legged_vision_eval_command PUBLIC legged_eval_targets legged_vision_eval nlohmann_json::nlohmann_json)
+target_link_libraries(legged_vision_eval_command PUBLIC legged_command_configs legged_eval_targets legged_vision_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_vision_eval_command)
 
 # legged_challenge_eval: the RoboCup 2000 challenges in one process
@@ -67,7 +67,7 @@ target_link_libraries(legged_challenge_eval PUBLIC legged_engine legged_sim_brid
 legged_project_target(legged_challenge_eval)
 
 add_library(legged_challenge_command STATIC challenge_command.cpp)
-target_link_libraries(legged_challenge_command PUBLIC legged_eval_targets legged_challenge_eval nlohmann_json::nlohmann_json)
+target_link_libraries(legged_challenge_command PUBLIC legged_command_configs legged_eval_targets legged_challenge_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_challenge_command)
 
 # legged_shootout_eval: the penalty-kick table (shootout_eval.h) over the
@@ -78,7 +78,7 @@ target_link_libraries(legged_shootout_eval PUBLIC legged_shootout_kick)
 legged_project_target(legged_shootout_eval)
 
 add_library(legged_shootout_eval_command STATIC shootout_eval_command.cpp)
-target_link_libraries(legged_shootout_eval_command PUBLIC legged_shootout_eval nlohmann_json::nlohmann_json)
+target_link_libraries(legged_shootout_eval_command PUBLIC legged_command_configs legged_eval_targets legged_shootout_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_shootout_eval_command)
 
 # legged_kick_eval: seeded kicks from the seed's set-up on the engine;
@@ -89,5 +89,5 @@ target_link_libraries(legged_kick_eval PUBLIC legged_engine legged_pwalk legged_
 legged_project_target(legged_kick_eval)
 
 add_library(legged_kick_eval_command STATIC kick_eval_command.cpp)
-target_link_libraries(legged_kick_eval_command PUBLIC legged_eval_targets legged_kick_eval nlohmann_json::nlohmann_json)
+target_link_libraries(legged_kick_eval_command PUBLIC legged_command_configs legged_eval_targets legged_kick_eval nlohmann_json::nlohmann_json)
 legged_project_target(legged_kick_eval_command)

@@ -10,12 +10,11 @@
 #include <vector>
 
 #include "common/cli/cli_support.h"
-#include "common/config/config_paths.h"
+#include "launch/command_configs.h"
 #include "common/core/statistics.h"
 #include "common/core/timing.h"
 #include "launch/eval/challenge_eval.h"
 #include "launch/eval/target_sheet.h"
-#include "robot/perception/robots/robot_distance_file.h"
 
 namespace legged::launch {
 namespace {
@@ -53,7 +52,7 @@ void add_challenge_options(CLI::App& sub, ChallengeOptions& o) {
   sub.add_option("--time-limit", o.time_limit_s, "seconds per trial (0: the rules' 180 s striker, 240 s others)")
       ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();
-  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
+  add_config_dir_option(sub, &o.config_dir);
   sub.add_flag(
       "--skills", o.skills,
       "print the robot-ticks each skill ran, over all trials (obstacles: and the skill each contact began in)");
@@ -62,8 +61,7 @@ void add_challenge_options(CLI::App& sub, ChallengeOptions& o) {
   sub.add_option("--trace", o.trace_every_ticks, "print truth, belief and skill every N ticks (stderr)")
       ->check(CLI::Range(0, 100000));
   sub.add_option("--trial", o.only_trial, "run only trial I (0-based) of the series")->check(CLI::Range(0, 9999));
-  sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
-  add_no_targets_flag(sub, &o.no_targets);
+  add_report_options(sub, &o.report);
 }
 
 int run_challenge_command(ChallengeOptions o) {
@@ -75,21 +73,12 @@ int run_challenge_command(ChallengeOptions o) {
   setup.avoid_obstacles = o.avoid == "on";
   if (o.trials < 1) return cli::fail("challenge: --trials: must be at least 1");
   if (!(o.time_limit_s >= 0.0)) return cli::fail("challenge: --time-limit: must be 0 or more seconds");
-  o.config_dir = config_dir(o.config_dir);
-  auto field = FieldModel::load(o.config_dir + "/field.yaml");
-  if (!field) return cli::fail(field.status());
-  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
-  if (!robot) return cli::fail(robot.status());
-  auto path = team_config_path(o.config_dir, o.team);
-  if (!path) return cli::fail("challenge: --team: " + path.status().message());
-  auto team = TeamConfig::load(*path);
-  if (!team) return cli::fail(team.status());
-  setup.field = *field;
-  setup.robot = *robot;
-  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
-  if (!robot_distance) return cli::fail(robot_distance.status());
-  setup.robot_distance = *robot_distance;
-  setup.team = *team;
+  auto configs = load_command_configs("challenge", o.config_dir, {{"--team", o.team}});
+  if (!configs) return cli::fail(configs.status());
+  setup.field = configs->field;
+  setup.robot = configs->robot;
+  setup.robot_distance = configs->robot_distance;
+  setup.team = configs->teams[0];
   setup.time_limit_s = o.time_limit_s;
   const double limit_s = o.time_limit_s > 0.0 ? o.time_limit_s : eval::rules_time_limit_s(setup.kind);
   const char* kind = eval::challenge_kind_name(setup.kind);
@@ -189,24 +178,20 @@ int run_challenge_command(ChallengeOptions o) {
       for (const auto& [k, v] : contact_skills) std::printf("  %-28s %9d\n", k.c_str(), v);
     }
   }
-  if (o.json) {
-    nlohmann::json j;
-    j["challenge"] = kind;
-    j["team"] = o.team;
-    j["trials"] = o.trials;
-    j["seed"] = o.seed;
-    j["time_limit_s"] = limit_s;
-    j["results"] = list;
-    j["summary"] = {{"successes", successes},
-                    {"success_rate", rate},
-                    {"median_time_s", median(times).value_or(0.0)},
-                    {"goals", goals},
-                    {"median_ball_to_goal_m", median(distances).value_or(0.0)}};
-    j["targets"] = targets.json();
-    j["wall_s"] = wall_s;
-    std::printf("%s\n", j.dump().c_str());
-  }
-  return targets.exit_code(!o.no_targets);
+  nlohmann::json j;
+  j["challenge"] = kind;
+  j["team"] = o.team;
+  j["trials"] = o.trials;
+  j["seed"] = o.seed;
+  j["time_limit_s"] = limit_s;
+  j["results"] = list;
+  j["summary"] = {{"successes", successes},
+                  {"success_rate", rate},
+                  {"median_time_s", median(times).value_or(0.0)},
+                  {"goals", goals},
+                  {"median_ball_to_goal_m", median(distances).value_or(0.0)}};
+  j["wall_s"] = wall_s;
+  return finish_report(targets, std::move(j), o.report);
 }
 
 }  // namespace legged::launch

@@ -29,6 +29,8 @@
 #include <cstdint>
 #include <string>
 
+#include "launch/eval/target_sheet.h"
+
 namespace CLI {
 class App;
 }
@@ -46,8 +48,7 @@ struct ChallengeOptions {
   std::string avoid = "on";   // obstacles: on | off (off: the striker without planner and IR step-away)
   int trace_every_ticks = 0;  // > 0: print truth and belief every so many ticks (stderr)
   int only_trial = -1;        // >= 0: run just this trial index of the series
-  bool json = false;
-  bool no_targets = false;  // report without judging: exit 0 whatever the target
+  ReportOptions report;
 };
 
 void add_challenge_options(CLI::App& sub, ChallengeOptions& o);

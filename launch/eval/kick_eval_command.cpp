@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "common/cli/cli_support.h"
-#include "common/config/config_paths.h"
+#include "launch/command_configs.h"
 #include "launch/eval/kick_eval.h"
 #include "launch/eval/target_sheet.h"
 
@@ -43,29 +43,21 @@ void add_kick_eval_options(CLI::App& sub, KickEvalOptions& o) {
       ->delimiter(',')
       ->check(CLI::Range(-60.0, 60.0))
       ->capture_default_str();
-  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
-  add_no_targets_flag(sub, &o.no_targets);
+  add_config_dir_option(sub, &o.config_dir);
+  add_report_options(sub, &o.report);
 }
 
 int run_kick_eval(KickEvalOptions o) {
   const auto model = parse_model(o.model);
   if (!model) return cli::fail("kick-eval: --model: " + o.model + " is neither legs nor triggered");
   if (o.offsets_mm.empty()) return cli::fail("kick-eval: --offsets-mm: no offset given");
-  o.config_dir = config_dir(o.config_dir);
-  auto field = FieldModel::load(o.config_dir + "/field.yaml");
-  if (!field) return cli::fail(field.status());
-  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
-  if (!robot) return cli::fail(robot.status());
-  auto path = team_config_path(o.config_dir, o.team);
-  if (!path) return cli::fail("kick-eval: --team: " + path.status().message());
-  auto team = TeamConfig::load(*path);
-  if (!team) return cli::fail(team.status());
+  auto configs = load_command_configs("kick-eval", o.config_dir, {{"--team", o.team}});
+  if (!configs) return cli::fail(configs.status());
 
   eval::KickEvalSetup setup;
-  setup.field = *field;
-  setup.robot = *robot;
-  setup.team = *team;
+  setup.field = configs->field;
+  setup.robot = configs->robot;
+  setup.team = configs->teams[0];
   setup.physics.kick_model = *model;
   setup.seed = o.seed;
   setup.kicks = o.kicks;
@@ -101,12 +93,9 @@ int run_kick_eval(KickEvalOptions o) {
   }
   std::printf("\n");
   targets.print(stdout, "the target is stated at offset 0");
-  if (o.json) {
-    nlohmann::json j{{"model", o.model}, {"team", o.team},       {"seed", o.seed},
-                     {"kicks", o.kicks}, {"offsets", offsets}, {"targets", targets.json()}};
-    std::printf("%s\n", j.dump().c_str());
-  }
-  return targets.exit_code(!o.no_targets);
+  return finish_report(
+      targets, {{"model", o.model}, {"team", o.team}, {"seed", o.seed}, {"kicks", o.kicks}, {"offsets", offsets}},
+      o.report);
 }
 
 }  // namespace legged::launch

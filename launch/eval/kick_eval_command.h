@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "launch/eval/target_sheet.h"
+
 namespace CLI {
 class App;
 }
@@ -36,8 +38,7 @@ struct KickEvalOptions {
   uint64_t seed = 1;
   std::vector<double> offsets_mm = {0.0, 10.0, 20.0, 30.0};
   std::string config_dir;
-  bool json = false;
-  bool no_targets = false;
+  ReportOptions report;
 };
 
 void add_kick_eval_options(CLI::App& sub, KickEvalOptions& o);

@@ -10,10 +10,9 @@
 #include <vector>
 
 #include "common/cli/cli_support.h"
-#include "common/config/config_paths.h"
+#include "launch/command_configs.h"
 #include "launch/eval/loc_eval.h"
 #include "launch/eval/target_sheet.h"
-#include "robot/perception/robots/robot_distance_file.h"
 #include "robot/vision/default_colour_table.h"
 
 namespace legged::launch {
@@ -81,9 +80,8 @@ void add_loc_eval_options(CLI::App& sub, LocEvalOptions& o) {
   sub.add_option("--trace", o.trace_path,
                  "write a CSV with one row per robot and PLAYING tick (truth, belief, what was seen, update)");
   sub.add_option("--team", o.team, "team config whose walk the robots use")->capture_default_str();
-  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
-  add_no_targets_flag(sub, &o.no_targets);
+  add_config_dir_option(sub, &o.config_dir);
+  add_report_options(sub, &o.report);
 }
 
 int run_loc_eval(LocEvalOptions o) {
@@ -105,21 +103,12 @@ int run_loc_eval(LocEvalOptions o) {
              "confidence,error_m,beacons_seen,goal_seen,ball_seen,beacon_distance_error_m,beacon_bearing_error_rad,"
              "update\n";
   }
-  o.config_dir = config_dir(o.config_dir);
-  auto field = FieldModel::load(o.config_dir + "/field.yaml");
-  if (!field) return cli::fail(field.status());
-  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
-  if (!robot) return cli::fail(robot.status());
-  auto team_path = team_config_path(o.config_dir, o.team);
-  if (!team_path) return cli::fail("loc-eval: --team: " + team_path.status().message());
-  auto team = TeamConfig::load(*team_path);
-  if (!team) return cli::fail(team.status());
-  setup.field = *field;
-  setup.robot = *robot;
-  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
-  if (!robot_distance) return cli::fail(robot_distance.status());
-  setup.robot_distance = *robot_distance;
-  setup.team = *team;
+  auto configs = load_command_configs("loc-eval", o.config_dir, {{"--team", o.team}});
+  if (!configs) return cli::fail(configs.status());
+  setup.field = configs->field;
+  setup.robot = configs->robot;
+  setup.robot_distance = configs->robot_distance;
+  setup.team = configs->teams[0];
   if (o.seed_improvements != "config") setup.team.localisation.seed_improvements = o.seed_improvements == "on";
   setup.seed = o.seed;
 
@@ -209,37 +198,33 @@ int run_loc_eval(LocEvalOptions o) {
                             eval::camera_mode_name(setup.camera) + " mode");
   std::fprintf(stderr, "loc-eval: %zu runs in %.1f s\n", runs, total_s);
 
-  if (o.json) {
-    nlohmann::json j;
-    j["camera"] = eval::camera_mode_name(setup.camera);
-    j["seed"] = o.seed;
-    j["team_walk"] = o.team;
-    j["motion"] = walk_motion_name(setup.team.walk.motion);
-    j["seed_improvements"] = setup.team.localisation.seed_improvements;
-    nlohmann::json list = nlohmann::json::array();
-    for (const ScenarioResult& r : results) {
-      nlohmann::json e = {{"localiser", localisation_method_name(r.method)},
-                          {"scenario", eval::scenario_name(r.scenario)},
-                          {"samples", r.samples},
-                          {"mean_cm", r.mean_cm},
-                          {"p95_cm", r.p95_cm},
-                          {"max_cm", r.max_cm},
-                          {"heading_mean_deg", r.heading_mean_deg},
-                          {"heading_p95_deg", r.heading_p95_deg},
-                          {"ball_samples", r.ball_samples},
-                          {"ball_mean_cm", r.ball_mean_cm},
-                          {"ball_p95_cm", r.ball_p95_cm}};
-      if (r.scenario == ScenarioKind::kKidnap) {
-        e["kidnap_recovery_s"] = r.kidnap_recovery_s ? nlohmann::json(*r.kidnap_recovery_s) : nlohmann::json(nullptr);
-      }
-      list.push_back(e);
+  nlohmann::json j;
+  j["camera"] = eval::camera_mode_name(setup.camera);
+  j["seed"] = o.seed;
+  j["team_walk"] = o.team;
+  j["motion"] = walk_motion_name(setup.team.walk.motion);
+  j["seed_improvements"] = setup.team.localisation.seed_improvements;
+  nlohmann::json list = nlohmann::json::array();
+  for (const ScenarioResult& r : results) {
+    nlohmann::json e = {{"localiser", localisation_method_name(r.method)},
+                        {"scenario", eval::scenario_name(r.scenario)},
+                        {"samples", r.samples},
+                        {"mean_cm", r.mean_cm},
+                        {"p95_cm", r.p95_cm},
+                        {"max_cm", r.max_cm},
+                        {"heading_mean_deg", r.heading_mean_deg},
+                        {"heading_p95_deg", r.heading_p95_deg},
+                        {"ball_samples", r.ball_samples},
+                        {"ball_mean_cm", r.ball_mean_cm},
+                        {"ball_p95_cm", r.ball_p95_cm}};
+    if (r.scenario == ScenarioKind::kKidnap) {
+      e["kidnap_recovery_s"] = r.kidnap_recovery_s ? nlohmann::json(*r.kidnap_recovery_s) : nlohmann::json(nullptr);
     }
-    j["results"] = list;
-    j["targets"] = targets.json();
-    std::printf("%s\n", j.dump().c_str());
+    list.push_back(e);
   }
+  j["results"] = list;
   std::fflush(stdout);
-  return targets.exit_code(!o.no_targets);
+  return finish_report(targets, std::move(j), o.report);
 }
 
 }  // namespace legged::launch

@@ -17,6 +17,8 @@
 #include <cstdint>
 #include <string>
 
+#include "launch/eval/target_sheet.h"
+
 namespace CLI {
 class App;
 }
@@ -34,8 +36,7 @@ struct LocEvalOptions {
   std::string seed_improvements = "config";  // on | off | config (the team's localisation.seed_improvements)
   std::string team = "unsw";                 // whose walk the robots use
   std::string config_dir;
-  bool json = false;
-  bool no_targets = false;  // report without judging: exit 0 whatever the targets
+  ReportOptions report;
 };
 
 void add_loc_eval_options(CLI::App& sub, LocEvalOptions& o);

@@ -12,10 +12,9 @@
 #include <vector>
 
 #include "common/cli/cli_support.h"
-#include "common/config/config_paths.h"
+#include "launch/command_configs.h"
 #include "launch/eval/match_eval.h"
 #include "launch/eval/target_sheet.h"
-#include "robot/perception/robots/robot_distance_file.h"
 
 namespace legged::launch {
 namespace {
@@ -75,7 +74,7 @@ void add_match_eval_options(CLI::App& sub, MatchEvalOptions& o) {
       ->capture_default_str();
   sub.add_option("--teamcomm-away", o.teamcomm_away, "team messages for the away side: on or off")
       ->capture_default_str();
-  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
+  add_config_dir_option(sub, &o.config_dir);
   sub.add_flag("--skills", o.skills, "print the robot-ticks each skill ran, per side, over all matches");
   sub.add_flag("--events", o.events, "print every referee event (goals, penalties and their reasons, ...) to stderr");
   sub.add_flag("--alternate-sides", o.alternate_sides,
@@ -85,8 +84,7 @@ void add_match_eval_options(CLI::App& sub, MatchEvalOptions& o) {
       ->check(CLI::Range(0, 1000));
   sub.add_option("--max-losses", o.max_losses, "target: the home side loses at most N of the matches (exit 1 if not)")
       ->check(CLI::Range(0, 1000));
-  sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
-  add_no_targets_flag(sub, &o.no_targets);
+  add_report_options(sub, &o.report);
 }
 
 int run_match_eval(MatchEvalOptions o) {
@@ -97,26 +95,14 @@ int run_match_eval(MatchEvalOptions o) {
   if (!parse_on_off(o.teamcomm_away, &setup.teamcomm_away)) {
     return cli::fail("match-eval: --teamcomm-away: '" + o.teamcomm_away + "' is not on or off");
   }
-  o.config_dir = config_dir(o.config_dir);
-  auto field = FieldModel::load(o.config_dir + "/field.yaml");
-  if (!field) return cli::fail(field.status());
-  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
-  if (!robot) return cli::fail(robot.status());
-  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
-  if (!robot_distance) return cli::fail(robot_distance.status());
-  auto rules = referee::RulesDef::load(o.config_dir + "/rules/robocup2000.yaml");
-  if (!rules) return cli::fail(rules.status());
-  for (auto [name, out] : {std::pair{&o.home, &setup.home}, std::pair{&o.away, &setup.away}}) {
-    auto path = team_config_path(o.config_dir, *name);
-    if (!path) return cli::fail("match-eval: " + path.status().message());
-    auto team = TeamConfig::load(*path);
-    if (!team) return cli::fail(team.status());
-    *out = *team;
-  }
-  setup.field = *field;
-  setup.robot = *robot;
-  setup.robot_distance = *robot_distance;
-  setup.rules = *rules;
+  auto configs = load_command_configs("match-eval", o.config_dir, {{"--home", o.home}, {"--away", o.away}});
+  if (!configs) return cli::fail(configs.status());
+  setup.home = configs->teams[0];
+  setup.away = configs->teams[1];
+  setup.field = configs->field;
+  setup.robot = configs->robot;
+  setup.robot_distance = configs->robot_distance;
+  setup.rules = configs->rules;
   setup.rules.half_s = o.half_s;
 
   const auto start = std::chrono::steady_clock::now();  // for the report only, never a decision
@@ -193,30 +179,26 @@ int run_match_eval(MatchEvalOptions o) {
       }
     }
   }
-  if (o.json) {
-    nlohmann::json j;
-    j["home"] = o.home;
-    j["away"] = o.away;
-    j["matches"] = o.matches;
-    j["half_s"] = o.half_s;
-    j["seed"] = o.seed;
-    j["teamcomm_home"] = setup.teamcomm_home;
-    j["teamcomm_away"] = setup.teamcomm_away;
-    j["alternate_sides"] = o.alternate_sides;
-    j["results"] = list;
-    j["summary"] = {{"home_wins", wins},         {"draws", draws},
-                    {"home_losses", losses},     {"home_goals", home_total.goals},
-                    {"away_goals", away_total.goals}, {"home_possession", home_total.possession},
-                    {"away_possession", away_total.possession},
-                    {"home_goals_by_half", home_total.goals_by_half},
-                    {"away_goals_by_half", away_total.goals_by_half},
-                    {"home_ball_unseen_share", unseen_share(home_total.ball_unseen_ticks, home_total.ball_in_view_ticks)},
-                    {"away_ball_unseen_share", unseen_share(away_total.ball_unseen_ticks, away_total.ball_in_view_ticks)}};
-    j["targets"] = targets.json();
-    j["wall_s"] = wall_s;
-    std::printf("%s\n", j.dump().c_str());
-  }
-  return targets.exit_code(!o.no_targets);
+  nlohmann::json j;
+  j["home"] = o.home;
+  j["away"] = o.away;
+  j["matches"] = o.matches;
+  j["half_s"] = o.half_s;
+  j["seed"] = o.seed;
+  j["teamcomm_home"] = setup.teamcomm_home;
+  j["teamcomm_away"] = setup.teamcomm_away;
+  j["alternate_sides"] = o.alternate_sides;
+  j["results"] = list;
+  j["summary"] = {{"home_wins", wins},         {"draws", draws},
+                  {"home_losses", losses},     {"home_goals", home_total.goals},
+                  {"away_goals", away_total.goals}, {"home_possession", home_total.possession},
+                  {"away_possession", away_total.possession},
+                  {"home_goals_by_half", home_total.goals_by_half},
+                  {"away_goals_by_half", away_total.goals_by_half},
+                  {"home_ball_unseen_share", unseen_share(home_total.ball_unseen_ticks, home_total.ball_in_view_ticks)},
+                  {"away_ball_unseen_share", unseen_share(away_total.ball_unseen_ticks, away_total.ball_in_view_ticks)}};
+  j["wall_s"] = wall_s;
+  return finish_report(targets, std::move(j), o.report);
 }
 
 }  // namespace legged::launch

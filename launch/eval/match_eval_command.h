@@ -34,6 +34,8 @@
 #include <cstdint>
 #include <string>
 
+#include "launch/eval/target_sheet.h"
+
 namespace CLI {
 class App;
 }
@@ -54,8 +56,7 @@ struct MatchEvalOptions {
   bool alternate_sides = false;  // --home's team in blue in every other match
   int min_wins = -1;    // >= 0: target, the home side wins at least this many
   int max_losses = -1;  // >= 0: target, the home side loses at most this many
-  bool json = false;
-  bool no_targets = false;  // report without judging: exit 0 whatever the targets
+  ReportOptions report;
 };
 
 void add_match_eval_options(CLI::App& sub, MatchEvalOptions& o);

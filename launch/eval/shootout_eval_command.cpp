@@ -11,8 +11,8 @@
 
 #include "common/cli/cli_support.h"
 #include "common/config/config_paths.h"
+#include "launch/command_configs.h"
 #include "launch/eval/shootout_eval.h"
-#include "robot/perception/robots/robot_distance_file.h"
 
 namespace legged::launch {
 namespace {
@@ -27,26 +27,26 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
-Expected<TeamConfig> load_team(const std::string& dir, const std::string& option, const std::string& name) {
-  auto path = team_config_path(dir, name);
-  if (!path) return Status::Error("shootout-eval: " + option + ": " + path.status().message());
-  return TeamConfig::load(*path);
+constexpr const char* kEmptyGoal = "none";
+constexpr const char* kHeldPrefix = "held:";
+
+bool is_held(const std::string& item) { return item.rfind(kHeldPrefix, 0) == 0; }
+
+// The team of a --goalies item ("cmu" or "held:cmu"); not for "none".
+std::string goalie_team_name(const std::string& item) {
+  return is_held(item) ? item.substr(std::string(kHeldPrefix).size()) : item;
 }
 
-Expected<eval::ShootoutGoalie> parse_goalie(const std::string& dir, const std::string& item) {
+// The goalie an item names, with its team loaded (null for an empty goal).
+eval::ShootoutGoalie make_goalie(const std::string& item, const TeamConfig* team) {
   eval::ShootoutGoalie goalie;
-  if (item == "none") {
+  if (!team) {
     goalie.label = "empty goal";
     return goalie;
   }
-  const std::string held_prefix = "held:";
-  const bool held = item.rfind(held_prefix, 0) == 0;
-  const std::string name = held ? item.substr(held_prefix.size()) : item;
-  auto team = load_team(dir, "--goalies", name);
-  if (!team) return team.status();
-  goalie.label = held ? "held " + name : name;
+  goalie.label = is_held(item) ? "held " + goalie_team_name(item) : goalie_team_name(item);
   goalie.team = *team;
-  goalie.plays = !held;
+  goalie.plays = !is_held(item);
   return goalie;
 }
 
@@ -65,8 +65,8 @@ void add_shootout_eval_options(CLI::App& sub, ShootoutEvalOptions& o) {
   sub.add_option("--duration", o.duration_s, "PLAYING seconds of one kick")
       ->check(CLI::Range(1.0, 600.0))
       ->capture_default_str();
-  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
+  add_config_dir_option(sub, &o.config_dir);
+  add_report_options(sub, &o.report, false);
 }
 
 int run_shootout_eval(ShootoutEvalOptions o) {
@@ -76,35 +76,31 @@ int run_shootout_eval(ShootoutEvalOptions o) {
   if (!(o.duration_s >= 1.0 && o.duration_s <= 600.0)) {
     return cli::fail("shootout-eval: --duration: " + std::to_string(o.duration_s) + " s is not in 1..600");
   }
-  o.config_dir = config_dir(o.config_dir);
-  auto field = FieldModel::load(o.config_dir + "/field.yaml");
-  if (!field) return cli::fail(field.status());
-  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
-  if (!robot) return cli::fail(robot.status());
+  const std::vector<std::string> striker_names =
+      o.strikers.empty() ? known_team_names(config_dir(o.config_dir)) : split_list(o.strikers);
+  if (striker_names.empty()) return cli::fail("shootout-eval: --strikers: no team given");
+  const std::vector<std::string> goalie_items = split_list(o.goalies);
+  if (goalie_items.empty()) return cli::fail("shootout-eval: --goalies: no goalie given");
+  std::vector<TeamRequest> requests;
+  for (const std::string& name : striker_names) requests.push_back({"--strikers", name});
+  for (const std::string& item : goalie_items) {
+    if (item != kEmptyGoal) requests.push_back({"--goalies", goalie_team_name(item)});
+  }
+  auto configs = load_command_configs("shootout-eval", o.config_dir, requests);
+  if (!configs) return cli::fail(configs.status());
 
   eval::ShootoutEvalSetup setup;
-  setup.field = *field;
-  setup.robot = *robot;
-  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
-  if (!robot_distance) return cli::fail(robot_distance.status());
-  setup.robot_distance = *robot_distance;
+  setup.field = configs->field;
+  setup.robot = configs->robot;
+  setup.robot_distance = configs->robot_distance;
   setup.kicks = o.kicks;
   setup.seed = o.seed;
   setup.kick_duration_s = o.duration_s;
-  const std::vector<std::string> striker_names =
-      o.strikers.empty() ? known_team_names(o.config_dir) : split_list(o.strikers);
-  if (striker_names.empty()) return cli::fail("shootout-eval: --strikers: no team given");
-  for (const std::string& name : striker_names) {
-    auto team = load_team(o.config_dir, "--strikers", name);
-    if (!team) return cli::fail(team.status());
-    setup.strikers.push_back(*team);
-  }
-  const std::vector<std::string> goalie_items = split_list(o.goalies);
-  if (goalie_items.empty()) return cli::fail("shootout-eval: --goalies: no goalie given");
+  auto next_team = configs->teams.begin();
+  setup.strikers.assign(next_team, next_team + static_cast<std::ptrdiff_t>(striker_names.size()));
+  next_team += static_cast<std::ptrdiff_t>(striker_names.size());
   for (const std::string& item : goalie_items) {
-    auto goalie = parse_goalie(o.config_dir, item);
-    if (!goalie) return cli::fail(goalie.status());
-    setup.goalies.push_back(*goalie);
+    setup.goalies.push_back(make_goalie(item, item == kEmptyGoal ? nullptr : &*next_team++));
   }
 
   const auto start = std::chrono::steady_clock::now();  // for the report only, never a decision
@@ -126,28 +122,25 @@ int run_shootout_eval(ShootoutEvalOptions o) {
     std::printf("\n");
   }
   std::printf("%.1f s wall\n", wall_s);
-  if (o.json) {
-    nlohmann::json j;
-    j["kicks"] = o.kicks;
-    j["seed"] = o.seed;
-    j["duration_s"] = o.duration_s;
-    j["strikers"] = striker_names;
-    nlohmann::json goalies = nlohmann::json::array();
-    for (const auto& g : setup.goalies) goalies.push_back(g.label);
-    j["goalies"] = goalies;
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& c : cells) {
-      list.push_back({{"striker", c.striker},
-                      {"goalie", c.goalie},
-                      {"goals", c.goals},
-                      {"kicks", c.kicks},
-                      {"mean_kick_s", c.mean_kick_s}});
-    }
-    j["cells"] = list;
-    j["wall_s"] = wall_s;
-    std::printf("%s\n", j.dump().c_str());
+  nlohmann::json j;
+  j["kicks"] = o.kicks;
+  j["seed"] = o.seed;
+  j["duration_s"] = o.duration_s;
+  j["strikers"] = striker_names;
+  nlohmann::json goalies = nlohmann::json::array();
+  for (const auto& g : setup.goalies) goalies.push_back(g.label);
+  j["goalies"] = goalies;
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& c : cells) {
+    list.push_back({{"striker", c.striker},
+                    {"goalie", c.goalie},
+                    {"goals", c.goals},
+                    {"kicks", c.kicks},
+                    {"mean_kick_s", c.mean_kick_s}});
   }
-  return cli::kExitOk;
+  j["cells"] = list;
+  j["wall_s"] = wall_s;
+  return finish_report(TargetSheet{}, std::move(j), o.report);
 }
 
 }  // namespace legged::launch

@@ -22,6 +22,8 @@
 #include <cstdint>
 #include <string>
 
+#include "launch/eval/target_sheet.h"
+
 #include "referee/app/tournament/shootout_kick.h"
 
 namespace CLI {
@@ -37,7 +39,7 @@ struct ShootoutEvalOptions {
   uint64_t seed = 7;
   double duration_s = referee::kKickDurationS;
   std::string config_dir;
-  bool json = false;
+  ReportOptions report;  // --json (no targets stated)
 };
 
 void add_shootout_eval_options(CLI::App& sub, ShootoutEvalOptions& o);

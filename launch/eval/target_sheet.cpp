@@ -103,8 +103,20 @@ nlohmann::json TargetSheet::json() const {
 
 int TargetSheet::exit_code(bool judge) const { return !judge || all_met() ? cli::kExitOk : cli::kExitFailed; }
 
-void add_no_targets_flag(CLI::App& sub, bool* no_targets) {
-  sub.add_flag("--no-targets", *no_targets, "report the figures without judging them: exit 0 whatever the targets");
+void add_report_options(CLI::App& sub, ReportOptions* report, bool states_targets) {
+  sub.add_flag("--json", report->json, "print one JSON object as the last line of stdout");
+  if (states_targets) {
+    sub.add_flag("--no-targets", report->no_targets,
+                 "report the figures without judging them: exit 0 whatever the targets");
+  }
+}
+
+int finish_report(const TargetSheet& targets, nlohmann::json summary, const ReportOptions& report) {
+  if (report.json) {
+    summary["targets"] = targets.json();
+    std::printf("%s\n", summary.dump().c_str());
+  }
+  return targets.exit_code(!report.no_targets);
 }
 
 }  // namespace legged::launch

@@ -62,8 +62,21 @@ class TargetSheet {
   std::vector<Target> targets_;
 };
 
-// Registers --no-targets ("report the figures without judging them: exit 0
-// whatever the targets") on a tool's subcommand.
-void add_no_targets_flag(CLI::App& sub, bool* no_targets);
+// How every evaluation command reports: a table on stdout, then with
+// --json one JSON object as the last line of stdout; --no-targets reports
+// without judging (exit 0 whatever the targets).
+struct ReportOptions {
+  bool json = false;
+  bool no_targets = false;
+};
+
+// Registers --json and, for a command that states targets, --no-targets.
+void add_report_options(CLI::App& sub, ReportOptions* report, bool states_targets = true);
+
+// The end of every evaluation command's run, after its table and
+// targets.print(): `summary` gains "targets" (targets.json()) and is
+// printed as one line when report.json; returns
+// targets.exit_code(!report.no_targets).
+int finish_report(const TargetSheet& targets, nlohmann::json summary, const ReportOptions& report);
 
 }  // namespace legged::launch

@@ -7,11 +7,10 @@
 #include <cstdio>
 
 #include "common/cli/cli_support.h"
-#include "common/config/config_paths.h"
+#include "launch/command_configs.h"
 #include "common/core/statistics.h"
 #include "launch/eval/target_sheet.h"
 #include "launch/eval/vision_eval.h"
-#include "robot/perception/robots/robot_distance_file.h"
 #include "robot/vision/default_colour_table.h"
 
 namespace legged::launch {
@@ -98,23 +97,17 @@ void add_vision_eval_options(CLI::App& sub, VisionEvalOptions& o) {
       ->check(CLI::Range(-0.5, 0.5))
       ->capture_default_str();
   sub.add_option("--colour-table", o.colour_table, "colour table to evaluate (default: the build's default table)");
-  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
+  add_config_dir_option(sub, &o.config_dir);
+  add_report_options(sub, &o.report);
   sub.add_flag("--confusion", o.confusion, "print each level's misclassified pixels: true class, classified as, count");
-  add_no_targets_flag(sub, &o.no_targets);
 }
 
 int run_vision_eval(VisionEvalOptions o) {
-  o.config_dir = config_dir(o.config_dir);
-  auto field = FieldModel::load(o.config_dir + "/field.yaml");
-  if (!field) return cli::fail(field.status());
-  auto model = RobotModel::load(o.config_dir + "/robot.yaml");
-  if (!model) return cli::fail(model.status());
+  auto configs = load_command_configs("vision-eval", o.config_dir);
+  if (!configs) return cli::fail(configs.status());
   const std::string table_path = o.colour_table.empty() ? robot::vision::default_colour_table_path() : o.colour_table;
   auto table = robot::vision::load_colour_table(table_path);
   if (!table) return cli::fail("--colour-table: " + table.status().message());
-  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
-  if (!robot_distance) return cli::fail(robot_distance.status());
   const bool held_out = !(o.colour_table.empty() && o.seed == kDefaultTableTrainingSeed);
   if (!held_out) std::printf("warning: seed %llu is the default table's training seed: these images are not held out\n",
                              static_cast<unsigned long long>(o.seed));
@@ -126,10 +119,10 @@ int run_vision_eval(VisionEvalOptions o) {
   params.noise_sigma = o.noise;
   params.hall_seed = o.hall_seed;
   params.light_warmth = o.light_warmth;
-  const auto results = eval::run_vision_eval(*field, *model, *table, *robot_distance, params, progress);
+  const auto results = eval::run_vision_eval(configs->field, configs->robot, *table, configs->robot_distance, params, progress);
 
   std::printf("vision-eval: %d frames per level, seed %llu, %dx%d, noise %.1f, hall %llu, light warmth %+.2f, table %s\n",
-              o.frames, static_cast<unsigned long long>(o.seed), model->camera.width_px, model->camera.height_px,
+              o.frames, static_cast<unsigned long long>(o.seed), configs->robot.camera.width_px, configs->robot.camera.height_px,
               o.noise, static_cast<unsigned long long>(o.hall_seed), o.light_warmth, table_path.c_str());
   nlohmann::json levels = nlohmann::json::array();
   for (const auto& r : results) {
@@ -207,13 +200,10 @@ int run_vision_eval(VisionEvalOptions o) {
   const TargetSheet targets = vision_targets(results);
   std::printf("\n");
   targets.print(stdout, "the targets are stated at lighting levels 1.0, 0.7, 0.55 and 0.4");
-  if (o.json) {
-    nlohmann::json j{{"seed", o.seed},         {"frames_per_level", o.frames}, {"colour_table", table_path},
-                     {"held_out", held_out},   {"noise_sigma", o.noise},       {"hall_seed", o.hall_seed},
-                     {"light_warmth", o.light_warmth}, {"levels", levels},      {"targets", targets.json()}};
-    std::printf("%s\n", j.dump().c_str());
-  }
-  return targets.exit_code(!o.no_targets);
+  nlohmann::json j{{"seed", o.seed},         {"frames_per_level", o.frames}, {"colour_table", table_path},
+                   {"held_out", held_out},   {"noise_sigma", o.noise},       {"hall_seed", o.hall_seed},
+                   {"light_warmth", o.light_warmth}, {"levels", levels}};
+  return finish_report(targets, std::move(j), o.report);
 }
 
 }  // namespace legged::launch

@@ -27,6 +27,8 @@
 #include <string>
 #include <vector>
 
+#include "launch/eval/target_sheet.h"
+
 namespace CLI {
 class App;
 }
@@ -42,9 +44,8 @@ struct VisionEvalOptions {
   double light_warmth = 0.0;  // the light's colour: > 0 warmer, < 0 whiter than the training light
   std::string colour_table;  // empty: the default table
   std::string config_dir;
-  bool json = false;
   bool confusion = false;   // print the misclassified pixels per level
-  bool no_targets = false;  // report without judging: exit 0 whatever the targets
+  ReportOptions report;
 };
 
 void add_vision_eval_options(CLI::App& sub, VisionEvalOptions& o);

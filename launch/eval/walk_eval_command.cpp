@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "common/cli/cli_support.h"
-#include "common/config/config_paths.h"
+#include "launch/command_configs.h"
 #include "launch/eval/target_sheet.h"
 #include "launch/eval/walk_calibration.h"
 #include "launch/eval/walk_eval.h"
@@ -52,21 +52,17 @@ void add_walk_eval_options(CLI::App& sub, WalkEvalOptions& o) {
   sub.add_flag("--fit-calibration", o.fit_calibration,
                "also sweep commanded steps per walk type and axis and fit the calibration equations\n"
                "(achieved = gain x commanded + offset), printed as robot.yaml's odometry_calibration");
-  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
-  add_no_targets_flag(sub, &o.no_targets);
+  add_config_dir_option(sub, &o.config_dir);
+  add_report_options(sub, &o.report);
 }
 
 int run_walk_eval(WalkEvalOptions o) {
-  o.config_dir = config_dir(o.config_dir);
-  auto field = FieldModel::load(o.config_dir + "/field.yaml");
-  if (!field) return cli::fail(field.status());
-  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
-  if (!robot) return cli::fail(robot.status());
   if (o.slip > 1.0) return cli::fail("walk-eval: --slip: " + std::to_string(o.slip) + " is above 1");
+  auto configs = load_command_configs("walk-eval", o.config_dir);
+  if (!configs) return cli::fail(configs.status());
   eval::WalkEvalSetup setup;
-  setup.field = *field;
-  setup.robot = *robot;
+  setup.field = configs->field;
+  setup.robot = configs->robot;
   setup.seed = o.seed;
   setup.measure_s = o.measure_s;
   if (o.motor_dps >= 0.0) setup.physics.leg_joint_max_speed_dps = o.motor_dps;
@@ -132,49 +128,45 @@ int run_walk_eval(WalkEvalOptions o) {
                                        {"points", points}};
     }
   }
-  if (o.json) {
-    nlohmann::json j;
-    if (o.fit_calibration) j["fitted_calibration"] = fitted;
-    nlohmann::json used = nlohmann::json::object();
-    for (WalkType type : {WalkType::kFastTrot, WalkType::kTrot}) {
-      const OdometryCalibration& c = setup.robot.odometry_calibration[gait_index(type)];
-      used[calibration_key(type)] = {{"forward_gain", c.forward_gain}, {"forward_offset_cm", c.forward_offset_cm},
-                                     {"left_gain", c.left_gain},       {"left_offset_cm", c.left_offset_cm},
-                                     {"turn_gain", c.turn_gain},       {"turn_offset_deg", c.turn_offset_deg}};
-    }
-    j["odometry_calibration"] = used;
-    j["seed"] = o.seed;
-    j["measure_s"] = setup.measure_s;
-    j["physics"] = {{"legs_move_bodies", true},
-                    {"leg_joint_max_speed_dps", setup.physics.leg_joint_max_speed_dps},
-                    {"leg_slip_fraction", setup.physics.leg_slip_fraction},
-                    {"leg_ground_tolerance_mm", setup.physics.leg_ground_tolerance_mm},
-                    {"walk_speed_noise_fraction", setup.physics.walk_speed_noise_fraction},
-                    {"walk_turn_noise_fraction", setup.physics.walk_turn_noise_fraction}};
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& r : results) {
-      list.push_back({{"name", r.name},
-                      {"walk_type", walk_type_octet(r.walk_type)},
-                      {"pg", r.pg},
-                      {"commanded_forward_cm_per_min", r.commanded_forward_cm_per_min},
-                      {"commanded_left_cm_per_min", r.commanded_left_cm_per_min},
-                      {"commanded_turn_deg_per_s", r.commanded_turn_deg_per_s},
-                      {"forward_cm_per_min", r.forward_cm_per_min},
-                      {"left_cm_per_min", r.left_cm_per_min},
-                      {"turn_deg_per_s", r.turn_deg_per_s},
-                      {"distance_m", r.distance_m},
-                      {"turned_deg", r.turned_deg},
-                      {"odometry_position_error_m", r.odometry_position_error_m},
-                      {"odometry_position_error_pct", r.odometry_position_error_pct},
-                      {"odometry_heading_error_deg", r.odometry_heading_error_deg},
-                      {"odometry_heading_error_deg_per_turn", r.odometry_heading_error_deg_per_turn},
-                      {"clamped_frames", r.clamped_frames}});
-    }
-    j["results"] = list;
-    j["targets"] = targets.json();
-    std::printf("%s\n", j.dump().c_str());
+  nlohmann::json j;
+  if (o.fit_calibration) j["fitted_calibration"] = fitted;
+  nlohmann::json used = nlohmann::json::object();
+  for (WalkType type : {WalkType::kFastTrot, WalkType::kTrot}) {
+    const OdometryCalibration& c = setup.robot.odometry_calibration[gait_index(type)];
+    used[calibration_key(type)] = {{"forward_gain", c.forward_gain}, {"forward_offset_cm", c.forward_offset_cm},
+                                   {"left_gain", c.left_gain},       {"left_offset_cm", c.left_offset_cm},
+                                   {"turn_gain", c.turn_gain},       {"turn_offset_deg", c.turn_offset_deg}};
   }
-  return targets.exit_code(!o.no_targets);
+  j["odometry_calibration"] = used;
+  j["seed"] = o.seed;
+  j["measure_s"] = setup.measure_s;
+  j["physics"] = {{"legs_move_bodies", true},
+                  {"leg_joint_max_speed_dps", setup.physics.leg_joint_max_speed_dps},
+                  {"leg_slip_fraction", setup.physics.leg_slip_fraction},
+                  {"leg_ground_tolerance_mm", setup.physics.leg_ground_tolerance_mm},
+                  {"walk_speed_noise_fraction", setup.physics.walk_speed_noise_fraction},
+                  {"walk_turn_noise_fraction", setup.physics.walk_turn_noise_fraction}};
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& r : results) {
+    list.push_back({{"name", r.name},
+                    {"walk_type", walk_type_octet(r.walk_type)},
+                    {"pg", r.pg},
+                    {"commanded_forward_cm_per_min", r.commanded_forward_cm_per_min},
+                    {"commanded_left_cm_per_min", r.commanded_left_cm_per_min},
+                    {"commanded_turn_deg_per_s", r.commanded_turn_deg_per_s},
+                    {"forward_cm_per_min", r.forward_cm_per_min},
+                    {"left_cm_per_min", r.left_cm_per_min},
+                    {"turn_deg_per_s", r.turn_deg_per_s},
+                    {"distance_m", r.distance_m},
+                    {"turned_deg", r.turned_deg},
+                    {"odometry_position_error_m", r.odometry_position_error_m},
+                    {"odometry_position_error_pct", r.odometry_position_error_pct},
+                    {"odometry_heading_error_deg", r.odometry_heading_error_deg},
+                    {"odometry_heading_error_deg_per_turn", r.odometry_heading_error_deg_per_turn},
+                    {"clamped_frames", r.clamped_frames}});
+  }
+  j["results"] = list;
+  return finish_report(targets, std::move(j), o.report);
 }
 
 }  // namespace legged::launch

@@ -24,6 +24,8 @@
 #include <cstdint>
 #include <string>
 
+#include "launch/eval/target_sheet.h"
+
 namespace CLI {
 class App;
 }
@@ -40,8 +42,7 @@ struct WalkEvalOptions {
   bool no_calibration = false;   // identity odometry calibration
   bool fit_calibration = false;  // also fit the calibration equations
   std::string config_dir;
-  bool json = false;
-  bool no_targets = false;  // report without judging: exit 0 whatever the targets
+  ReportOptions report;
 };
 
 void add_walk_eval_options(CLI::App& sub, WalkEvalOptions& o);

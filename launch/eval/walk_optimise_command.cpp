@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "common/cli/cli_support.h"
-#include "common/config/config_paths.h"
+#include "launch/command_configs.h"
 #include "robot/motion/walk_profile.h"
 #include "launch/eval/walk_calibration.h"
 #include "launch/eval/walk_optimise.h"
@@ -56,19 +56,16 @@ void add_walk_optimise_options(CLI::App& sub, WalkOptimiseOptions& o) {
       ->check(CLI::Range(0.001, 0.5))
       ->capture_default_str();
   sub.add_option("--out", o.out, "write the best as a walk profile YAML (team config: walk.profile: FILE)");
-  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  sub.add_flag("--json", o.json, "print one JSON object as the last line of stdout");
+  add_config_dir_option(sub, &o.config_dir);
+  add_report_options(sub, &o.report, false);
 }
 
 int run_walk_optimise(WalkOptimiseOptions o) {
-  o.config_dir = config_dir(o.config_dir);
-  auto field = FieldModel::load(o.config_dir + "/field.yaml");
-  if (!field) return cli::fail(field.status());
-  auto robot = RobotModel::load(o.config_dir + "/robot.yaml");
-  if (!robot) return cli::fail(robot.status());
+  auto configs = load_command_configs("walk-optimise", o.config_dir);
+  if (!configs) return cli::fail(configs.status());
   eval::WalkEvalSetup setup;
-  setup.field = *field;
-  setup.robot = *robot;
+  setup.field = configs->field;
+  setup.robot = configs->robot;
   setup.seed = o.seed;
   setup.measure_s = o.measure_s;
   eval::WalkOptimiseSpec spec;
@@ -126,31 +123,28 @@ int run_walk_optimise(WalkOptimiseOptions o) {
     std::printf("walk profile written: %s\n", o.out.c_str());
   }
 
-  if (o.json) {
-    nlohmann::json improvements = nlohmann::json::array();
-    for (const eval::EsStep& s : r.search.improvements) {
-      improvements.push_back({{"evaluation", s.evaluation}, {"forward_cm_per_min", -s.value}});
-    }
-    nlohmann::json j{{"walk_type", o.walk_type},
-                     {"seed", o.seed},
-                     {"evaluations", r.search.evaluations},
-                     {"feasible", r.search.feasible},
-                     {"measure_s", o.measure_s},
-                     {"max_clamped_fraction", r.max_clamped_fraction},
-                     {"seed_defaults",
-                      {{"forward_cm_per_min", r.seed_defaults.trial.forward_cm_per_min},
-                       {"params", params_json(r.seed_defaults.params)}}},
-                     {"best",
-                      {{"forward_cm_per_min", r.best.trial.forward_cm_per_min},
-                       {"left_cm_per_min", r.best.trial.left_cm_per_min},
-                       {"turn_deg_per_s", r.best.trial.turn_deg_per_s},
-                       {"params", params_json(r.best.params)}}},
-                     {"speedup", speedup},
-                     {"improvements", improvements},
-                     {"profile", o.out.empty() ? nlohmann::json() : nlohmann::json(o.out)}};
-    std::printf("%s\n", j.dump().c_str());
+  nlohmann::json improvements = nlohmann::json::array();
+  for (const eval::EsStep& s : r.search.improvements) {
+    improvements.push_back({{"evaluation", s.evaluation}, {"forward_cm_per_min", -s.value}});
   }
-  return cli::kExitOk;
+  nlohmann::json j{{"walk_type", o.walk_type},
+                   {"seed", o.seed},
+                   {"evaluations", r.search.evaluations},
+                   {"feasible", r.search.feasible},
+                   {"measure_s", o.measure_s},
+                   {"max_clamped_fraction", r.max_clamped_fraction},
+                   {"seed_defaults",
+                    {{"forward_cm_per_min", r.seed_defaults.trial.forward_cm_per_min},
+                     {"params", params_json(r.seed_defaults.params)}}},
+                   {"best",
+                    {{"forward_cm_per_min", r.best.trial.forward_cm_per_min},
+                     {"left_cm_per_min", r.best.trial.left_cm_per_min},
+                     {"turn_deg_per_s", r.best.trial.turn_deg_per_s},
+                     {"params", params_json(r.best.params)}}},
+                   {"speedup", speedup},
+                   {"improvements", improvements},
+                   {"profile", o.out.empty() ? nlohmann::json() : nlohmann::json(o.out)}};
+  return finish_report(TargetSheet{}, std::move(j), o.report);
 }
 
 }  // namespace legged::launch

@@ -17,6 +17,8 @@
 #include <cstdint>
 #include <string>
 
+#include "launch/eval/target_sheet.h"
+
 namespace CLI {
 class App;
 }
@@ -31,7 +33,7 @@ struct WalkOptimiseOptions {
   double sigma = 0.15;
   std::string out;
   std::string config_dir;
-  bool json = false;
+  ReportOptions report;  // --json (no targets stated)
 };
 
 void add_walk_optimise_options(CLI::App& sub, WalkOptimiseOptions& o);

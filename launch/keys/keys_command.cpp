@@ -15,6 +15,7 @@
 #include "common/config/config_paths.h"
 #include "common/dds/security_identity.h"
 #include "common/dds/security_settings.h"
+#include "launch/command_configs.h"
 #include "launch/keys/pki.h"
 #include "launch/keys/security_documents.h"
 #include "launch/keys/security_policy.h"
@@ -23,21 +24,19 @@ namespace legged::launch {
 
 namespace fs = std::filesystem;
 
-CLI::App* add_keys_command(CLI::App& app, KeysOptions& o) {
-  CLI::App* keys = app.add_subcommand("keys", "DDS-Security keys: `legged keys init` (docs/security.md)");
-  keys->require_subcommand(1);
-  CLI::App* init = keys->add_subcommand(
+void add_keys_options(CLI::App& sub, KeysOptions& o) {
+  sub.require_subcommand(1);
+  CLI::App* init = sub.add_subcommand(
       "init",
       "make a CA, an identity (certificate and key) per role of a match, and the governance and\n"
       "permissions documents signed by the permissions CA, from the security policy. Running it\n"
       "again makes new keys (rotation); the old ones stop verifying.");
   init->add_option("--dir", o.dir, "where to write the keys (default $LEGGED_KEYS_DIR, else keys/ beside configs/)");
   init->add_option("--policy", o.policy, "the policy (default configs/security/policy.yaml)");
-  init->add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
+  add_config_dir_option(*init, &o.config_dir);
   init->add_option("--days", o.days, "validity of certificates and grants in days (default: the policy's)")
       ->check(CLI::Range(1, 3650));
   init->add_option("--not-before", o.not_before, "start of validity, YYYY-MM-DD in UTC (default: now)");
-  return keys;
 }
 
 namespace {

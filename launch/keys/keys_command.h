@@ -30,8 +30,8 @@ struct KeysOptions {
   std::string not_before;  // YYYY-MM-DD (UTC); empty: now
 };
 
-// Adds `keys` with its `init` subcommand to `app`; returns `keys`.
-CLI::App* add_keys_command(CLI::App& app, KeysOptions& o);
+// Adds the `init` subcommand and its options to `legged keys`.
+void add_keys_options(CLI::App& sub, KeysOptions& o);
 
 int run_keys(KeysOptions o);
 

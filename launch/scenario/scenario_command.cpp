@@ -14,6 +14,7 @@
 #include "common/dds/dds_context.h"
 #include "common/dds/security_identity.h"
 #include "common/dds/shutdown.h"
+#include "launch/command_configs.h"
 #include "launch/match_command.h"
 #include "launch/scenario/scenario_driver.h"
 #include "launch/scenario/scenario_in_process.h"
@@ -25,26 +26,24 @@ namespace legged::launch {
 using namespace scenario;
 using Clock = std::chrono::steady_clock;
 
-CLI::App* add_scenario_command(CLI::App& app, ScenarioOptions& o) {
-  CLI::App* sub = app.add_subcommand(
-      "scenario",
+void add_scenario_options(CLI::App& sub, ScenarioOptions& o) {
+  sub.description(
       "run scenario tests: each YAML file sets up a match, drives the referee, injects faults and\n"
       "asserts what must happen, over the real processes (format: docs/scenarios.md)\n"
       "  exit: 0 every scenario passed, 1 one failed, 2 a bad file (error: FILE:LINE: what)");
-  sub->add_option("files", o.files, "scenario files (tests/scenarios/*.yaml)")->required();
-  sub->add_option("--junit", o.junit_path, "write JUnit XML here (one testcase per scenario)");
-  sub->add_flag("--json", o.json, "print one JSON object per scenario, and last one for the suite");
-  sub->add_option("--out", o.out_dir,
+  sub.add_option("files", o.files, "scenario files (tests/scenarios/*.yaml)")->required();
+  sub.add_option("--junit", o.junit_path, "write JUnit XML here (one testcase per scenario)");
+  sub.add_flag("--json", o.json, "print one JSON object per scenario, and last one for the suite");
+  sub.add_option("--out", o.out_dir,
                   "where a failed scenario's match result and log are kept (default: scenario-results/ beside\n"
                   "--junit's file, else results/scenarios)");
-  sub->add_flag("--keep", o.keep, "keep the result and log of passed scenarios too");
-  sub->add_flag("--verbose", o.verbose, "show each match's progress line");
-  sub->add_option("--domain", o.domain_id, "DDS domain id 0..232 for every match (default: one picked per scenario)");
-  sub->add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
-  sub->add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
-  sub->add_option("--bin-dir", o.bin_dir, "run worldsim, referee and robot from here (default: beside legged)");
-  dds::add_secure_options(*sub, o.security);
-  return sub;
+  sub.add_flag("--keep", o.keep, "keep the result and log of passed scenarios too");
+  sub.add_flag("--verbose", o.verbose, "show each match's progress line");
+  sub.add_option("--domain", o.domain_id, "DDS domain id 0..232 for every match (default: one picked per scenario)");
+  add_config_dir_option(sub, &o.config_dir);
+  sub.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
+  sub.add_option("--bin-dir", o.bin_dir, "run worldsim, referee and robot from here (default: beside legged)");
+  dds::add_secure_options(sub, o.security);
 }
 
 namespace {

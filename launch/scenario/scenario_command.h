@@ -42,7 +42,7 @@ struct ScenarioOptions {
   dds::SecureOptions security;
 };
 
-CLI::App* add_scenario_command(CLI::App& app, ScenarioOptions& o);
+void add_scenario_options(CLI::App& sub, ScenarioOptions& o);
 int run_scenarios(ScenarioOptions o);
 
 }  // namespace legged::launch

@@ -10,7 +10,7 @@ add_library(legged_view STATIC view_server.cpp client_session.cpp static_files.c
   replay_channel.cpp)
 target_include_directories(legged_view PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(legged_view SYSTEM PRIVATE ${LEGGED_CIVETWEB_INCLUDE})
-target_link_libraries(legged_view PUBLIC legged_dds legged_matchlog legged_matchlog_wire legged_robot_adapter legged_frame_figure
+target_link_libraries(legged_view PUBLIC legged_command_configs legged_dds legged_matchlog legged_matchlog_wire legged_robot_adapter legged_frame_figure
   ${LEGGED_CIVETWEB_LIB} nlohmann_json::nlohmann_json)
 legged_project_target(legged_view)
 

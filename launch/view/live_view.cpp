@@ -7,10 +7,10 @@
 #include <optional>
 #include <thread>
 
+#include "launch/command_configs.h"
 #include "launch/view/live_channel.h"
 #include "launch/view/live_source.h"
 #include "launch/view/view_server.h"
-#include "robot/perception/robots/robot_distance_file.h"
 #include "robot/vision/default_colour_table.h"
 
 namespace legged::launch::view {
@@ -36,21 +36,18 @@ Expected<std::unique_ptr<LiveView>> LiveView::start(const LiveViewDef& def) {
 }
 
 Expected<std::unique_ptr<LiveView>> LiveView::start_here(const LiveViewDef& def) {
-  auto field = FieldModel::load(def.config_dir + "/field.yaml");
-  if (!field) return field.status();
-  auto model = RobotModel::load(def.config_dir + "/robot.yaml");
-  if (!model) return model.status();
+  auto configs = load_command_configs("view", def.config_dir);
+  if (!configs) return configs.status();
   // Without a table an image match's camera view says so; the rest works.
   auto table = robot::vision::load_colour_table(robot::vision::default_colour_table_path());
   std::shared_ptr<const robot::vision::ColourTable> shared_table = table ? *table : nullptr;
-  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(def.config_dir));
-  if (!robot_distance) return robot_distance.status();
   std::unique_ptr<LiveView> v(new LiveView());
   auto source = LiveSource::create(def.domain_id, def.dds_profile);
   if (!source) return Status::Error("view: cannot join DDS domain " + std::to_string(def.domain_id) + ": " +
                                     source.status().message());
   v->source_ = std::move(*source);
-  v->channel_ = std::make_unique<LiveChannel>(*v->source_, *field, *model, shared_table, *robot_distance);
+  v->channel_ = std::make_unique<LiveChannel>(*v->source_, configs->field, configs->robot, shared_table,
+                                              configs->robot_distance);
   ViewServerOptions so;
   so.bind_address = def.serve.bind_address;
   so.port = def.serve.port;

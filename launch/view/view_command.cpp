@@ -10,6 +10,7 @@
 #include "common/dds/shutdown.h"
 #include "common/matchlog/log_reader.h"
 #include "launch/child_processes.h"
+#include "launch/command_configs.h"
 #include "launch/view/live_view.h"
 #include "launch/view/replay_channel.h"
 #include "launch/view/static_files.h"
@@ -26,7 +27,7 @@ void add_view_options(CLI::App& sub, ViewOptions& o) {
   sub.add_option("FILE", o.log_path, "match log to replay (legged match --log FILE)");
   sub.add_option("--domain", o.domain_id, "DDS domain of a running match to watch live (0..232)");
   add_view_serve_options(sub, o.serve);
-  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
+  add_config_dir_option(sub, &o.config_dir);
   sub.add_option("--dds-profile", o.dds_profile, "DDS XML profile (default: configs/dds/loopback.xml)");
   dds::add_secure_options(sub, o.security);
 }
@@ -39,14 +40,14 @@ void serve_until_stopped() {
 }
 
 int run_replay(const ViewOptions& o, const std::string& web_dir) {
-  auto field = FieldModel::load(o.config_dir + "/field.yaml");
-  if (!field) return cli::fail(field.status());
+  auto configs = load_command_configs("view", o.config_dir);
+  if (!configs) return cli::fail(configs.status());
   auto records = matchlog::read_log(o.log_path);
   if (!records) return cli::fail("FILE: " + records.status().message());
   auto index = ReplayIndex::build(*records);
   if (!index) return cli::fail("FILE: " + o.log_path + ": " + index.status().message());
   records->clear();
-  ReplayChannel channel(*index, *field);
+  ReplayChannel channel(*index, configs->field);
   ViewServerOptions so;
   so.bind_address = o.serve.bind_address;
   so.port = o.serve.port;

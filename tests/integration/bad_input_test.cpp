@@ -14,7 +14,7 @@ using std::chrono::seconds;
 
 TEST(BadInput, UnknownTeamIsRefusedAndTheKnownOnesListed) {
   const RunResult r = run_binary({"legged", "match", "--home", "nosuchteam", "--quiet"}, seconds(30));
-  expect_bad_input(r, "error: --home: team 'nosuchteam': unknown team (known: ");
+  expect_bad_input(r, "error: match: --home: team 'nosuchteam': unknown team (known: ");
   EXPECT_NE(r.err.find("unsw"), std::string::npos);
 }
 

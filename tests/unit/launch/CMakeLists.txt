@@ -6,6 +6,7 @@ legged_add_unit_test(tournament_launch_tests
   SOURCES tournament_teams_test.cpp tournament_progress_test.cpp tournament_page_test.cpp
   LIBS legged_tournament_command)
 # The walk-eval harness and the walk optimiser.
+legged_add_unit_test(launch_command_configs_test SOURCES command_configs_test.cpp LIBS legged_command_configs)
 legged_add_unit_test(launch_walk_eval_test SOURCES walk_eval_test.cpp LIBS legged_walk_eval)
 legged_add_unit_test(launch_kick_eval_test SOURCES kick_eval_test.cpp LIBS legged_kick_eval)
 legged_add_unit_test(launch_walk_optimise_test SOURCES walk_optimise_test.cpp LIBS legged_walk_optimise)

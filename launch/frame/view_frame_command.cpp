@@ -1,5 +1,5 @@
 // `legged view-frame` (contract in view_frame_command.h).
-#include "tools/view_frame/view_frame_command.h"
+#include "launch/frame/view_frame_command.h"
 
 #include <CLI/CLI.hpp>
 
@@ -7,11 +7,10 @@
 #include <filesystem>
 
 #include "common/cli/cli_support.h"
-#include "common/config/config_paths.h"
 #include "common/core/rng.h"
+#include "launch/command_configs.h"
 #include "robot/perception/figure/frame_figure.h"
 #include "robot/perception/perceive.h"
-#include "robot/perception/robots/robot_distance_file.h"
 #include "robot/vision/default_colour_table.h"
 #include "robot/vision/frame_vision.h"
 #include "tools/frames/scene_sampler.h"
@@ -43,32 +42,29 @@ void add_view_frame_options(CLI::App& sub, ViewFrameOptions& o) {
   sub.add_option("--scale", o.scale, "output pixels per camera pixel")->check(CLI::Range(1, 16))->capture_default_str();
   sub.add_option("--out", o.out_dir, "directory for the PNG (created if missing)")->capture_default_str();
   sub.add_option("--colour-table", o.colour_table, "colour table (default: the build's default table)");
-  sub.add_option("--config-dir", o.config_dir, "configs/ directory (default: the source tree's)");
+  add_config_dir_option(sub, &o.config_dir);
 }
 
 int run_view_frame(ViewFrameOptions o) {
-  o.config_dir = config_dir(o.config_dir);
-  auto field = FieldModel::load(o.config_dir + "/field.yaml");
-  if (!field) return cli::fail(field.status());
-  auto model = RobotModel::load(o.config_dir + "/robot.yaml");
-  if (!model) return cli::fail(model.status());
+  auto configs = load_command_configs("view-frame", o.config_dir);
+  if (!configs) return cli::fail(configs.status());
+  const FieldModel& field = configs->field;
+  const RobotModel& model = configs->robot;
   auto table = robot::vision::load_colour_table(o.colour_table.empty() ? robot::vision::default_colour_table_path()
                                                                        : o.colour_table);
   if (!table) return cli::fail("--colour-table: " + table.status().message());
-  auto robot_distance = robot::load_robot_distance(robot::robot_distance_path(o.config_dir));
-  if (!robot_distance) return cli::fail(robot_distance.status());
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
   if (!std::filesystem::is_directory(o.out_dir)) return cli::fail("--out: " + o.out_dir + ": cannot create the directory");
 
   RngStream rng(o.seed, kViewStreamBase + static_cast<uint64_t>(o.frame));
-  const tools::SampledView view = tools::sample_view(*field, *model, &rng);
+  const tools::SampledView view = tools::sample_view(field, model, &rng);
   worldsim::ImageCameraDef def;
-  def.width_px = model->camera.width_px;
-  def.height_px = model->camera.height_px;
+  def.width_px = model.camera.width_px;
+  def.height_px = model.camera.height_px;
   def.lighting = o.lighting;
   def.noise_sigma = o.noise;
-  const worldsim::ImageCamera camera(*field, *model, def);
+  const worldsim::ImageCamera camera(field, model, def);
   std::vector<worldsim::VisibleObject> objects;
   const worldsim::YuvFrame frame =
       camera.render(view.scene, view.viewer, o.seed, o.frame, view.angular_speed_radps, nullptr, &objects);
@@ -80,7 +76,7 @@ int run_view_frame(ViewFrameOptions o) {
   robot::JointAngles head;
   head.head_tilt_rad = me.head_tilt_rad;
   head.head_pan_rad = me.head_pan_rad;
-  const robot::Percepts percepts = robot::perceive(blobs, head, *model, *field, *robot_distance);
+  const robot::Percepts percepts = robot::perceive(blobs, head, model, field, configs->robot_distance);
 
   robot::figure::FrameFigureInput in{frame.width, frame.height, image, vision.labels(), &blobs, &percepts};
   char name[96];
@@ -102,7 +98,7 @@ int run_view_frame(ViewFrameOptions o) {
   print_percept("yellow goal", percepts.yellow_goal);
   print_percept("blue goal", percepts.blue_goal);
   for (const auto& b : percepts.beacons) {
-    print_percept(("beacon " + field->beacons()[b.beacon_index].name).c_str(), b.object);
+    print_percept(("beacon " + field.beacons()[b.beacon_index].name).c_str(), b.object);
   }
   return cli::kExitOk;
 }
