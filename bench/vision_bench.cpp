@@ -3,7 +3,7 @@
 // 88x60 and 176x120 and at 640x480, on synthetic but realistic images (a
 // wall band, carpet, a beacon, a goal, a ball, a robot patch, and 2% noise).
 // Each reports ns_per_px (a rate counter inverted: seconds per pixel).
-// With OpenCV (LEGGED_HAVE_OPENCV), the baseline: for each colour present, a
+// The baseline (OpenCV): for each colour present, a
 // mask (cv::compare) and cv::connectedComponentsWithStats, 4-connected,
 // single-threaded like the robot's cycle.
 //
@@ -20,10 +20,8 @@
 #include "robot/vision/classifier.h"
 #include "robot/vision/colour_table.h"
 
-#ifdef LEGGED_HAVE_OPENCV
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
-#endif
 
 namespace legged::robot::vision {
 namespace {
@@ -159,7 +157,6 @@ void BM_VisionStack(benchmark::State& state) {
   state.counters["blobs"] = static_cast<double>(blobs);
 }
 
-#ifdef LEGGED_HAVE_OPENCV
 void BM_OpenCvPerColour(benchmark::State& state) {
   cv::setNumThreads(1);
   const Frame f = make_frame(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 1);
@@ -184,16 +181,13 @@ void BM_OpenCvPerColour(benchmark::State& state) {
   state.counters["blobs"] = components;
   state.counters["colours"] = static_cast<double>(present.size());
 }
-#endif
 
 void sizes(benchmark::internal::Benchmark* b) { b->Args({88, 60})->Args({176, 120})->Args({640, 480}); }
 
 BENCHMARK(BM_Classify)->Apply(sizes);
 BENCHMARK(BM_FormBlobs)->Apply(sizes);
 BENCHMARK(BM_VisionStack)->Apply(sizes);
-#ifdef LEGGED_HAVE_OPENCV
 BENCHMARK(BM_OpenCvPerColour)->Apply(sizes);
-#endif
 
 }  // namespace
 }  // namespace legged::robot::vision

@@ -11,6 +11,13 @@ function(legged_add_unit_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 endfunction()
 
+# Every integration and browser test runs inside the network rule's
+# wrapper; without it a test fails at once (check_loopback_only.sh), it is
+# never run unwrapped.
+get_filename_component(_shared_check ${CMAKE_SOURCE_DIR}/../shared/tools/check-loopback-only ABSOLUTE)
+set(LEGGED_LOOPBACK_CHECK ${_shared_check} CACHE FILEPATH "check-loopback-only, the wrapper of every integration test")
+set(LEGGED_LOOPBACK_WRAP ${CMAKE_SOURCE_DIR}/tests/check_loopback_only.sh ${LEGGED_LOOPBACK_CHECK})
+
 foreach(module common worldsim robot referee teamcomm engine launch adapters tools)
   add_subdirectory(unit/${module})
 endforeach()

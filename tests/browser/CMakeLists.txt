@@ -13,17 +13,10 @@ if(NOT LEGGED_NODE OR NOT LEGGED_CHROMIUM)
   set(LEGGED_NODE node)
   set(LEGGED_CHROMIUM /usr/bin/chromium)
 endif()
-get_filename_component(_shared_tools ${CMAKE_SOURCE_DIR}/../shared/tools ABSOLUTE)
-set(_browser_wrap)
-if(EXISTS ${_shared_tools}/check-loopback-only)
-  set(_browser_wrap ${_shared_tools}/check-loopback-only)
-else()
-  message(WARNING "check-loopback-only not found in ${_shared_tools}: browser tests run unwrapped")
-endif()
 foreach(suite Replay Live)
   string(TOLOWER ${suite} _script)
   add_test(NAME browser.${suite}
-           COMMAND ${_browser_wrap} ${CMAKE_CURRENT_SOURCE_DIR}/loopback_only_netns.sh ${LEGGED_NODE}
+           COMMAND ${LEGGED_LOOPBACK_WRAP} ${CMAKE_CURRENT_SOURCE_DIR}/loopback_only_netns.sh ${LEGGED_NODE}
                    ${CMAKE_CURRENT_SOURCE_DIR}/${_script}_test.js
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(browser.${suite} PROPERTIES LABELS integration TIMEOUT 180 RUN_SERIAL TRUE

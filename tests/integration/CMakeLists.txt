@@ -25,14 +25,7 @@ target_compile_definitions(integration_tests PRIVATE LEGGED_BIN_DIR="${CMAKE_RUN
 legged_project_target(integration_tests)
 add_dependencies(integration_tests legged worldsim referee robot)
 
-get_filename_component(_shared_tools ${CMAKE_SOURCE_DIR}/../shared/tools ABSOLUTE)
-set(LEGGED_LOOPBACK_CHECK ${_shared_tools}/check-loopback-only)
-if(EXISTS ${LEGGED_LOOPBACK_CHECK})
-  set(_wrap ${LEGGED_LOOPBACK_CHECK})
-else()
-  message(WARNING "check-loopback-only not found at ${LEGGED_LOOPBACK_CHECK}: integration tests run unwrapped")
-  set(_wrap)
-endif()
+set(_wrap ${LEGGED_LOOPBACK_WRAP})
 
 include(${CMAKE_SOURCE_DIR}/tests/scenarios/scenarios.cmake)  # one test per tests/scenarios/*.yaml
 

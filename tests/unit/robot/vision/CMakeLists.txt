@@ -1,6 +1,6 @@
 # Unit tests of the onboard vision core (legged_vision): colour table and
 # its file, classification, blob formation against a flood-fill reference
-# and (when OpenCV is found) against cv::connectedComponentsWithStats.
+# and against OpenCV's cv::connectedComponentsWithStats (an independent oracle).
 include(${CMAKE_CURRENT_LIST_DIR}/find_opencv.cmake)
 
 legged_add_unit_test(vision_tests
@@ -11,6 +11,4 @@ legged_add_unit_test(vision_tests
     colour_table_test.cpp
     label_images.cpp
   LIBS legged_vision)
-if(TARGET legged_vision_opencv)
-  target_link_libraries(vision_tests PRIVATE legged_vision_opencv)
-endif()
+target_link_libraries(vision_tests PRIVATE legged_vision_opencv)

@@ -1,7 +1,5 @@
 // Blob formation against an independent oracle: OpenCV's
 // connectedComponentsWithStats (4-connectivity) on each colour's mask.
-// Compiled always; without OpenCV (LEGGED_HAVE_OPENCV undefined) the test
-// skips itself with a message.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,10 +9,8 @@
 #include "robot/vision/blob_former.h"
 #include "tests/unit/robot/vision/label_images.h"
 
-#ifdef LEGGED_HAVE_OPENCV
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
-#endif
 
 namespace legged::robot::vision {
 namespace {
@@ -22,7 +18,6 @@ namespace {
 using testing::LabelImage;
 using testing::Texture;
 
-#ifdef LEGGED_HAVE_OPENCV
 // One component as OpenCV reports it, in OpenCV's conventions (centroid the
 // mean pixel index, no half-pixel shift).
 struct Component {
@@ -54,13 +49,8 @@ std::vector<Component> our_components(const BlobList& blobs, ColourClass c) {
   }
   return out;
 }
-#endif
 
 TEST(BlobFormerOracle, MatchesOpenCvConnectedComponentsPerColour) {
-#ifndef LEGGED_HAVE_OPENCV
-  GTEST_SKIP() << "OpenCV (core, imgproc) not found at configure time: oracle comparison skipped. "
-                  "Install libopencv-imgproc-dev and re-run CMake to enable it.";
-#else
   RngStream rng(2000, 42);
   BlobFormer former;
   int compared_components = 0;
@@ -92,7 +82,6 @@ TEST(BlobFormerOracle, MatchesOpenCvConnectedComponentsPerColour) {
     }
   }
   EXPECT_GT(compared_components, 1000);
-#endif
 }
 
 }  // namespace
