@@ -1,4 +1,4 @@
-// The world model of the localisation issue: a Localiser (the seed's method
+// The localised world model: a Localiser (the seed's method
 // or MCL with sensor resetting) for the pose, the seed's BallModel for the
 // ball and its ObstacleModel for up to two obstacles, all kept in the TEAM
 // frame inside and published in the field frame through WorldState.

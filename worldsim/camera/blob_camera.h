@@ -9,7 +9,7 @@
 //           label buffer, so a nearer object hides what is behind it, and
 //           each visible object part becomes one blob (colour, bounding box,
 //           pixel count, centroid). Also the label buffer itself, for tests
-//           and for the image camera of the vision issue.
+//           and for the image camera (image_camera.h).
 //
 // Pure and deterministic; no noise in this mode.
 #pragma once

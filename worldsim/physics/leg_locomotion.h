@@ -1,4 +1,4 @@
-// Bodies moved by their legs (locomotion issue): from the joint angles a
+// Bodies moved by their legs: from the joint angles a
 // robot commands each 8 ms effector frame, where its paws are, which of
 // them stand on the ground, and the planar body motion that keeps those
 // paws where they stood.

@@ -1,4 +1,4 @@
-// The foundation's motion stage: standing legs, rate-limited head, odometry.
+// The thin motion stage (motion.h): standing legs, rate-limited head, odometry.
 #include "robot/motion/motion.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The foundation's dead-reckoning world model.
+// The dead-reckoning world model (world_model.h).
 #include "robot/localisation/world_model.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The team configs' behaviour sections (configs/teams/*.yaml): every team
 // loads, the RoboCup 2000 teams play the seed's roles, the baseline plays
-// the foundation's behaviour, and bad values are load errors naming the key.
+// the simple behaviour, and bad values are load errors naming the key.
 #include <gtest/gtest.h>
 
 #include <filesystem>
