@@ -94,6 +94,17 @@ class ConfigFile {
   std::shared_ptr<YAML::Node> root_;
 };
 
+// Reads `key` of `m` as one of an enum's names: absent keeps *out; a name
+// parse() refuses is the error "unknown <noun> '<value>' (<choices>)".
+template <typename Enum>
+void optional_choice(ConfigMap& m, const std::string& key, bool (*parse)(const std::string&, Enum*), Enum* out,
+                     const std::string& noun, const std::string& choices) {
+  if (!m.has(key)) return;
+  std::string text;
+  m.required(key, &text);
+  if (!parse(text, out)) m.fail(key, "unknown " + noun + " '" + text + "' (" + choices + ")");
+}
+
 // Levenshtein distance, for "did you mean" hints.
 int edit_distance(const std::string& a, const std::string& b);
 

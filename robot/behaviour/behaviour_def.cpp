@@ -15,13 +15,7 @@ bool parse_behaviour_kind(const std::string& text, BehaviourKind* out) {
 }
 
 void read_config(ConfigMap section, BehaviourDef* def) {
-  if (section.has("kind")) {
-    std::string kind;
-    section.required("kind", &kind);
-    if (!parse_behaviour_kind(kind, &def->kind)) {
-      section.fail("kind", "unknown behaviour '" + kind + "' (seed or simple)");
-    }
-  }
+  optional_choice(section, "kind", parse_behaviour_kind, &def->kind, "behaviour", "seed or simple");
   BehaviourDef& b = *def;
   section.optional("approach_speed_fraction", &b.approach_speed_fraction, Range{0.1, 1.0})
       .optional("kick_heading_deg", &b.kick_heading_deg, Range{1.0, 90.0})

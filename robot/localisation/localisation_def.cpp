@@ -23,13 +23,7 @@ bool parse_localisation_method(const std::string& text, LocalisationMethod* out)
 }
 
 void read_config(ConfigMap section, LocalisationDef* def) {
-  if (section.has("method")) {
-    std::string method;
-    section.required("method", &method);
-    if (!parse_localisation_method(method, &def->method)) {
-      section.fail("method", "unknown method '" + method + "' (dead_reckoning, seed or mcl)");
-    }
-  }
+  optional_choice(section, "method", parse_localisation_method, &def->method, "method", "dead_reckoning, seed or mcl");
   section.optional("mcl_particles", &def->mcl_particles, Range{10, 20000})
       .optional("seed_improvements", &def->seed_improvements);
 }

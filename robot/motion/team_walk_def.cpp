@@ -55,13 +55,7 @@ void read_config(ConfigMap section, const std::string& team_dir, TeamWalkDef* de
       }
     }
   }
-  if (section.has("motion")) {
-    std::string motion;
-    section.required("motion", &motion);
-    if (!parse_walk_motion(motion, &def->motion)) {
-      section.fail("motion", "unknown motion '" + motion + "' (pwalk or thin)");
-    }
-  }
+  optional_choice(section, "motion", parse_walk_motion, &def->motion, "motion", "pwalk or thin");
   if (def->pg % 5 != 0) section.fail("pg", "must be a positive multiple of 5");
 }
 
