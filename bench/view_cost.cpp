@@ -25,11 +25,11 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -63,16 +63,21 @@ pid_t spawn(const std::vector<std::string>& args, int stderr_fd) {
 int read_view_port(int fd, std::string* url) {
   std::string text;
   char buf[512];
-  const std::regex re("watch it at (http://127\\.0\\.0\\.1:([0-9]+)/)");
+  const std::string said = "watch it at ", host = "http://127.0.0.1:";
   while (true) {
     const ssize_t n = read(fd, buf, sizeof buf);
     if (n <= 0) return 0;
     text.append(buf, static_cast<size_t>(n));
-    std::smatch m;
-    if (std::regex_search(text, m, re)) {
-      *url = m[1];
-      return std::stoi(m[2]);
-    }
+    const size_t at = text.find(said + host);
+    if (at == std::string::npos) continue;
+    const size_t digits = at + said.size() + host.size();
+    size_t end = digits;
+    while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+    if (end == text.size()) continue;  // the rest of the URL is still to come
+    if (end == digits || text[end] != '/') return 0;
+    const std::string port = text.substr(digits, end - digits);
+    *url = host + port + "/";
+    return std::stoi(port);
   }
 }
 
