@@ -17,6 +17,8 @@ const h = require('./harness');
 const { stalledClient } = require('./stalled_client');
 
 const TOL_PX = 3;
+// Ticks at the match's end whose best-effort truths a starved view may miss (0.2 s).
+const LAST_TRUTHS_LOST = 5;
 const HALF_S = '30';
 const domainBase = 100 + (process.pid % 12) * 10;
 
@@ -128,7 +130,10 @@ async function watched(browser) {
     // busy machine the page may show a tick more than once; it must still
     // draw many ticks of the match.
     if (new Set(drawnTicks).size < 10) h.fail(`the page's tick hardly moved: ${drawnTicks.join(',')}`);
-    if (finalTick < lastTick - 1) h.fail(`the page ended on tick ${finalTick}, the match on ${lastTick}`);
+    // WorldTruth is best effort (configs/dds/loopback.xml) and the view's
+    // threads run at nice 19, so on a busy machine the world's last truths
+    // can be lost as it exits; the page then ends on the newest it heard.
+    if (finalTick < lastTick - LAST_TRUTHS_LOST) h.fail(`the page ended on tick ${finalTick}, the match on ${lastTick}`);
     if (finalState !== 'finished') h.fail(`the page ended in state "${finalState}", not finished`);
 
     // Every sample shows its tick as the log has it.
@@ -138,10 +143,11 @@ async function watched(browser) {
       if (!truth) h.fail(`the page drew tick ${board.tick}, which the log has no truth for`);
       h.checkTruthDrawn(drawn, truth, field, TOL_PX, `live tick ${board.tick}`);
       // When the truths stop before the referee's last GameState (the world's
-      // last truth did not reach the view), the view shows the final GameState
+      // last truths did not reach the view), the view shows the final GameState
       // over the newest truth it heard (LatestState::release_waiting): the
-      // match's last frame may be finished a tick before the log's is.
-      const released = board.state === 'finished' && board.tick >= lastTick - 1 && finalGame && finalGame.state === 'finished';
+      // match's last frame may be finished a few ticks before the log's is.
+      const released = board.state === 'finished' && board.tick >= lastTick - LAST_TRUTHS_LOST && finalGame &&
+        finalGame.state === 'finished';
       const g = released ? finalGame : h.gameAt(L, board.tick);
       if (!g) continue;
       if (board.state === '-') {  // the view had not yet heard a GameState of this tick or before
