@@ -84,7 +84,7 @@ struct ScenarioSpec {
   double chase_glance_s = 1.0;
   bool trace = false;  // fill ScenarioResult::trace
 };
-// The scenario as the issue asks for it (figure_eight 60 s, kidnap 30 s,
+// The scenario at its default length (figure_eight 60 s, kidnap 30 s,
 // blocked 40 s, chase 40 s).
 ScenarioSpec default_spec(ScenarioKind kind);
 
