@@ -14,7 +14,8 @@
 //   --duration S         PLAYING time of one kick (default the tournament's)
 // With --json one JSON object is the last line of stdout:
 //   {"kicks","seed","duration_s","strikers":[...],"goalies":[...],
-//    "cells":[{"striker","goalie","goals","kicks","mean_kick_s"}],"wall_s"}
+//    "cells":[{"striker","goalie","goals","kicks","mean_kick_s"}],"wall_s",
+//    "targets":{}} (the table states no target).
 // Errors: "error: shootout-eval: <what>" on stderr, exit 2 (unknown team,
 // empty list, bad number). Progress on stderr: a line per cell.
 #pragma once

@@ -1,15 +1,15 @@
 // `legged walk-optimise`: searches PG and the stance of one walk type for
 // the fastest stable forward walk (walk_optimise.h, a seeded (1+1)-ES),
 // prints the seed defaults against the best found (cm/min, parameters),
-// and with --out writes the best as a walk profile (common/config/
-// robot/motion/walk_profile.h) with its own fitted odometry calibration
+// and with --out writes the best as a walk profile
+// (robot/motion/walk_profile.h) with its own fitted odometry calibration
 // (walk_calibration.h), for a team config's walk.profile. --json prints one
 // JSON object as the last line of stdout:
 //   {"walk_type","seed","evaluations","feasible","measure_s",
 //    "seed_defaults":{"forward_cm_per_min","params":{...}},
 //    "best":{"forward_cm_per_min","left_cm_per_min","turn_deg_per_s",
 //    "params":{"pg",...}},"speedup","improvements":[{"evaluation","forward_cm_per_min"}],
-//    "profile":FILE or null}
+//    "profile":FILE or null,"targets":{}} (the search states no target).
 // Progress on stderr every 10 evaluations. Errors: "error: <where>:
 // <what>", exit 2 for bad input, 1 when --out cannot be written.
 #pragma once
