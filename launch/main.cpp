@@ -42,6 +42,12 @@ void add(CLI::App& app, std::vector<Subcommand>& commands, const char* name, con
   auto options = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(name, summary);
   add_options(*sub, *options);
+  // A longer description set by add_options goes below the subcommand's
+  // options; the one-line summary stays what `legged --help` lists.
+  if (sub->get_description() != summary) {
+    sub->footer(sub->get_description());
+    sub->description(summary);
+  }
   commands.push_back({sub, [options, run] { return run(*options); }});
 }
 

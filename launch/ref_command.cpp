@@ -46,7 +46,7 @@ void add_ref_options(CLI::App& sub, RefOptions& o) {
   dds::add_secure_options(sub, o.security);
   sub.add_option("--identity", o.identity, "with --secure: the identity whose keys send the command")
       ->capture_default_str();
-  sub.add_option("command", o.verb, "the command (see above)")->required();
+  sub.add_option("command", o.verb, "the command (see below)")->required();
   sub.add_option("args", o.args, "its arguments");
 }
 

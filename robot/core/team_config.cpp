@@ -2,7 +2,6 @@
 
 #include <filesystem>
 
-#include "common/config/config_paths.h"
 #include "common/config/config_reader.h"
 
 namespace legged {
@@ -30,12 +29,6 @@ Expected<TeamConfig> TeamConfig::load(const std::string& path) {
   Status s = root.finish();
   if (!s.ok()) return s;
   return t;
-}
-
-Expected<TeamConfig> TeamConfig::load_named(const std::string& config_dir, const std::string& name) {
-  auto path = team_config_path(config_dir, name);
-  if (!path) return path.status();
-  return load(*path);
 }
 
 }  // namespace legged

@@ -40,9 +40,6 @@ struct TeamConfig {
   ReactionDef reaction;
 
   static Expected<TeamConfig> load(const std::string& path);
-  // configs/teams/<name>.yaml of `config_dir`; an unknown name is an error
-  // listing the known teams.
-  static Expected<TeamConfig> load_named(const std::string& config_dir, const std::string& name);
 };
 
 }  // namespace legged

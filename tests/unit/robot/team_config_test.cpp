@@ -27,19 +27,14 @@ TEST(TeamConfig, EveryShippedTeamLoads) {
   const auto names = known_team_names(kConfigs);
   ASSERT_GE(names.size(), 13u);
   for (const auto& n : names) {
-    auto team = TeamConfig::load_named(kConfigs, n);
+    auto path = team_config_path(kConfigs, n);
+    ASSERT_TRUE(path.ok()) << path.status().message();
+    auto team = TeamConfig::load(*path);
     EXPECT_TRUE(team.ok()) << team.status().message();
     if (team.ok()) {
       EXPECT_EQ(team->name, n);
     }
   }
-}
-
-TEST(TeamConfig, LoadNamedRefusesAnUnknownTeamListingTheKnownOnes) {
-  auto team = TeamConfig::load_named(kConfigs, "nosuchteam");
-  ASSERT_FALSE(team.ok());
-  EXPECT_NE(team.status().message().find("unknown team"), std::string::npos);
-  EXPECT_NE(team.status().message().find("unsw"), std::string::npos);
 }
 
 TEST(TeamConfig, EachSectionReachesItsDefinition) {
